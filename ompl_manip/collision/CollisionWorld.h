@@ -1,0 +1,159 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+#include <vector>
+#include "ompl_manip/kinematics/Kinematics.h"
+#include "ompl_manip/model/Geometry.h"
+#include "ompl_manip/model/PlanningGroup.h"
+
+namespace ompl_manip
+{
+    /** \brief Where the movable object is during a check. */
+    struct ObjectState
+    {
+        enum class Mode
+        {
+            /** \brief No object in the world (robot and scene only). */
+            Absent,
+            /** \brief At rest at world pose \e pose: checked against scene and every robot link. */
+            AtRest,
+            /** \brief Grasped: world pose = gripper pose * \e grasp; checked against the scene and every robot link
+                except the group's gripper links (the grasping gripper touches it). */
+            Attached
+        };
+        Mode mode{Mode::Absent};
+        /** \brief AtRest: pose of the object in the world. */
+        Pose pose{Pose::Identity()};
+        /** \brief Attached: pose of the object in the gripper frame. */
+        Pose grasp{Pose::Identity()};
+
+        static ObjectState absent()
+        {
+            return {};
+        }
+        static ObjectState atRest(const Pose &worldPose)
+        {
+            ObjectState s;
+            s.mode = Mode::AtRest;
+            s.pose = worldPose;
+            return s;
+        }
+        static ObjectState attached(const Pose &gripper_T_object)
+        {
+            ObjectState s;
+            s.mode = Mode::Attached;
+            s.grasp = gripper_T_object;
+            return s;
+        }
+    };
+
+    /** \brief How geometry is turned into FCL objects. */
+    struct CollisionOptions
+    {
+        /** \brief Check robot-link meshes as their convex hulls (qhull) instead of triangle BVHs. Object and scene
+            meshes are always checked as given (BVH). The README states which is checked. */
+        bool robotMeshesAsConvexHulls{true};
+    };
+
+    /** \brief The names of the first pair found in collision (for messages and tests). */
+    struct CollisionReport
+    {
+        bool collision{false};
+        std::string bodyA, bodyB;
+    };
+
+    class CollisionData;
+
+    /** \brief Immutable collision model of robot (group), movable object and static scene (FCL geometry shared by
+        every thread). Pairs checked: robot self (RobotModel::selfCollisionEnabled), robot vs scene, object vs scene,
+        object vs robot (minus gripper links when attached). Nothing else is excluded: the object rests a clearance
+        above its support and grasps leave the fingers open, so no other contact is ever legal.
+        At construction every checked pair is verified to be supported by FCL's collision and distance tables;
+        an unsupported pair throws Exception naming both geometries (never reported as "no collision"). */
+    class CollisionWorld
+    {
+    public:
+        using ConstPtr = std::shared_ptr<const CollisionWorld>;
+
+        CollisionWorld(PlanningGroup::ConstPtr group, RigidBodyPtr object, ScenePtr scene,
+                       CollisionOptions options = CollisionOptions());
+        ~CollisionWorld();
+
+        const PlanningGroup &group() const
+        {
+            return *group_;
+        }
+        const PlanningGroup::ConstPtr &groupPtr() const
+        {
+            return group_;
+        }
+        const RigidBodyPtr &object() const
+        {
+            return object_;
+        }
+        const ScenePtr &scene() const
+        {
+            return scene_;
+        }
+        const CollisionOptions &options() const
+        {
+            return options_;
+        }
+
+        /** \brief True if the robot at group configuration \e q with the object in \e object collides.
+            Computes forward kinematics into data. Joint limits are not checked here. */
+        bool inCollision(CollisionData &data, const Eigen::Ref<const Eigen::VectorXd> &q, const ObjectState &object,
+                         CollisionReport *report = nullptr) const;
+
+        /** \brief Smallest distance (m) over all checked pairs; <= 0 when in collision. */
+        double clearance(CollisionData &data, const Eigen::Ref<const Eigen::VectorXd> &q,
+                         const ObjectState &object) const;
+
+        /** \brief Checks the straight joint-space motion from \e a to \e b (group configurations) at steps of at most
+            \e resolution (Euclidean joint-space distance, rad/m), both ends included. With an attached object the
+            object follows the gripper. Returns true if every checked state is collision-free. */
+        bool motionValid(CollisionData &data, const Eigen::Ref<const Eigen::VectorXd> &a,
+                         const Eigen::Ref<const Eigen::VectorXd> &b, const ObjectState &object, double resolution,
+                         CollisionReport *report = nullptr) const;
+
+        /** \brief World pose of the object for a group configuration (FK for attached objects). */
+        Pose objectPose(CollisionData &data, const Eigen::Ref<const Eigen::VectorXd> &q, const ObjectState &object) const;
+
+        struct Impl;
+        const Impl &impl() const
+        {
+            return *impl_;
+        }
+
+    private:
+        PlanningGroup::ConstPtr group_;
+        RigidBodyPtr object_;
+        ScenePtr scene_;
+        CollisionOptions options_;
+        std::unique_ptr<Impl> impl_;
+    };
+
+    /** \brief Per-thread scratch of a CollisionWorld: kinematics buffers and FCL objects carrying transforms.
+        One per thread; never shared. */
+    class CollisionData
+    {
+    public:
+        explicit CollisionData(const CollisionWorld &world);
+        ~CollisionData();
+        CollisionData(const CollisionData &) = delete;
+        CollisionData &operator=(const CollisionData &) = delete;
+
+        KinematicsData kinematics;
+
+        struct Impl;
+        Impl &impl()
+        {
+            return *impl_;
+        }
+
+    private:
+        std::unique_ptr<Impl> impl_;
+    };
+}  // namespace ompl_manip

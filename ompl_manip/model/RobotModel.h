@@ -1,0 +1,157 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+#include <Eigen/Core>
+#include <memory>
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
+#include "ompl_manip/model/Geometry.h"
+#include "ompl_manip/model/ResourceResolver.h"
+
+namespace ompl_manip
+{
+    /** \brief A link (rigid body) of the kinematic tree. Links created to expand a multi-DOF URDF joint
+        (planar, floating) into 1-DOF joints are \e virtual: no geometry, named "JOINT/x", "JOINT/y", ... */
+    struct Link
+    {
+        std::string name;
+        /** \brief Index of the joint whose child this link is; -1 for the root link (index 0). */
+        int parentJoint{-1};
+        /** \brief Indices of the joints whose parent this link is. */
+        std::vector<int> childJoints;
+        /** \brief Collision geometry, origins in this link's frame. */
+        std::vector<CollisionGeometry> collisions;
+        bool isVirtual{false};
+    };
+
+    /** \brief An elementary joint with at most one degree of freedom. URDF planar joints become
+        prismatic, prismatic, revolute; floating joints become 3 prismatic + 3 revolute (z, y, x: yaw, pitch, roll).
+        Pose of child link in parent link = origin * motion(value), motion = rotation about / translation along
+        \e axis (unit vector in the joint frame). */
+    struct Joint
+    {
+        enum class Type
+        {
+            Fixed,
+            Revolute,
+            Continuous,
+            Prismatic
+        };
+        /** \brief Name of this elementary joint (the URDF name, or "URDFNAME/x" etc. for expanded joints). */
+        std::string name;
+        /** \brief Name of the URDF joint it comes from. */
+        std::string urdfName;
+        Type type{Type::Fixed};
+        int parentLink{-1};
+        int childLink{-1};
+        /** \brief Pose of the joint frame in the parent link frame (URDF <origin>). */
+        Pose origin{Pose::Identity()};
+        Eigen::Vector3d axis{Eigen::Vector3d::UnitZ()};
+        /** \brief Index into the configuration vector; -1 for fixed joints and mimic joints. */
+        int variable{-1};
+        /** \brief Mimic joints: value = mimicMultiplier * q[mimicVariable] + mimicOffset; -1 when not a mimic joint. */
+        int mimicVariable{-1};
+        double mimicMultiplier{1.0};
+        double mimicOffset{0.0};
+    };
+
+    /** \brief One degree of freedom of the configuration vector (radians or metres). */
+    struct Variable
+    {
+        std::string name;
+        int joint{-1};
+        double lower{0.0};
+        double upper{0.0};
+        /** \brief False for continuous joints and unbounded planar/floating parts (then lower/upper are a
+            sampling range: [-pi, pi] for angles, [-10, 10] m for translations unless the URDF says otherwise). */
+        bool bounded{true};
+    };
+
+    /** \brief Immutable kinematic tree with collision geometry, loaded from URDF (+ optional SRDF).
+        Joints are stored in topological order: a joint's parent link's own parent joint has a smaller index.
+        Link 0 is the root. Shared between threads; per-thread buffers live in KinematicsData. */
+    class RobotModel
+    {
+    public:
+        using ConstPtr = std::shared_ptr<const RobotModel>;
+
+        /** \brief Builds a model from parts; validates the tree (indices, topological order, unit axes, finite
+            values, limits lower <= upper) and throws Exception saying what is wrong. Computes adjacency. */
+        RobotModel(std::string name, std::vector<Link> links, std::vector<Joint> joints, std::vector<Variable> variables,
+                   std::string sourceFile = "");
+
+        /** \brief Loads \e urdfPath; meshes resolved through \e resolver (the URDF's directory is always searched).
+            If \e srdfPath is not empty, its <disable_collisions link1= link2=/> pairs are read.
+            Throws InputError naming the file (and the link/joint) on malformed XML, unknown links in the SRDF,
+            missing meshes, NaN values or invalid limits. */
+        static ConstPtr loadUrdfFile(const std::string &urdfPath, const ResourceResolver &resolver = ResourceResolver(),
+                                     const std::string &srdfPath = "");
+        /** \brief Same from a string; \e sourceName is used in messages and \e baseDir to resolve relative URIs. */
+        static ConstPtr loadUrdfString(const std::string &xml, const std::string &sourceName, const std::string &baseDir,
+                                       const ResourceResolver &resolver = ResourceResolver(),
+                                       const std::string &srdfPath = "");
+
+        const std::string &name() const
+        {
+            return name_;
+        }
+        const std::string &sourceFile() const
+        {
+            return sourceFile_;
+        }
+        const std::vector<Link> &links() const
+        {
+            return links_;
+        }
+        const std::vector<Joint> &joints() const
+        {
+            return joints_;
+        }
+        const std::vector<Variable> &variables() const
+        {
+            return variables_;
+        }
+        std::size_t numVariables() const
+        {
+            return variables_.size();
+        }
+
+        /** \brief Index of the link, or -1. */
+        int findLink(const std::string &name) const;
+        /** \brief Index of the link; throws Exception "robot 'ur5' has no link 'X' (links: a, b, ...)". */
+        int linkIndex(const std::string &name) const;
+        /** \brief Index of the elementary joint, or -1. A URDF planar/floating joint name finds its first part. */
+        int findJoint(const std::string &name) const;
+        /** \brief Like findJoint, throws Exception naming the robot and listing the joints. */
+        int jointIndex(const std::string &name) const;
+        /** \brief Indices of the elementary joints made from URDF joint \e urdfName (empty if none). */
+        std::vector<int> jointsOfUrdfJoint(const std::string &urdfName) const;
+
+        /** \brief True when links \e a and \e b must be checked against each other for self-collision: false for
+            a == b, for adjacent links (connected by one joint, skipping links without geometry in between), for
+            SRDF-disabled pairs, and when either has no geometry. */
+        bool selfCollisionEnabled(int a, int b) const;
+        /** \brief SRDF-disabled pairs (a < b) as read. */
+        const std::set<std::pair<int, int>> &disabledPairs() const
+        {
+            return disabled_;
+        }
+        /** \brief Adds an SRDF-style disabled pair (used by the loader). */
+        void disableCollision(int a, int b);
+
+        /** \brief All zeros, clamped into bounds. */
+        Eigen::VectorXd defaultConfiguration() const;
+        /** \brief True if link \e descendant is \e ancestor or lies below it in the tree. */
+        bool isDescendant(int descendant, int ancestor) const;
+
+    private:
+        std::string name_;
+        std::vector<Link> links_;
+        std::vector<Joint> joints_;
+        std::vector<Variable> variables_;
+        std::string sourceFile_;
+        std::set<std::pair<int, int>> disabled_;
+        std::set<std::pair<int, int>> adjacent_;
+    };
+}  // namespace ompl_manip

@@ -1,0 +1,139 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+#include <Eigen/Core>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+#include "ompl_manip/collision/CollisionWorld.h"
+#include "ompl_manip/model/Geometry.h"
+#include "ompl_manip/model/PlanningGroup.h"
+#include "ompl_manip/model/RobotModel.h"
+
+namespace ompl_manip
+{
+    /** \brief One parameter of a grasp class: a translation along, or a rotation about, axis x/y/z of the grasp
+        frame, ranging over [lower, upper] (metres or radians). */
+    struct GraspParameter
+    {
+        enum class Kind
+        {
+            Translation,
+            Rotation
+        };
+        std::string name;
+        Kind kind{Kind::Translation};
+        /** \brief 0, 1, 2 for x, y, z. */
+        int axis{0};
+        double lower{0.0};
+        double upper{0.0};
+    };
+
+    /** \brief A continuous grasp class G_i (paper section 2): pose of the gripper frame in the object frame
+        object_T_gripper(q) = base * M_1(q_1) * ... * M_k(q_k), each M a translation along / rotation about an axis
+        of the frame built so far. */
+    struct GraspClass
+    {
+        std::string name;
+        /** \brief T_gi: pose of the gripper frame in the object frame for all parameters at 0. */
+        Pose base{Pose::Identity()};
+        std::vector<GraspParameter> params;
+
+        std::size_t dimension() const
+        {
+            return params.size();
+        }
+        /** \brief object_T_gripper for parameter values \e q (size dimension()). */
+        Pose gripperInObject(const Eigen::Ref<const Eigen::VectorXd> &q) const;
+        /** \brief Derivative twists: column k = (d translation/dq_k, angular velocity/dq_k) of object_T_gripper,
+            expressed in the object frame (6 x dimension()). */
+        Eigen::Matrix<double, 6, Eigen::Dynamic> jacobian(const Eigen::Ref<const Eigen::VectorXd> &q) const;
+        bool contains(const Eigen::Ref<const Eigen::VectorXd> &q, double tolerance = 1e-9) const;
+    };
+
+    /** \brief A continuous placement region P_j (paper section 2): object pose
+        world_T_object(x, y, theta) = support * Trans(x, y, clearance) * Rz(theta) * stable, with (x, y) in a
+        rectangle and theta in an interval. */
+    struct PlacementRegion
+    {
+        std::string name;
+        /** \brief Pose of the support frame in the world; its x-y plane is the support surface, z points up. */
+        Pose support{Pose::Identity()};
+        /** \brief T_pj: a stable pose of the object in the support frame at (x, y, theta) = 0 (resting on z = 0). */
+        Pose stable{Pose::Identity()};
+        double xMin{0}, xMax{0}, yMin{0}, yMax{0}, thetaMin{0}, thetaMax{0};
+        /** \brief Height (m) the object is held above the support, so that resting is not a collision. */
+        double clearance{0.001};
+
+        Pose objectPose(double x, double y, double theta) const;
+        /** \brief Derivative twists (d translation, angular velocity) of world_T_object w.r.t. (x, y, theta),
+            in world coordinates (6 x 3). */
+        Eigen::Matrix<double, 6, 3> jacobian(double x, double y, double theta) const;
+        bool contains(double x, double y, double theta, double tolerance = 1e-9) const;
+        /** \brief If \e worldPose is a pose of this region (up to tolerances), writes its (x, y, theta). */
+        bool project(const Pose &worldPose, double &x, double &y, double &theta, double tolerance = 1e-6) const;
+    };
+
+    /** \brief A placement: region index and (x, y, theta). */
+    struct Placement
+    {
+        int region{-1};
+        double x{0}, y{0}, theta{0};
+    };
+
+    /** \brief A grasp: class index and parameter values. */
+    struct Grasp
+    {
+        int graspClass{-1};
+        Eigen::VectorXd params;
+    };
+
+    /** \brief A start or goal of the manipulation problem: robot configuration (group variables) and object placement. */
+    struct ProblemState
+    {
+        Eigen::VectorXd robot;
+        Placement object;
+    };
+
+    /** \brief Everything a manipulation query needs. Loaded from YAML by loadProblem(), or filled by hand
+        followed by finalize(). */
+    struct ManipulationProblem
+    {
+        using Ptr = std::shared_ptr<ManipulationProblem>;
+        using ConstPtr = std::shared_ptr<const ManipulationProblem>;
+
+        /** \brief The file it was read from ("" if built in code). */
+        std::string sourceFile;
+        std::string name;
+        RobotModel::ConstPtr robot;
+        PlanningGroup::ConstPtr group;
+        RigidBodyPtr object;
+        ScenePtr scene;
+        std::vector<GraspClass> grasps;
+        std::vector<PlacementRegion> placements;
+        ProblemState start;
+        ProblemState goal;
+        /** \brief Planner parameters by name (ManipulationPlanner::params()), as strings. */
+        std::map<std::string, std::string> plannerParams;
+        /** \brief Default time limit (s) and seed for the CLI/demos; the API caller decides. */
+        double timeLimit{10.0};
+        unsigned long seed{1};
+        CollisionOptions collisionOptions;
+        /** \brief Built by finalize(). */
+        CollisionWorld::ConstPtr collision;
+
+        /** \brief World pose of the object at a placement. */
+        Pose objectPose(const Placement &p) const;
+        /** \brief Pose of the gripper in the object frame for a grasp. */
+        Pose gripperInObject(const Grasp &g) const;
+
+        /** \brief Checks consistency (sizes, NaN, intervals, indices, start/goal inside bounds and regions) and
+            builds the collision world. Throws InputError naming sourceFile and the offending key. */
+        void finalize();
+    };
+
+    /** \brief Reads a problem file (docs/problem-format.md). Relative paths in it are relative to the file's
+        directory; "${OMPL_MANIP_SHARED_DATA}" in a path expands to that environment variable (default: the
+        directory configured at build time). Every error is an InputError "FILE:LINE: key.path: expected ...". */
+    ManipulationProblem::Ptr loadProblem(const std::string &yamlPath);
+}  // namespace ompl_manip

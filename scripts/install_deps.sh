@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# Installs the Debian bookworm packages ompl_manip needs, only those that are missing.
+# Usage: scripts/install_deps.sh [--viewer]   (--viewer also installs node/npm/chromium for the HTML replay tests)
+set -euo pipefail
+pkgs=(build-essential cmake pkg-config
+      libompl-dev ompl-demos libfcl-dev libccd-dev liburdfdom-dev liburdfdom-headers-dev libtinyxml2-dev
+      libeigen3-dev libboost-filesystem-dev libboost-system-dev libboost-serialization-dev
+      libboost-program-options-dev libboost-thread-dev
+      libassimp-dev libqhull-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
+      libgtest-dev libbenchmark-dev graphviz python3 python3-matplotlib)
+if [[ "${1:-}" == "--viewer" ]]; then pkgs+=(nodejs npm chromium); fi
+missing=()
+for p in "${pkgs[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  echo "[install_deps] installing: ${missing[*]}"
+  SUDO=""; [[ $(id -u) -ne 0 ]] && SUDO=sudo
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+else
+  echo "[install_deps] all packages present"
+fi

@@ -1,0 +1,35 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Helpers shared by the tests: where the resources and the shared robot models are.
+#pragma once
+#include <gtest/gtest.h>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+namespace ompl_manip_test
+{
+    /** \brief tests/resources/<rel>. */
+    inline std::string resource(const std::string &rel)
+    {
+        return std::string(OMPL_MANIP_TEST_RESOURCES) + "/" + rel;
+    }
+    /** \brief The shared robot data directory (../shared/data), from the environment or the build configuration. */
+    inline std::string sharedData()
+    {
+        const char *env = std::getenv("OMPL_MANIP_SHARED_DATA");
+        return env != nullptr && *env != '\0' ? std::string(env) : std::string(OMPL_MANIP_SHARED_DATA);
+    }
+    inline bool haveSharedData()
+    {
+        return std::filesystem::is_directory(sharedData() + "/robots");
+    }
+}  // namespace ompl_manip_test
+
+/** \brief Skips the current test, with a message, when ../shared/data is absent. */
+#define OMPL_MANIP_REQUIRE_SHARED_DATA()                                                                                \
+    do                                                                                                                 \
+    {                                                                                                                  \
+        if (!ompl_manip_test::haveSharedData())                                                                        \
+            GTEST_SKIP() << "shared robot data not found at " << ompl_manip_test::sharedData()                         \
+                         << " (set OMPL_MANIP_SHARED_DATA); skipping";                                                 \
+    } while (0)
