@@ -51,6 +51,9 @@ foreach(mod ${OMPL_MANIP_MODULES})
   set_target_properties(${tgt} PROPERTIES EXPORT_NAME ${mod})
   list(APPEND OMPL_MANIP_MODULE_TARGETS ${tgt})
 endforeach()
+# The HTML replay's bundled viewer (three.js from npm) is generated into the io module here.
+include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/ompl_manipViewer.cmake OPTIONAL)
+
 add_library(ompl_manip INTERFACE)
 add_library(ompl_manip::ompl_manip ALIAS ompl_manip)
 target_link_libraries(ompl_manip INTERFACE ${OMPL_MANIP_MODULE_TARGETS})

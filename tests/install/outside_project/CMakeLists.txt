@@ -1,0 +1,6 @@
+cmake_minimum_required(VERSION 3.16)
+project(ompl_manip_outside_project LANGUAGES CXX)
+set(CMAKE_CXX_STANDARD 17)
+find_package(ompl_manip REQUIRED)
+add_executable(app main.cpp)
+target_link_libraries(app ompl_manip::ompl_manip)
