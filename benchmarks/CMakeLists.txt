@@ -15,7 +15,7 @@ file(GLOB planner_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/planners
 foreach(src ${planner_sources})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE ompl_manip)
+  target_link_libraries(${name} PRIVATE ompl_manip CLI11::CLI11)
   target_compile_definitions(${name} PRIVATE OMPL_MANIP_SHARED_DATA="${OMPL_MANIP_SHARED_DATA}"
     OMPL_MANIP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()

@@ -3,6 +3,7 @@
 #include <Eigen/Core>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 #include "ompl_manip/kinematics/Kinematics.h"
 #include "ompl_manip/model/Geometry.h"
@@ -61,7 +62,10 @@ namespace ompl_manip
     struct CollisionReport
     {
         bool collision{false};
+        /** \brief Link name, scene body name or object name of each side of the pair. */
         std::string bodyA, bodyB;
+        /** \brief Label of each geometry ("link 'forearm_link' collision 0", or the CollisionGeometry's label). */
+        std::string geometryA, geometryB;
     };
 
     class CollisionData;
@@ -77,6 +81,12 @@ namespace ompl_manip
     public:
         using ConstPtr = std::shared_ptr<const CollisionWorld>;
 
+        /** \brief \e object may be null (no movable object: only ObjectState::Mode::Absent can be checked) and
+            \e scene may be null (empty scene). Throws Exception for a null group, a shape with a non-positive or
+            non-finite size, a mesh without triangles or with bad indices, or a pair FCL cannot check.
+            Scene and object meshes (and robot meshes when options.robotMeshesAsConvexHulls is false) are
+            triangle BVHs: their surfaces collide, a body entirely inside one does not. A robot mesh that spans
+            no volume (flat) has no convex hull and is checked as its BVH. */
         CollisionWorld(PlanningGroup::ConstPtr group, RigidBodyPtr object, ScenePtr scene,
                        CollisionOptions options = CollisionOptions());
         ~CollisionWorld();
@@ -107,7 +117,8 @@ namespace ompl_manip
         bool inCollision(CollisionData &data, const Eigen::Ref<const Eigen::VectorXd> &q, const ObjectState &object,
                          CollisionReport *report = nullptr) const;
 
-        /** \brief Smallest distance (m) over all checked pairs; <= 0 when in collision. */
+        /** \brief Smallest distance (m) over all checked pairs; <= 0 when in collision (this implementation returns
+            exactly 0 then; +infinity when no pair is checked). */
         double clearance(CollisionData &data, const Eigen::Ref<const Eigen::VectorXd> &q,
                          const ObjectState &object) const;
 
@@ -118,8 +129,16 @@ namespace ompl_manip
                          const Eigen::Ref<const Eigen::VectorXd> &b, const ObjectState &object, double resolution,
                          CollisionReport *report = nullptr) const;
 
-        /** \brief World pose of the object for a group configuration (FK for attached objects). */
+        /** \brief World pose of the object for a group configuration (FK for attached objects). Throws Exception
+            for ObjectState::Mode::Absent. */
         Pose objectPose(CollisionData &data, const Eigen::Ref<const Eigen::VectorXd> &q, const ObjectState &object) const;
+
+        /** \brief Number of geometry pairs checked in \e mode (after removing disabled, adjacent, gripper-object
+            and fixed-world pairs). */
+        std::size_t numPairs(ObjectState::Mode mode) const;
+
+        /** \brief Labels of the geometry pairs checked in \e mode, in checking order (for tests and debugging). */
+        std::vector<std::pair<std::string, std::string>> checkedPairs(ObjectState::Mode mode) const;
 
         struct Impl;
         const Impl &impl() const

@@ -2,6 +2,7 @@
 #pragma once
 #include <Eigen/Core>
 #include <memory>
+#include <vector>
 #include <ompl/util/RandomNumbers.h>
 #include "ompl_manip/kinematics/Kinematics.h"
 
@@ -33,7 +34,16 @@ namespace ompl_manip
     public:
         using ConstPtr = std::shared_ptr<const IKSolver>;
 
+        /** \brief Throws Exception when \e group is null or \e options are invalid (see checkOptions()). */
         explicit IKSolver(PlanningGroup::ConstPtr group, IKOptions options = IKOptions());
+
+        /** \brief Throws Exception unless maxIterations >= 1, maxTime > 0 (may be infinite), both tolerances > 0 and
+            damping > 0, all finite except maxTime. solve() calls it too (setOptions() does not check). */
+        static void checkOptions(const IKOptions &options);
+
+        /** \brief Brings a group configuration into the solver's domain in place: bounded variables clamped into
+            their limits, unbounded angles (continuous joints) wrapped into [-pi, pi], unbounded translations kept. */
+        void enforceLimits(Eigen::Ref<Eigen::VectorXd> q) const;
 
         /** \brief Finds q within limits with gripperPose(q) == \e target (world frame) up to the tolerances.
             Starts from \e seed (group configuration; clamped into bounds), then random restarts.
@@ -60,5 +70,7 @@ namespace ompl_manip
 
         PlanningGroup::ConstPtr group_;
         IKOptions options_;
+        /** \brief Per group variable: 0 clamp into [lower, upper], 1 wrap into [-pi, pi], 2 leave free. */
+        std::vector<int> limitMode_;
     };
 }  // namespace ompl_manip

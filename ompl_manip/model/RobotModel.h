@@ -28,7 +28,13 @@ namespace ompl_manip
     /** \brief An elementary joint with at most one degree of freedom. URDF planar joints become
         prismatic, prismatic, revolute; floating joints become 3 prismatic + 3 revolute (z, y, x: yaw, pitch, roll).
         Pose of child link in parent link = origin * motion(value), motion = rotation about / translation along
-        \e axis (unit vector in the joint frame). */
+        \e axis (unit vector in the joint frame).
+        Expansion details (loader): planar joint J with normal n: "J/x" prismatic along u (origin = the URDF origin),
+        "J/y" prismatic along v, "J/theta" about n (origins identity), where u is the coordinate axis least aligned
+        with n projected on the plane and v = n x u (n = z gives u = x, v = y); floating joint J: "J/x", "J/y", "J/z"
+        along the joint frame's x, y, z (the first carries the URDF origin), then "J/yaw", "J/pitch", "J/roll" about
+        z, y, x, so the rotation is Rz(yaw) Ry(pitch) Rx(roll) as URDF rpy. Their angles have Type::Continuous
+        (unbounded, sampled in [-pi, pi]); translations are Prismatic with unbounded variables. */
     struct Joint
     {
         enum class Type
@@ -82,6 +88,10 @@ namespace ompl_manip
                    std::string sourceFile = "");
 
         /** \brief Loads \e urdfPath; meshes resolved through \e resolver (the URDF's directory is always searched).
+            Links are numbered depth-first from the root, children in document order; variables follow the joints.
+            Revolute/prismatic bounds come from <limit>; continuous joints are unbounded with range [-pi, pi].
+            Mimic joints have no variable: their value is mimicMultiplier * q[mimicVariable] + mimicOffset (chains of
+            mimic joints are composed). Only <collision> elements are read (<visual> is ignored).
             If \e srdfPath is not empty, its <disable_collisions link1= link2=/> pairs are read.
             Throws InputError naming the file (and the link/joint) on malformed XML, unknown links in the SRDF,
             missing meshes, NaN values or invalid limits. */
@@ -130,7 +140,12 @@ namespace ompl_manip
 
         /** \brief True when links \e a and \e b must be checked against each other for self-collision: false for
             a == b, for adjacent links (connected by one joint, skipping links without geometry in between), for
-            SRDF-disabled pairs, and when either has no geometry. */
+            SRDF-disabled pairs, and when either has no geometry.
+            Adjacency follows MoveIt's rule: two links with geometry are adjacent when the tree path between them
+            passes only through links without geometry (virtual links, empty mounts, "world"). So a parent and child
+            are adjacent, a link and its grandparent are adjacent when the link in between has no geometry, and two
+            arms hanging from one geometry-less mount are adjacent at their first links. Throws Exception for an
+            index out of range. */
         bool selfCollisionEnabled(int a, int b) const;
         /** \brief SRDF-disabled pairs (a < b) as read. */
         const std::set<std::pair<int, int>> &disabledPairs() const

@@ -4,8 +4,11 @@
 #include <memory>
 #include <ompl/base/Planner.h>
 #include <ompl/geometric/SimpleSetup.h>
+#include <ompl/tools/benchmark/Benchmark.h>
 #include "ompl_manip/path/ManipulationPath.h"
+#include "ompl_manip/planners/ManipulationGraph.h"
 #include "ompl_manip/problem/ManipulationProblem.h"
+#include "ompl_manip/spaces/ManipulationContext.h"
 
 namespace ompl_manip
 {
@@ -20,15 +23,30 @@ namespace ompl_manip
         double timeCGCP{0.0};
         double timeTransit{0.0};
         double timeTransfer{0.0};
+        /** \brief Segments of the manipulation path of the last solution (0 if none). */
+        unsigned int pathSegments{0};
     };
 
     /** \brief Sahbani, Cortes, Simeon, "A probabilistic algorithm for manipulation planning under continuous grasps
         and placements", IROS 2002: a manipulation graph of CG∩CP nodes grown by EXPAND_GRAPH, queried for a path
         between the start and goal of a ManipulationProblem. A drop-in ompl::base::Planner on the SpaceInformation
-        of a ManipulationSetup (robot joints + object pose). */
+        of a ManipulationSetup (robot joints + object pose).
+
+        solve(ptc) alternates EXPAND_GRAPH (Figure 4) with the query (start and goal linked by transit paths to
+        nodes at their own placements; shortest route by Dijkstra; CG∩CP edges refined into transfer/transit
+        pieces; each segment shortcut inside its mode). The graph is kept between solve() calls until clear().
+        Statuses: INVALID_START / INVALID_GOAL (not a valid CS state at rest at a placement),
+        UNRECOGNIZED_GOAL_TYPE (goal is not an ompl::base::GoalState), TIMEOUT (ptc became true),
+        ABORT (MAX_NTRY expansion tries failed in a row: the graph is exhausted), EXACT_SOLUTION.
+        Parameters (params()): max_ntry, max_nodes, in_gnp_bias, regrasp_ratio, existing_node_ratio, ik_retries,
+        subquery_time, simplify_time, transit_planner, transfer_planner (+ "transit_planner." / "transfer_planner."
+        parameters of the selected planners), resolution, geodesic_step, use_visibility, expand_in_cgcp,
+        link_candidates, transfer_candidates, query_nodes. */
     class ManipulationPlanner : public ompl::base::Planner
     {
     public:
+        /** \brief \e si must be built on a ManipulationStateSpace (see ManipulationSetup or
+            createManipulationSpaceInformation()) for \e problem; throws Exception otherwise. */
         ManipulationPlanner(const ompl::base::SpaceInformationPtr &si, ManipulationProblem::ConstPtr problem);
         ~ManipulationPlanner() override;
 
@@ -41,6 +59,15 @@ namespace ompl_manip
         const ManipulationPath &manipulationPath() const;
         /** \brief Figures of the last solve(). */
         ManipulationStatistics statistics() const;
+        /** \brief The manipulation graph built so far. */
+        const ManipulationGraph &graph() const;
+        const ManipulationContext::ConstPtr &context() const;
+
+        /** \brief For ompl::tools::Benchmark::setPostRunEvent: fills "nodes INTEGER", "components INTEGER",
+            "manipulation paths INTEGER", "regrasps INTEGER", "time cgcp REAL", "time transit REAL",
+            "time transfer REAL", "path segments INTEGER" from the planner's statistics() (no-op for other
+            planners). */
+        static void postRunEvent(const ompl::base::PlannerPtr &planner, ompl::tools::Benchmark::RunProperties &run);
 
     private:
         struct Impl;
@@ -52,6 +79,7 @@ namespace ompl_manip
     class ManipulationSetup
     {
     public:
+        /** \brief \e problem must be finalized. Builds the space, start/goal states and the planner. */
         explicit ManipulationSetup(ManipulationProblem::ConstPtr problem);
 
         ompl::geometric::SimpleSetup &simpleSetup();
@@ -64,9 +92,18 @@ namespace ompl_manip
         ompl::base::PlannerStatus solve(double seconds);
         /** \brief The manipulation path of the last solution. */
         const ManipulationPath &manipulationPath() const;
+        const ManipulationProblem::ConstPtr &problem() const
+        {
+            return problem_;
+        }
+        const ManipulationContext::ConstPtr &context() const
+        {
+            return context_;
+        }
 
     private:
         ManipulationProblem::ConstPtr problem_;
+        ManipulationContext::ConstPtr context_;
         std::shared_ptr<ompl::geometric::SimpleSetup> ss_;
         std::shared_ptr<ManipulationPlanner> planner_;
     };

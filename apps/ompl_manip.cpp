@@ -1,0 +1,429 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The ompl_manip command-line tool: plan, validate, info (docs/cli.md).
+#include <CLI/CLI.hpp>
+#include <unistd.h>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <future>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+#include <ompl/base/PlannerData.h>
+#include <ompl/util/Console.h>
+#include "ompl_manip/io/GraphExport.h"
+#include "ompl_manip/io/HtmlReplay.h"
+#include "ompl_manip/path/ManipulationPath.h"
+#include "ompl_manip/path/PathValidator.h"
+#include "ompl_manip/planners/ManipulationPlanner.h"
+#include "ompl_manip/problem/ManipulationProblem.h"
+#include "ompl_manip/util/Exception.h"
+
+namespace
+{
+    using namespace ompl_manip;
+
+    /** Exit codes (docs/cli.md). */
+    enum ExitCode : int
+    {
+        EXIT_OK = 0,
+        EXIT_NOT_SOLVED = 1,
+        EXIT_BAD_INPUT = 2,
+        EXIT_PATH_INVALID = 3,
+        EXIT_INVALID_START_GOAL = 4
+    };
+
+    const char *const EXIT_CODES_HELP =
+        "Exit codes:\n"
+        "  0  plan: solved (exact solution, path written); validate: the path is valid; info: ok\n"
+        "  1  plan: not solved within the time limit (or only an approximate solution); no path written\n"
+        "  2  bad input: unreadable/malformed problem or path file, bad option or parameter (message names the "
+        "file and key)\n"
+        "  3  validate: the path is invalid (each error is printed)\n"
+        "  4  plan: invalid start or goal (planner status INVALID_START / INVALID_GOAL)\n";
+
+    std::string fmt(double v, int precision = 6)
+    {
+        std::ostringstream s;
+        s << std::setprecision(precision) << v;
+        return s.str();
+    }
+
+    std::string vec(const Eigen::VectorXd &v)
+    {
+        std::string s = "[";
+        for (Eigen::Index i = 0; i < v.size(); ++i)
+            s += (i > 0 ? ", " : "") + fmt(v[i]);
+        return s + "]";
+    }
+
+    std::string shapeText(const Shape &shape)
+    {
+        switch (shape.type)
+        {
+            case Shape::Type::Box:
+                return "box " + fmt(shape.size.x()) + " x " + fmt(shape.size.y()) + " x " + fmt(shape.size.z()) + " m";
+            case Shape::Type::Sphere:
+                return "sphere r=" + fmt(shape.radius) + " m";
+            case Shape::Type::Cylinder:
+                return "cylinder r=" + fmt(shape.radius) + " m, length " + fmt(shape.length) + " m";
+            case Shape::Type::Mesh:
+                return std::string("mesh ") + (shape.mesh ? "'" + shape.mesh->source + "' (" +
+                                                                std::to_string(shape.mesh->triangles.size()) +
+                                                                " triangles)" :
+                                                            "(none)");
+        }
+        return shape.typeName();
+    }
+
+    std::string placementText(const ManipulationProblem &problem, const Placement &p)
+    {
+        const std::string region = p.region >= 0 && static_cast<std::size_t>(p.region) < problem.placements.size() ?
+                                       problem.placements[static_cast<std::size_t>(p.region)].name :
+                                       "#" + std::to_string(p.region);
+        return "region '" + region + "' x=" + fmt(p.x) + " y=" + fmt(p.y) + " theta=" + fmt(p.theta);
+    }
+
+    void printBody(std::ostream &out, const RigidBody &body, const std::string &indent)
+    {
+        for (const auto &g : body.geometries)
+            out << indent << shapeText(g.shape) << " at " << toString(g.origin) << "\n";
+    }
+
+    /** ompl_manip info PROBLEM.yaml */
+    int runInfo(const std::string &problemFile)
+    {
+        const ManipulationProblem::Ptr problem = loadProblem(problemFile);
+        const ManipulationProblem &p = *problem;
+        std::ostream &out = std::cout;
+        out << "problem: " << p.name << " (" << p.sourceFile << ")\n";
+        out << "robot: " << p.robot->name() << " (" << p.robot->sourceFile() << "), " << p.robot->links().size()
+            << " links, " << p.robot->numVariables() << " variables\n";
+        const PlanningGroup &g = *p.group;
+        const auto names = g.variableNames();
+        out << "group: " << g.dimension() << " joints, base link '" << p.robot->links()[g.baseLink()].name
+            << "', tip link '" << p.robot->links()[g.tipLink()].name << "', root pose " << toString(g.rootPose())
+            << "\n";
+        for (std::size_t i = 0; i < g.dimension(); ++i)
+        {
+            const auto ii = static_cast<Eigen::Index>(i);
+            out << "  " << names[i] << ": "
+                << (g.bounded(i) ? "[" + fmt(g.lowerBounds()[ii]) + ", " + fmt(g.upperBounds()[ii]) + "]" :
+                                   std::string("unbounded"))
+                << "\n";
+        }
+        out << "gripper: frame = tip link * " << toString(g.tipOffset()) << "; links touching a grasped object:";
+        for (int l : g.gripperLinks())
+            out << " " << p.robot->links()[static_cast<std::size_t>(l)].name;
+        out << "\n";
+        out << "object: " << (p.object ? p.object->name : std::string("(none)")) << "\n";
+        if (p.object)
+            printBody(out, *p.object, "  ");
+        out << "scene: " << (p.scene ? p.scene->bodies.size() : 0) << " bodies\n";
+        if (p.scene)
+            for (const auto &b : p.scene->bodies)
+            {
+                out << "  " << b.body.name << " at " << toString(b.pose) << "\n";
+                printBody(out, b.body, "    ");
+            }
+        out << "grasp classes: " << p.grasps.size() << "\n";
+        for (const auto &gc : p.grasps)
+        {
+            out << "  " << gc.name << ": base (gripper in object) " << toString(gc.base) << "\n";
+            for (const auto &gp : gc.params)
+                out << "    " << gp.name << ": "
+                    << (gp.kind == GraspParameter::Kind::Translation ? "translate " : "rotate ") << "xyz"[gp.axis]
+                    << " in [" << fmt(gp.lower) << ", " << fmt(gp.upper) << "]\n";
+        }
+        out << "placement regions: " << p.placements.size() << "\n";
+        for (const auto &r : p.placements)
+            out << "  " << r.name << ": support " << toString(r.support) << ", stable " << toString(r.stable)
+                << "\n    x in [" << fmt(r.xMin) << ", " << fmt(r.xMax) << "], y in [" << fmt(r.yMin) << ", "
+                << fmt(r.yMax) << "], theta in [" << fmt(r.thetaMin) << ", " << fmt(r.thetaMax) << "], clearance "
+                << fmt(r.clearance) << " m\n";
+        out << "start: robot " << vec(p.start.robot) << ", object " << placementText(p, p.start.object) << "\n";
+        out << "goal:  robot " << vec(p.goal.robot) << ", object " << placementText(p, p.goal.object) << "\n";
+        out << "planner: time limit " << fmt(p.timeLimit) << " s, seed " << p.seed << ", robot meshes checked as "
+            << (p.collisionOptions.robotMeshesAsConvexHulls ? "convex hulls" : "triangle meshes") << "\n";
+        for (const auto &kv : p.plannerParams)
+            out << "  " << kv.first << " = " << kv.second << "\n";
+        return EXIT_OK;
+    }
+
+    void printPathSummary(std::ostream &out, const ManipulationPath &path)
+    {
+        const unsigned int transfers = path.numTransfers();
+        out << "segments: " << path.segments.size() << " (transits " << path.segments.size() - transfers
+            << ", transfers " << transfers << "), regrasps " << path.numRegrasps() << "\n";
+        out << "path length: " << fmt(path.length()) << " (joint space)\n";
+    }
+
+    /** ompl_manip validate PROBLEM.yaml PATH.json */
+    int runValidate(const std::string &problemFile, const std::string &pathFile, const PathValidatorOptions &options)
+    {
+        const ManipulationProblem::Ptr problem = loadProblem(problemFile);
+        const ManipulationPath path = readPathJson(*problem, pathFile);
+        std::cout << "path: " << pathFile << "\n";
+        printPathSummary(std::cout, path);
+        const PathValidationReport report = validatePath(*problem, path, options);
+        for (const auto &e : report.errors)
+            std::cout << "error: " << e << "\n";
+        if (report.valid)
+        {
+            std::cout << "result: valid\n";
+            return EXIT_OK;
+        }
+        std::cout << "result: INVALID (" << report.errors.size() << " error" << (report.errors.size() == 1 ? "" : "s")
+                  << ")\n";
+        return EXIT_PATH_INVALID;
+    }
+
+    struct PlanOptions
+    {
+        std::string problemFile;
+        double time{-1.0};
+        long long seed{-1};
+        std::string planner;
+        std::vector<std::string> params;
+        std::string out;
+        std::string html;
+        std::string graph;
+        bool quiet{false};
+        bool verbose{false};
+    };
+
+    /** "nodes INTEGER" -> "nodes". */
+    std::string plainName(const std::string &property)
+    {
+        const auto pos = property.rfind(' ');
+        if (pos == std::string::npos)
+            return property;
+        const std::string type = property.substr(pos + 1);
+        for (char c : type)
+            if (c < 'A' || c > 'Z')
+                return property;
+        return property.substr(0, pos);
+    }
+
+    std::string progressLine(const ompl::base::Planner &planner, double elapsed)
+    {
+        std::string line = "[" + fmt(elapsed, 3) + " s]";
+        const auto &props = planner.getPlannerProgressProperties();
+        for (const char *wanted : {"nodes", "components", "manipulation paths"})
+            for (const auto &kv : props)
+                if (plainName(kv.first) == wanted)
+                    line += std::string(" ") + wanted + " " + kv.second();
+        return line;
+    }
+
+    /** ompl_manip plan PROBLEM.yaml ... */
+    int runPlan(const PlanOptions &opt)
+    {
+        ompl::msg::setLogLevel(opt.verbose ? ompl::msg::LOG_INFO :
+                                             (opt.quiet ? ompl::msg::LOG_ERROR : ompl::msg::LOG_WARN));
+        // Check every option before the (possibly long) planning run.
+        std::map<std::string, std::string> overrides;
+        for (const auto &kv : opt.params)
+        {
+            const auto eq = kv.find('=');
+            if (eq == std::string::npos || eq == 0)
+                throw InputError("command line", "--param", "expected name=value, got '" + kv + "'");
+            overrides[kv.substr(0, eq)] = kv.substr(eq + 1);
+        }
+        std::string graphFormat;
+        if (!opt.graph.empty())
+        {
+            graphFormat = std::filesystem::path(opt.graph).extension().string();
+            if (graphFormat != ".graphml" && graphFormat != ".dot" && graphFormat != ".gv" && graphFormat != ".png")
+                throw InputError("command line", "--graph",
+                                 "expected a file ending in .graphml, .dot, .gv or .png, got '" + opt.graph + "'");
+            if (graphFormat == ".png" && findDotProgram().empty())
+                throw InputError("command line", "--graph",
+                                 "writing a PNG needs graphviz's 'dot' on the PATH (scripts/install_deps.sh)");
+        }
+
+        const ManipulationProblem::Ptr problem = loadProblem(opt.problemFile);
+        if (opt.seed >= 0)
+            problem->seed = static_cast<unsigned long>(opt.seed);
+        const double seconds = opt.time > 0.0 ? opt.time : problem->timeLimit;
+        if (!(seconds > 0.0) || !std::isfinite(seconds))
+            throw InputError("command line", "--time", "expected a positive time in seconds, got " + fmt(seconds));
+        const std::string outFile = !opt.out.empty() ?
+                                        opt.out :
+                                        std::filesystem::path(opt.problemFile).stem().string() + ".path.json";
+
+        ManipulationSetup setup(problem);
+        if (!opt.planner.empty())
+        {
+            const auto &ps = setup.planner()->params();
+            bool any = false;
+            for (const char *name : {"transit_planner", "transfer_planner"})
+                if (ps.hasParam(name) && overrides.count(name) == 0)
+                {
+                    overrides[name] = opt.planner;
+                    any = true;
+                }
+            if (!any && overrides.count("transit_planner") == 0 && overrides.count("transfer_planner") == 0)
+                throw Exception("--planner: the planner has no parameter transit_planner / transfer_planner");
+        }
+        setup.applyParameters(overrides);
+
+        if (!opt.quiet)
+            std::cerr << "planning " << problem->name << " for at most " << fmt(seconds) << " s (seed "
+                      << problem->seed << ")\n";
+        const auto planner = setup.planner();
+        const auto t0 = std::chrono::steady_clock::now();
+        auto future = std::async(std::launch::async, [&setup, seconds]() { return setup.solve(seconds); });
+        const bool tty = isatty(fileno(stderr)) != 0;
+        bool printed = false;
+        while (future.wait_for(std::chrono::milliseconds(500)) != std::future_status::ready)
+        {
+            if (opt.quiet)
+                continue;
+            const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            const std::string line = progressLine(*planner, elapsed);
+            if (tty)
+                std::cerr << "\r\033[K" << line << std::flush;
+            else
+                std::cerr << line << "\n";
+            printed = true;
+        }
+        if (printed && tty)
+            std::cerr << "\n";
+        const ompl::base::PlannerStatus status = future.get();
+        const ManipulationStatistics st = planner->statistics();
+
+        std::cout << "status: " << status.asString() << "\n";
+        const bool solved = status == ompl::base::PlannerStatus::EXACT_SOLUTION;
+        const ManipulationPath &path = setup.manipulationPath();
+        if (solved)
+            printPathSummary(std::cout, path);
+        std::cout << "time: total " << fmt(st.timeTotal, 4) << " s (CG∩CP " << fmt(st.timeCGCP, 4) << " s, transit "
+                  << fmt(st.timeTransit, 4) << " s, transfer " << fmt(st.timeTransfer, 4) << " s)\n";
+        std::cout << "graph: nodes " << st.nodes << ", components " << st.components << ", manipulation paths "
+                  << st.manipulationPaths << "\n";
+
+        if (!opt.graph.empty())
+        {
+            ompl::base::PlannerData data(setup.spaceInformation());
+            planner->getPlannerData(data);
+            if (graphFormat == ".graphml")
+                writeGraphML(data, opt.graph);
+            else if (graphFormat == ".png")
+                writeGraphPng(data, opt.graph);
+            else
+                writeGraphviz(data, opt.graph);
+            std::cout << "graph written to " << opt.graph << " (" << data.numVertices() << " vertices, "
+                      << data.numEdges() << " edges)\n";
+        }
+
+        if (status == ompl::base::PlannerStatus::INVALID_START || status == ompl::base::PlannerStatus::INVALID_GOAL)
+            return EXIT_INVALID_START_GOAL;
+        if (!solved)
+        {
+            std::cout << "not solved: no path written\n";
+            return EXIT_NOT_SOLVED;
+        }
+        if (path.segments.empty())
+            throw Exception("the planner reported an exact solution but returned an empty manipulation path");
+        writePathJson(*problem, path, outFile);
+        std::cout << "path written to " << outFile << "\n";
+        if (!opt.html.empty())
+        {
+            ompl::base::PlannerData data(setup.spaceInformation());
+            planner->getPlannerData(data);
+            ReplayOptions ro;
+            ro.graph = &data;
+            writeHtmlReplay(*problem, path, opt.html, ro);
+            std::cout << "replay written to " << opt.html << "\n";
+        }
+        return EXIT_OK;
+    }
+}  // namespace
+
+int main(int argc, char **argv)
+{
+    CLI::App app{"ompl_manip: manipulation planning under continuous grasps and placements (Sahbani, Cortes, Simeon, "
+                 "IROS 2002) on OMPL"};
+    app.require_subcommand(1);
+    app.footer(EXIT_CODES_HELP);
+
+    PlanOptions plan;
+    CLI::App *planCmd = app.add_subcommand("plan", "plan a manipulation problem and write the path as JSON");
+    planCmd->add_option("problem", plan.problemFile, "problem file (YAML, docs/problem-format.md)")->required();
+    planCmd->add_option("--time", plan.time, "time limit in seconds (default: the problem's planner.time_limit)");
+    planCmd->add_option("--seed", plan.seed, "random seed (default: the problem's planner.seed)")
+        ->check(CLI::NonNegativeNumber);
+    planCmd->add_option("--planner", plan.planner,
+                        "OMPL planner of the transit and transfer sub-queries (e.g. RRTConnect, PRM, LazyPRM, BiTRRT)");
+    planCmd->add_option("--param", plan.params, "planner parameter name=value (repeatable; overrides the problem's)");
+    planCmd->add_option("--out", plan.out, "path file to write (default: <problem stem>.path.json in the current "
+                                           "directory)");
+    planCmd->add_option("--html", plan.html, "also write a self-contained HTML replay of the path");
+    planCmd->add_option("--graph", plan.graph, "also write the manipulation graph (.graphml, .dot/.gv or .png)");
+    planCmd->add_flag("--quiet,-q", plan.quiet, "no progress on stderr, only OMPL errors");
+    planCmd->add_flag("--verbose,-v", plan.verbose, "OMPL informational messages too");
+    planCmd->footer(EXIT_CODES_HELP);
+
+    std::string vProblem, vPath;
+    PathValidatorOptions vOptions;
+    CLI::App *validateCmd =
+        app.add_subcommand("validate", "re-check a path file against its problem, independently of the planner");
+    validateCmd->add_option("problem", vProblem, "problem file (YAML)")->required();
+    validateCmd->add_option("path", vPath, "path file (JSON, docs/path-format.md)")->required();
+    validateCmd
+        ->add_option("--resolution", vOptions.resolution,
+                     "largest joint-space step between collision-checked states (rad/m)")
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
+    validateCmd->add_option("--joint-tolerance", vOptions.jointTolerance,
+                            "tolerance on joint values for continuity, start and goal (rad/m)")
+        ->capture_default_str()
+        ->check(CLI::NonNegativeNumber);
+    validateCmd->add_option("--pose-tolerance", vOptions.poseTolerance,
+                            "tolerance on object and gripper poses (m and rad)")
+        ->capture_default_str()
+        ->check(CLI::NonNegativeNumber);
+    validateCmd->footer(EXIT_CODES_HELP);
+
+    std::string iProblem;
+    CLI::App *infoCmd = app.add_subcommand("info", "print what a problem file holds");
+    infoCmd->add_option("problem", iProblem, "problem file (YAML)")->required();
+    infoCmd->footer(EXIT_CODES_HELP);
+
+    try
+    {
+        app.parse(argc, argv);
+    }
+    catch (const CLI::ParseError &e)
+    {
+        const int code = app.exit(e);
+        return code == 0 ? EXIT_OK : EXIT_BAD_INPUT;
+    }
+
+    try
+    {
+        if (*planCmd)
+            return runPlan(plan);
+        if (*validateCmd)
+            return runValidate(vProblem, vPath, vOptions);
+        if (*infoCmd)
+            return runInfo(iProblem);
+    }
+    catch (const ompl_manip::Exception &e)
+    {
+        std::cerr << "error: " << e.what() << std::endl;
+        return EXIT_BAD_INPUT;
+    }
+    catch (const std::exception &e)
+    {
+        std::cerr << "error: " << e.what() << std::endl;
+        return EXIT_BAD_INPUT;
+    }
+    return EXIT_BAD_INPUT;
+}

@@ -1,0 +1,608 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "ompl_manip/collision/CollisionWorld.h"
+#include <fcl/geometry/bvh/BVH_model.h>
+#include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/convex.h>
+#include <fcl/geometry/shape/cylinder.h>
+#include <fcl/geometry/shape/sphere.h>
+#include <fcl/math/bv/OBBRSS.h>
+#include <fcl/narrowphase/collision_request.h>
+#include <fcl/narrowphase/collision_result.h>
+#include <fcl/narrowphase/distance_request.h>
+#include <fcl/narrowphase/distance_result.h>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <map>
+#include <sstream>
+#include "ompl_manip/collision/ConvexHull.h"
+#include "ompl_manip/collision/FclTables.h"
+#include "ompl_manip/util/Exception.h"
+
+namespace ompl_manip
+{
+    namespace
+    {
+        /** \brief Axis-aligned box in the world frame. */
+        struct WorldBox
+        {
+            Eigen::Vector3d lo{Eigen::Vector3d::Zero()};
+            Eigen::Vector3d hi{Eigen::Vector3d::Zero()};
+        };
+
+        inline bool overlap(const WorldBox &a, const WorldBox &b)
+        {
+            return (a.lo.array() <= b.hi.array()).all() && (b.lo.array() <= a.hi.array()).all();
+        }
+
+        /** \brief Lower bound of the distance between anything inside \e a and anything inside \e b. */
+        inline double boxDistance(const WorldBox &a, const WorldBox &b)
+        {
+            const Eigen::Vector3d gap = (a.lo - b.hi).cwiseMax(b.lo - a.hi).cwiseMax(0.0);
+            return gap.norm();
+        }
+
+        std::string quote(const std::string &s)
+        {
+            return "'" + s + "'";
+        }
+    }  // namespace
+
+    struct CollisionWorld::Impl
+    {
+        enum class Owner : std::uint8_t
+        {
+            Robot,
+            Scene,
+            Object
+        };
+
+        /** \brief One FCL geometry placed in its owner's frame. */
+        struct Geom
+        {
+            std::shared_ptr<const fcl::CollisionGeometryd> fcl;
+            Owner owner{Owner::Robot};
+            /** \brief Robot: link index; scene: body index; object: -1. */
+            int body{-1};
+            /** \brief Pose of the geometry in the link frame (robot), in the world (scene), in the object frame. */
+            Pose origin{Pose::Identity()};
+            /** \brief Robot geometry on a link driven by a group variable. */
+            bool moving{false};
+            /** \brief Local AABB (centre and half extents) in the geometry frame. */
+            Eigen::Vector3d aabbCentre{Eigen::Vector3d::Zero()};
+            Eigen::Vector3d aabbHalf{Eigen::Vector3d::Zero()};
+            std::string bodyName;
+            std::string label;
+        };
+
+        struct Pair
+        {
+            std::uint32_t a{0}, b{0};
+            fcl_tables::CollideFunction collide{nullptr};
+            fcl_tables::DistanceFunction distance{nullptr};
+        };
+
+        std::vector<Geom> geoms;
+        /** \brief Indices of robot geometries on moving links (their poses are recomputed at each check). */
+        std::vector<std::uint32_t> movingRobot;
+        /** \brief Indices of robot geometries on links no group variable moves (pose fixed by the group). */
+        std::vector<std::uint32_t> staticRobot;
+        std::uint32_t objectBegin{0};
+        /** \brief Pairs checked in each ObjectState::Mode (Absent, AtRest, Attached). */
+        std::vector<Pair> pairs[3];
+
+        static std::size_t modeIndex(ObjectState::Mode m)
+        {
+            return static_cast<std::size_t>(m);
+        }
+    };
+
+    struct CollisionData::Impl
+    {
+        const CollisionWorld::Impl *world{nullptr};
+        /** \brief World pose of each geometry (same indexing as CollisionWorld::Impl::geoms). */
+        std::vector<Pose, Eigen::aligned_allocator<Pose>> poses;
+        std::vector<WorldBox> boxes;
+        fcl_tables::Solver solver;
+        fcl::CollisionRequestd request;
+        fcl::CollisionResultd result;
+        fcl::DistanceRequestd distanceRequest;
+        fcl::DistanceResultd distanceResult;
+        Eigen::VectorXd motionState;
+        std::vector<std::pair<long, long>> intervals;
+    };
+
+    namespace
+    {
+        using Geom = CollisionWorld::Impl::Geom;
+        using Pair = CollisionWorld::Impl::Pair;
+        using Owner = CollisionWorld::Impl::Owner;
+
+        void checkPositive(double v, const char *what, const std::string &label)
+        {
+            if (!std::isfinite(v) || v <= 0.0)
+            {
+                std::ostringstream s;
+                s << label << ": " << what << " must be positive and finite, got " << v;
+                throw Exception(s.str());
+            }
+        }
+
+        /** \brief Builds and caches the FCL geometries (meshes shared by TriangleMesh and representation). */
+        class GeometryFactory
+        {
+        public:
+            std::shared_ptr<const fcl::CollisionGeometryd> make(const Shape &shape, bool asConvexHull,
+                                                                const std::string &label)
+            {
+                std::shared_ptr<fcl::CollisionGeometryd> g;
+                switch (shape.type)
+                {
+                    case Shape::Type::Box:
+                        for (int k = 0; k < 3; ++k)
+                            checkPositive(shape.size[k], "box size", label);
+                        g = std::make_shared<fcl::Boxd>(shape.size);
+                        break;
+                    case Shape::Type::Sphere:
+                        checkPositive(shape.radius, "sphere radius", label);
+                        g = std::make_shared<fcl::Sphered>(shape.radius);
+                        break;
+                    case Shape::Type::Cylinder:
+                        checkPositive(shape.radius, "cylinder radius", label);
+                        checkPositive(shape.length, "cylinder length", label);
+                        g = std::make_shared<fcl::Cylinderd>(shape.radius, shape.length);
+                        break;
+                    case Shape::Type::Mesh:
+                        return mesh(shape, asConvexHull, label);
+                }
+                if (!g)
+                    throw Exception(label + ": unknown shape type");
+                g->computeLocalAABB();
+                return g;
+            }
+
+        private:
+            std::shared_ptr<const fcl::CollisionGeometryd> mesh(const Shape &shape, bool asConvexHull,
+                                                                const std::string &label)
+            {
+                if (!shape.mesh || shape.mesh->triangles.empty() || shape.mesh->vertices.empty())
+                    throw Exception(label + ": mesh has no triangles");
+                const TriangleMesh &m = *shape.mesh;
+                const auto key = std::make_pair(shape.mesh.get(), asConvexHull);
+                auto it = cache_.find(key);
+                if (it != cache_.end())
+                    return it->second;
+                const int nv = static_cast<int>(m.vertices.size());
+                for (const auto &v : m.vertices)
+                    if (!v.allFinite())
+                        throw Exception(label + ": mesh " + quote(m.source) + " has a non-finite vertex");
+                for (const auto &t : m.triangles)
+                    if ((t.array() < 0).any() || (t.array() >= nv).any())
+                        throw Exception(label + ": mesh " + quote(m.source) + " has a triangle index outside [0, " +
+                                        std::to_string(nv) + ")");
+
+                std::shared_ptr<fcl::CollisionGeometryd> g;
+                if (asConvexHull)
+                {
+                    TriangleMesh hull;
+                    std::string why;
+                    if (computeConvexHull(m.vertices, hull, &why))
+                    {
+                        auto vertices = std::make_shared<std::vector<fcl::Vector3d>>(hull.vertices.begin(),
+                                                                                     hull.vertices.end());
+                        auto faces = std::make_shared<std::vector<int>>();
+                        faces->reserve(4 * hull.triangles.size());
+                        for (const auto &t : hull.triangles)
+                        {
+                            faces->push_back(3);
+                            faces->push_back(t[0]);
+                            faces->push_back(t[1]);
+                            faces->push_back(t[2]);
+                        }
+                        g = std::make_shared<fcl::Convexd>(vertices, static_cast<int>(hull.triangles.size()), faces);
+                    }
+                    // A flat mesh (no volume) has no 3-D hull: it is checked exactly as given, as a BVH.
+                }
+                if (!g)
+                {
+                    auto bvh = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
+                    std::vector<fcl::Vector3d> vertices(m.vertices.begin(), m.vertices.end());
+                    std::vector<fcl::Triangle> triangles;
+                    triangles.reserve(m.triangles.size());
+                    for (const auto &t : m.triangles)
+                        triangles.emplace_back(t[0], t[1], t[2]);
+                    if (bvh->beginModel(static_cast<int>(triangles.size()), nv) != fcl::BVH_OK ||
+                        bvh->addSubModel(vertices, triangles) != fcl::BVH_OK || bvh->endModel() != fcl::BVH_OK)
+                        throw Exception(label + ": FCL could not build a BVH of mesh " + quote(m.source));
+                    g = bvh;
+                }
+                g->computeLocalAABB();
+                cache_.emplace(key, g);
+                return g;
+            }
+
+            std::map<std::pair<const TriangleMesh *, bool>, std::shared_ptr<const fcl::CollisionGeometryd>> cache_;
+        };
+
+        std::string describe(const Geom &g)
+        {
+            return g.label + " (" + fcl_tables::nodeTypeName(g.fcl->getNodeType()) + ")";
+        }
+
+        /** \brief A pair ordered as fcl::collide() orders it (BVH first against a shape), with FCL's functions;
+            throws when FCL 0.7 cannot check it. */
+        Pair makePair(const std::vector<Geom> &geoms, std::uint32_t a, std::uint32_t b)
+        {
+            if (geoms[a].fcl->getObjectType() == fcl::OT_GEOM && geoms[b].fcl->getObjectType() == fcl::OT_BVH)
+                std::swap(a, b);
+            Pair p;
+            p.a = a;
+            p.b = b;
+            const fcl::NODE_TYPE ta = geoms[a].fcl->getNodeType(), tb = geoms[b].fcl->getNodeType();
+            p.collide = fcl_tables::collideFunction(ta, tb);
+            p.distance = fcl_tables::distanceFunction(ta, tb);
+            if (p.collide == nullptr || p.distance == nullptr)
+                throw Exception(std::string("FCL 0.7 has no ") + (p.collide == nullptr ? "collision" : "distance") +
+                                " function between " + describe(geoms[a]) + " and " + describe(geoms[b]) +
+                                ": this pair cannot be checked");
+            return p;
+        }
+
+        void placeGeom(const Geom &g, const Pose &framePose, Pose &pose, WorldBox &box)
+        {
+            pose = framePose * g.origin;
+            const Eigen::Vector3d c = pose * g.aabbCentre;
+            const Eigen::Vector3d h = pose.linear().cwiseAbs() * g.aabbHalf;
+            box.lo = c - h;
+            box.hi = c + h;
+        }
+    }  // namespace
+
+    CollisionWorld::CollisionWorld(PlanningGroup::ConstPtr group, RigidBodyPtr object, ScenePtr scene,
+                                   CollisionOptions options)
+      : group_(std::move(group)), object_(std::move(object)), scene_(std::move(scene)), options_(options),
+        impl_(std::make_unique<Impl>())
+    {
+        if (!group_)
+            throw Exception("CollisionWorld: the planning group is null");
+        const RobotModel &model = group_->model();
+        Impl &w = *impl_;
+        GeometryFactory factory;
+
+        // Which links move with the group variables (joints are in topological order).
+        std::vector<bool> groupVariable(model.numVariables(), false);
+        for (int v : group_->variables())
+            groupVariable[static_cast<std::size_t>(v)] = true;
+        std::vector<bool> movingLink(model.links().size(), false);
+        for (const Joint &j : model.joints())
+        {
+            const bool driven = (j.variable >= 0 && groupVariable[static_cast<std::size_t>(j.variable)]) ||
+                                (j.mimicVariable >= 0 && groupVariable[static_cast<std::size_t>(j.mimicVariable)]);
+            movingLink[static_cast<std::size_t>(j.childLink)] =
+                movingLink[static_cast<std::size_t>(j.parentLink)] || driven;
+        }
+
+        for (std::size_t l = 0; l < model.links().size(); ++l)
+        {
+            const Link &link = model.links()[l];
+            for (std::size_t c = 0; c < link.collisions.size(); ++c)
+            {
+                const CollisionGeometry &cg = link.collisions[c];
+                Geom g;
+                g.owner = Owner::Robot;
+                g.body = static_cast<int>(l);
+                g.origin = cg.origin;
+                g.moving = movingLink[l];
+                g.bodyName = link.name;
+                g.label = cg.label.empty() ? "link " + quote(link.name) + " collision " + std::to_string(c) : cg.label;
+                g.fcl = factory.make(cg.shape, options_.robotMeshesAsConvexHulls, g.label);
+                (g.moving ? w.movingRobot : w.staticRobot).push_back(static_cast<std::uint32_t>(w.geoms.size()));
+                w.geoms.push_back(std::move(g));
+            }
+        }
+        const auto robotEnd = static_cast<std::uint32_t>(w.geoms.size());
+        if (scene_)
+        {
+            for (std::size_t s = 0; s < scene_->bodies.size(); ++s)
+            {
+                const SceneBody &body = scene_->bodies[s];
+                for (std::size_t c = 0; c < body.body.geometries.size(); ++c)
+                {
+                    const CollisionGeometry &cg = body.body.geometries[c];
+                    Geom g;
+                    g.owner = Owner::Scene;
+                    g.body = static_cast<int>(s);
+                    g.origin = body.pose * cg.origin;
+                    g.bodyName = body.body.name;
+                    g.label = cg.label.empty() ?
+                                  "scene body " + quote(body.body.name) + " collision " + std::to_string(c) :
+                                  cg.label;
+                    g.fcl = factory.make(cg.shape, false, g.label);
+                    w.geoms.push_back(std::move(g));
+                }
+            }
+        }
+        w.objectBegin = static_cast<std::uint32_t>(w.geoms.size());
+        if (object_)
+        {
+            if (object_->geometries.empty())
+                throw Exception("CollisionWorld: object " + quote(object_->name) + " has no collision geometry");
+            for (std::size_t c = 0; c < object_->geometries.size(); ++c)
+            {
+                const CollisionGeometry &cg = object_->geometries[c];
+                Geom g;
+                g.owner = Owner::Object;
+                g.origin = cg.origin;
+                g.bodyName = object_->name;
+                g.label = cg.label.empty() ? "object " + quote(object_->name) + " collision " + std::to_string(c) :
+                                             cg.label;
+                g.fcl = factory.make(cg.shape, false, g.label);
+                w.geoms.push_back(std::move(g));
+            }
+        }
+        const auto end = static_cast<std::uint32_t>(w.geoms.size());
+        for (Geom &g : w.geoms)
+        {
+            g.aabbCentre = g.fcl->aabb_local.center();
+            g.aabbHalf = 0.5 * (g.fcl->aabb_local.max_ - g.fcl->aabb_local.min_);
+        }
+
+        // Pairs checked in every mode. Robot links that no group variable moves and the scene form the fixed
+        // world: pairs among them are never checked (their state cannot change during planning), but each of
+        // them is checked against every moving link.
+        std::vector<Pair> robotPairs;
+        for (std::uint32_t i : w.movingRobot)
+            for (std::uint32_t s = robotEnd; s < w.objectBegin; ++s)
+                robotPairs.push_back(makePair(w.geoms, i, s));
+        for (std::uint32_t i = 0; i < robotEnd; ++i)
+            for (std::uint32_t j = i + 1; j < robotEnd; ++j)
+            {
+                const Geom &a = w.geoms[i], &b = w.geoms[j];
+                if (a.body == b.body || (!a.moving && !b.moving))
+                    continue;
+                if (model.selfCollisionEnabled(a.body, b.body))
+                    robotPairs.push_back(makePair(w.geoms, i, j));
+            }
+        for (auto &p : w.pairs)
+            p = robotPairs;
+        for (std::uint32_t o = w.objectBegin; o < end; ++o)
+        {
+            for (std::uint32_t s = robotEnd; s < w.objectBegin; ++s)
+            {
+                const Pair p = makePair(w.geoms, o, s);
+                w.pairs[Impl::modeIndex(ObjectState::Mode::AtRest)].push_back(p);
+                w.pairs[Impl::modeIndex(ObjectState::Mode::Attached)].push_back(p);
+            }
+            for (std::uint32_t r = 0; r < robotEnd; ++r)
+            {
+                const Pair p = makePair(w.geoms, o, r);
+                w.pairs[Impl::modeIndex(ObjectState::Mode::AtRest)].push_back(p);
+                if (!group_->isGripperLink(w.geoms[r].body))
+                    w.pairs[Impl::modeIndex(ObjectState::Mode::Attached)].push_back(p);
+            }
+        }
+    }
+
+    CollisionWorld::~CollisionWorld() = default;
+
+    std::size_t CollisionWorld::numPairs(ObjectState::Mode mode) const
+    {
+        return impl_->pairs[Impl::modeIndex(mode)].size();
+    }
+
+    std::vector<std::pair<std::string, std::string>> CollisionWorld::checkedPairs(ObjectState::Mode mode) const
+    {
+        std::vector<std::pair<std::string, std::string>> out;
+        for (const Pair &p : impl_->pairs[Impl::modeIndex(mode)])
+            out.emplace_back(impl_->geoms[p.a].label, impl_->geoms[p.b].label);
+        return out;
+    }
+
+    CollisionData::CollisionData(const CollisionWorld &world)
+      : kinematics(world.group().model()), impl_(std::make_unique<Impl>())
+    {
+        const CollisionWorld::Impl &w = world.impl();
+        Impl &d = *impl_;
+        d.world = &w;
+        d.poses.assign(w.geoms.size(), Pose::Identity());
+        d.boxes.assign(w.geoms.size(), WorldBox());
+        d.request.num_max_contacts = 1;
+        d.request.enable_contact = false;
+        d.motionState.resize(static_cast<Eigen::Index>(world.group().dimension()));
+        // Scene geometries are placed once; so are robot links that no group variable moves (any group
+        // configuration gives them the same pose).
+        for (std::size_t i = 0; i < w.geoms.size(); ++i)
+            if (w.geoms[i].owner == CollisionWorld::Impl::Owner::Scene)
+                placeGeom(w.geoms[i], Pose::Identity(), d.poses[i], d.boxes[i]);
+        if (!w.staticRobot.empty())
+        {
+            const PlanningGroup &group = world.group();
+            const Eigen::VectorXd q = 0.5 * (group.lowerBounds() + group.upperBounds());
+            forwardKinematics(group, q, kinematics);
+            for (std::uint32_t i : w.staticRobot)
+                placeGeom(w.geoms[i], kinematics.linkPoses[static_cast<std::size_t>(w.geoms[i].body)], d.poses[i],
+                          d.boxes[i]);
+        }
+    }
+
+    CollisionData::~CollisionData() = default;
+
+    namespace
+    {
+        using WorldImpl = CollisionWorld::Impl;
+        using DataImpl = CollisionData::Impl;
+
+        void checkData(const WorldImpl &w, const DataImpl &d)
+        {
+            if (d.world != &w)
+                throw Exception("CollisionData was made for another CollisionWorld");
+        }
+
+        void checkConfig(const PlanningGroup &group, const Eigen::Ref<const Eigen::VectorXd> &q, const char *what)
+        {
+            if (static_cast<std::size_t>(q.size()) != group.dimension())
+                throw Exception(std::string("collision check: ") + what + " has " + std::to_string(q.size()) +
+                                " values, the group of robot " + quote(group.model().name()) + " has " +
+                                std::to_string(group.dimension()) + " variables");
+            if (!q.allFinite())
+                throw Exception(std::string("collision check: ") + what + " has a NaN or infinite value");
+        }
+
+        void checkObject(const RigidBodyPtr &object, const ObjectState &state)
+        {
+            if (state.mode != ObjectState::Mode::Absent && !object)
+                throw Exception("collision check: an object state was given but the CollisionWorld has no object");
+        }
+
+        /** \brief FK, moving robot geometries, then the object. */
+        void place(const PlanningGroup &group, const WorldImpl &w, CollisionData &data,
+                   const Eigen::Ref<const Eigen::VectorXd> &q, const ObjectState &object)
+        {
+            DataImpl &d = data.impl();
+            forwardKinematics(group, q, data.kinematics);
+            for (std::uint32_t i : w.movingRobot)
+                placeGeom(w.geoms[i], data.kinematics.linkPoses[static_cast<std::size_t>(w.geoms[i].body)],
+                          d.poses[i], d.boxes[i]);
+            if (object.mode == ObjectState::Mode::Absent)
+                return;
+            const Pose objectPose = object.mode == ObjectState::Mode::AtRest ?
+                                        object.pose :
+                                        Pose(gripperPose(group, data.kinematics) * object.grasp);
+            for (std::size_t i = w.objectBegin; i < w.geoms.size(); ++i)
+                placeGeom(w.geoms[i], objectPose, d.poses[i], d.boxes[i]);
+        }
+
+        bool anyCollision(const WorldImpl &w, DataImpl &d, ObjectState::Mode mode, CollisionReport *report)
+        {
+            for (const Pair &p : w.pairs[WorldImpl::modeIndex(mode)])
+            {
+                if (!overlap(d.boxes[p.a], d.boxes[p.b]))
+                    continue;
+                d.result.clear();
+                p.collide(w.geoms[p.a].fcl.get(), d.poses[p.a], w.geoms[p.b].fcl.get(), d.poses[p.b], &d.solver,
+                          d.request, d.result);
+                if (d.result.isCollision())
+                {
+                    if (report != nullptr)
+                    {
+                        report->collision = true;
+                        report->bodyA = w.geoms[p.a].bodyName;
+                        report->bodyB = w.geoms[p.b].bodyName;
+                        report->geometryA = w.geoms[p.a].label;
+                        report->geometryB = w.geoms[p.b].label;
+                    }
+                    return true;
+                }
+            }
+            return false;
+        }
+
+        void clearReport(CollisionReport *report)
+        {
+            if (report != nullptr)
+                *report = CollisionReport();
+        }
+    }  // namespace
+
+    bool CollisionWorld::inCollision(CollisionData &data, const Eigen::Ref<const Eigen::VectorXd> &q,
+                                     const ObjectState &object, CollisionReport *report) const
+    {
+        checkData(*impl_, data.impl());
+        checkConfig(*group_, q, "configuration");
+        checkObject(object_, object);
+        clearReport(report);
+        place(*group_, *impl_, data, q, object);
+        return anyCollision(*impl_, data.impl(), object.mode, report);
+    }
+
+    double CollisionWorld::clearance(CollisionData &data, const Eigen::Ref<const Eigen::VectorXd> &q,
+                                     const ObjectState &object) const
+    {
+        if (inCollision(data, q, object))
+            return 0.0;
+        const Impl &w = *impl_;
+        CollisionData::Impl &d = data.impl();
+        double best = std::numeric_limits<double>::infinity();
+        for (const Impl::Pair &p : w.pairs[Impl::modeIndex(object.mode)])
+        {
+            if (boxDistance(d.boxes[p.a], d.boxes[p.b]) >= best)
+                continue;
+            d.distanceResult.clear();
+            const double dist = p.distance(w.geoms[p.a].fcl.get(), d.poses[p.a], w.geoms[p.b].fcl.get(),
+                                           d.poses[p.b], &d.solver, d.distanceRequest, d.distanceResult);
+            best = std::min(best, std::max(0.0, dist));
+        }
+        return best;
+    }
+
+    bool CollisionWorld::motionValid(CollisionData &data, const Eigen::Ref<const Eigen::VectorXd> &a,
+                                     const Eigen::Ref<const Eigen::VectorXd> &b, const ObjectState &object,
+                                     double resolution, CollisionReport *report) const
+    {
+        checkData(*impl_, data.impl());
+        checkConfig(*group_, a, "motion start");
+        checkConfig(*group_, b, "motion end");
+        checkObject(object_, object);
+        if (!std::isfinite(resolution) || resolution <= 0.0)
+            throw Exception("motionValid: resolution must be positive and finite, got " + std::to_string(resolution));
+        clearReport(report);
+        CollisionData::Impl &d = data.impl();
+        auto collides = [&](const Eigen::VectorXd &q) {
+            place(*group_, *impl_, data, q, object);
+            return anyCollision(*impl_, d, object.mode, report);
+        };
+        d.motionState = a;
+        if (collides(d.motionState))
+            return false;
+        d.motionState = b;
+        if (collides(d.motionState))
+            return false;
+        const double length = (b - a).norm();
+        const double steps = std::ceil(length / resolution);
+        if (!(steps < 1e9))
+            throw Exception("motionValid: " + std::to_string(steps) + " steps for a motion of length " +
+                            std::to_string(length) + " at resolution " + std::to_string(resolution));
+        const long n = std::max(1L, static_cast<long>(steps));
+        // Interior states i/n, i = 1 .. n-1, in bisection order (midpoints first).
+        d.intervals.clear();
+        std::size_t head = 0;
+        if (n > 1)
+            d.intervals.emplace_back(1, n - 1);
+        while (head < d.intervals.size())
+        {
+            const auto [lo, hi] = d.intervals[head++];
+            const long mid = lo + (hi - lo) / 2;
+            d.motionState = a + (static_cast<double>(mid) / static_cast<double>(n)) * (b - a);
+            if (collides(d.motionState))
+                return false;
+            if (lo <= mid - 1)
+                d.intervals.emplace_back(lo, mid - 1);
+            if (mid + 1 <= hi)
+                d.intervals.emplace_back(mid + 1, hi);
+            // Keep the queue's storage bounded: drop the consumed front once it dominates.
+            if (head > 1024 && head * 2 > d.intervals.size())
+            {
+                d.intervals.erase(d.intervals.begin(), d.intervals.begin() + static_cast<long>(head));
+                head = 0;
+            }
+        }
+        return true;
+    }
+
+    Pose CollisionWorld::objectPose(CollisionData &data, const Eigen::Ref<const Eigen::VectorXd> &q,
+                                    const ObjectState &object) const
+    {
+        switch (object.mode)
+        {
+            case ObjectState::Mode::AtRest:
+                return object.pose;
+            case ObjectState::Mode::Attached:
+                checkConfig(*group_, q, "configuration");
+                forwardKinematics(*group_, q, data.kinematics);
+                return gripperPose(*group_, data.kinematics) * object.grasp;
+            case ObjectState::Mode::Absent:
+                break;
+        }
+        throw Exception("objectPose: the object state is Absent, it has no pose");
+    }
+}  // namespace ompl_manip

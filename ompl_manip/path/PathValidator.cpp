@@ -1,0 +1,403 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The independent validator: uses only the problem (models, kinematics, collision world, grasp classes, placement
+// regions) and the path. Nothing here may call planner code or use planner tolerances.
+#include "ompl_manip/path/PathValidator.h"
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+#include "ompl_manip/collision/CollisionWorld.h"
+#include "ompl_manip/kinematics/Kinematics.h"
+#include "ompl_manip/util/Exception.h"
+
+namespace ompl_manip
+{
+    namespace
+    {
+        std::string num(double v)
+        {
+            std::ostringstream s;
+            s << std::setprecision(8) << v;
+            return s.str();
+        }
+
+        std::string vec(const Eigen::VectorXd &v)
+        {
+            std::string s = "(";
+            for (Eigen::Index i = 0; i < v.size(); ++i)
+                s += (i > 0 ? ", " : "") + num(v[i]);
+            return s + ")";
+        }
+
+        std::string seg(std::size_t s)
+        {
+            return "segments[" + std::to_string(s) + "]";
+        }
+
+        std::string wp(std::size_t s, std::size_t i)
+        {
+            return seg(s) + ".waypoints[" + std::to_string(i) + "]";
+        }
+
+        const char *kindName(PathSegment::Kind k)
+        {
+            return k == PathSegment::Kind::Transit ? "transit" : "transfer";
+        }
+
+        class Validator
+        {
+        public:
+            Validator(const ManipulationProblem &problem, const ManipulationPath &path,
+                      const PathValidatorOptions &options)
+              : problem_(problem)
+              , path_(path)
+              , options_(options)
+              , group_(*problem.group)
+              , names_(group_.variableNames())
+              , data_(*problem.collision)
+            {
+            }
+
+            PathValidationReport run()
+            {
+                if (path_.segments.empty())
+                {
+                    error("the path has no segment");
+                    return report_;
+                }
+                const std::size_t ns = path_.segments.size();
+                segmentOk_.assign(ns, false);
+                for (std::size_t s = 0; s < ns; ++s)
+                    segmentOk_[s] = checkSegment(s);
+                checkStart();
+                checkGoal();
+                for (std::size_t s = 0; s + 1 < ns; ++s)
+                    if (segmentOk_[s] && segmentOk_[s + 1])
+                        checkBoundary(s);
+                for (std::size_t s = 0; s < ns; ++s)
+                    if (segmentOk_[s])
+                        checkCollisions(s);
+                return report_;
+            }
+
+        private:
+            void error(const std::string &message)
+            {
+                report_.valid = false;
+                report_.errors.push_back(message);
+            }
+
+            /** Largest |a_j - b_j|, writing j. */
+            static double maxJointDifference(const Eigen::VectorXd &a, const Eigen::VectorXd &b, Eigen::Index &j)
+            {
+                (a - b).cwiseAbs().maxCoeff(&j);
+                return std::abs(a[j] - b[j]);
+            }
+
+            std::string poseDiff(const Pose &got, const Pose &expected) const
+            {
+                double dt = 0.0, da = 0.0;
+                poseDistance(got, expected, dt, da);
+                return "differs by " + num(dt) + " m, " + num(da) + " rad (got " + toString(got) + ", expected " +
+                       toString(expected) + ")";
+            }
+
+            bool posesEqual(const Pose &a, const Pose &b) const
+            {
+                double dt = 0.0, da = 0.0;
+                poseDistance(a, b, dt, da);
+                return dt <= options_.poseTolerance && da <= options_.poseTolerance;
+            }
+
+            std::string placementText(const Placement &p) const
+            {
+                return "region '" + problem_.placements[static_cast<std::size_t>(p.region)].name + "' (x, y, theta) = (" +
+                       num(p.x) + ", " + num(p.y) + ", " + num(p.theta) + ")";
+            }
+
+            std::string graspText(const Grasp &g) const
+            {
+                return "class '" + problem_.grasps[static_cast<std::size_t>(g.graspClass)].name + "' params " +
+                       vec(g.params);
+            }
+
+            /** Structure, region/class membership, waypoint sizes, finite values and joint limits of one segment.
+                Returns false when the segment cannot be used by the geometric checks. */
+            bool checkSegment(std::size_t s)
+            {
+                const PathSegment &sg = path_.segments[s];
+                bool ok = true;
+                if (sg.waypoints.empty())
+                {
+                    error(seg(s) + " (" + kindName(sg.kind) + "): no waypoint");
+                    ok = false;
+                }
+                if (sg.kind == PathSegment::Kind::Transit)
+                {
+                    const Placement &p = sg.placement;
+                    if (p.region < 0 || static_cast<std::size_t>(p.region) >= problem_.placements.size())
+                    {
+                        error(seg(s) + ".placement: region index " + std::to_string(p.region) +
+                              " does not exist (the problem has " + std::to_string(problem_.placements.size()) +
+                              " placement regions)");
+                        return false;
+                    }
+                    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.theta))
+                    {
+                        error(seg(s) + ".placement: (x, y, theta) = (" + num(p.x) + ", " + num(p.y) + ", " +
+                              num(p.theta) + ") is not finite");
+                        return false;
+                    }
+                    const PlacementRegion &r = problem_.placements[static_cast<std::size_t>(p.region)];
+                    if (!r.contains(p.x, p.y, p.theta, options_.poseTolerance))
+                        error(seg(s) + ".placement: " + placementText(p) + " is outside its region: x in [" +
+                              num(r.xMin) + ", " + num(r.xMax) + "], y in [" + num(r.yMin) + ", " + num(r.yMax) +
+                              "], theta in [" + num(r.thetaMin) + ", " + num(r.thetaMax) + "]");
+                }
+                else
+                {
+                    const Grasp &g = sg.grasp;
+                    if (g.graspClass < 0 || static_cast<std::size_t>(g.graspClass) >= problem_.grasps.size())
+                    {
+                        error(seg(s) + ".grasp: class index " + std::to_string(g.graspClass) +
+                              " does not exist (the problem has " + std::to_string(problem_.grasps.size()) +
+                              " grasp classes)");
+                        return false;
+                    }
+                    const GraspClass &gc = problem_.grasps[static_cast<std::size_t>(g.graspClass)];
+                    if (static_cast<std::size_t>(g.params.size()) != gc.dimension())
+                    {
+                        error(seg(s) + ".grasp: " + std::to_string(g.params.size()) + " parameters, class '" +
+                              gc.name + "' has " + std::to_string(gc.dimension()));
+                        return false;
+                    }
+                    if (!g.params.allFinite())
+                    {
+                        error(seg(s) + ".grasp: parameters " + vec(g.params) + " are not finite");
+                        return false;
+                    }
+                    if (!gc.contains(g.params, options_.poseTolerance))
+                    {
+                        std::string which;
+                        for (std::size_t k = 0; k < gc.dimension(); ++k)
+                        {
+                            const double v = g.params[static_cast<Eigen::Index>(k)];
+                            const GraspParameter &gp = gc.params[k];
+                            if (v < gp.lower - options_.poseTolerance || v > gp.upper + options_.poseTolerance)
+                                which += (which.empty() ? "" : "; ") + gp.name + " = " + num(v) + " not in [" +
+                                         num(gp.lower) + ", " + num(gp.upper) + "]";
+                        }
+                        error(seg(s) + ".grasp: " + graspText(g) + " is outside its class" +
+                              (which.empty() ? std::string() : ": " + which));
+                    }
+                }
+
+                const std::size_t n = group_.dimension();
+                for (std::size_t i = 0; i < sg.waypoints.size(); ++i)
+                {
+                    const Eigen::VectorXd &q = sg.waypoints[i];
+                    if (static_cast<std::size_t>(q.size()) != n)
+                    {
+                        error(wp(s, i) + ": " + std::to_string(q.size()) + " joint values, the group has " +
+                              std::to_string(n));
+                        ok = false;
+                        continue;
+                    }
+                    if (!q.allFinite())
+                    {
+                        error(wp(s, i) + ": values " + vec(q) + " are not finite");
+                        ok = false;
+                        continue;
+                    }
+                    for (std::size_t j = 0; j < n; ++j)
+                    {
+                        const auto jj = static_cast<Eigen::Index>(j);
+                        if (!group_.bounded(j))
+                            continue;
+                        const double lo = group_.lowerBounds()[jj], hi = group_.upperBounds()[jj];
+                        if (q[jj] < lo - options_.jointTolerance || q[jj] > hi + options_.jointTolerance)
+                            error(wp(s, i) + ": joint '" + names_[j] + "' = " + num(q[jj]) + " outside its limits [" +
+                                  num(lo) + ", " + num(hi) + "]");
+                    }
+                }
+                return ok;
+            }
+
+            /** World pose of the object at waypoint i of segment s (segment already checked). */
+            Pose objectPose(std::size_t s, std::size_t i)
+            {
+                const PathSegment &sg = path_.segments[s];
+                if (sg.kind == PathSegment::Kind::Transit)
+                    return problem_.objectPose(sg.placement);
+                return gripper(sg.waypoints[i]) * problem_.gripperInObject(sg.grasp).inverse();
+            }
+
+            Pose gripper(const Eigen::VectorXd &q)
+            {
+                forwardKinematics(group_, q, data_.kinematics);
+                return gripperPose(group_, data_.kinematics);
+            }
+
+            void checkEnd(const std::string &what, const ProblemState &state, std::size_t s, std::size_t i)
+            {
+                if (!segmentOk_[s])
+                    return;
+                const Eigen::VectorXd &q = path_.segments[s].waypoints[i];
+                if (static_cast<std::size_t>(state.robot.size()) != group_.dimension())
+                {
+                    error("problem " + what + ".robot has " + std::to_string(state.robot.size()) +
+                          " values, the group has " + std::to_string(group_.dimension()));
+                    return;
+                }
+                Eigen::Index j = 0;
+                const double d = maxJointDifference(q, state.robot, j);
+                if (d > options_.jointTolerance)
+                    error(wp(s, i) + ": the robot is not at " + what + ".robot: joint '" +
+                          names_[static_cast<std::size_t>(j)] + "' = " + num(q[j]) + ", expected " +
+                          num(state.robot[j]) + " (difference " + num(d) + " > tolerance " +
+                          num(options_.jointTolerance) + ")");
+                if (state.object.region < 0 || static_cast<std::size_t>(state.object.region) >= problem_.placements.size())
+                {
+                    error("problem " + what + ".object: region index " + std::to_string(state.object.region) +
+                          " does not exist");
+                    return;
+                }
+                const Pose expected = problem_.objectPose(state.object);
+                const Pose got = objectPose(s, i);
+                if (!posesEqual(got, expected))
+                    error(wp(s, i) + ": the object is not at " + what + ".object " + placementText(state.object) +
+                          ": its pose " + poseDiff(got, expected));
+            }
+
+            void checkStart()
+            {
+                checkEnd("start", problem_.start, 0, 0);
+            }
+
+            void checkGoal()
+            {
+                const std::size_t s = path_.segments.size() - 1;
+                if (!path_.segments[s].waypoints.empty())
+                    checkEnd("goal", problem_.goal, s, path_.segments[s].waypoints.size() - 1);
+            }
+
+            void checkBoundary(std::size_t s)
+            {
+                const PathSegment &a = path_.segments[s];
+                const PathSegment &b = path_.segments[s + 1];
+                const std::size_t last = a.waypoints.size() - 1;
+                const Eigen::VectorXd &qa = a.waypoints[last];
+                const Eigen::VectorXd &qb = b.waypoints.front();
+                Eigen::Index j = 0;
+                const double d = maxJointDifference(qa, qb, j);
+                if (d > options_.jointTolerance)
+                    error("gap between " + seg(s) + " and " + seg(s + 1) + ": " + wp(s, last) + " and " +
+                          wp(s + 1, 0) + " differ by " + num(d) + " at joint '" + names_[static_cast<std::size_t>(j)] +
+                          "' (" + num(qa[j]) + " vs " + num(qb[j]) + "; tolerance " + num(options_.jointTolerance) +
+                          ")");
+
+                const std::string between = seg(s) + " (" + kindName(a.kind) + ") -> " + seg(s + 1) + " (" +
+                                            kindName(b.kind) + ")";
+                if (a.kind == PathSegment::Kind::Transit && b.kind == PathSegment::Kind::Transit)
+                {
+                    const Pose pa = problem_.objectPose(a.placement), pb = problem_.objectPose(b.placement);
+                    if (!posesEqual(pb, pa))
+                        error(between + ": the object moves while nobody holds it: placement " +
+                              placementText(b.placement) + " vs " + placementText(a.placement) + ", object pose " +
+                              poseDiff(pb, pa));
+                }
+                else if (a.kind == PathSegment::Kind::Transfer && b.kind == PathSegment::Kind::Transfer)
+                {
+                    const Pose ga = problem_.gripperInObject(a.grasp), gb = problem_.gripperInObject(b.grasp);
+                    if (!posesEqual(gb, ga))
+                        error(between + ": the grasp changes without a release: grasp " + graspText(b.grasp) +
+                              " vs " + graspText(a.grasp) + ", gripper in object " + poseDiff(gb, ga));
+                }
+                else
+                {
+                    // Grasp (transit -> transfer) or release (transfer -> transit): the gripper must be exactly at
+                    // objectPose(placement) * gripperInObject(grasp), at both ends of the boundary.
+                    const PathSegment &transit = a.kind == PathSegment::Kind::Transit ? a : b;
+                    const PathSegment &transfer = a.kind == PathSegment::Kind::Transit ? b : a;
+                    const Pose expected =
+                        problem_.objectPose(transit.placement) * problem_.gripperInObject(transfer.grasp);
+                    const char *action = a.kind == PathSegment::Kind::Transit ? "grasp" : "release";
+                    // The transfer's own boundary waypoint first; the transit's too when they differ (gap).
+                    std::pair<std::string, const Eigen::VectorXd *> ends[2] = {{wp(s + 1, 0), &qb},
+                                                                               {wp(s, last), &qa}};
+                    if (a.kind == PathSegment::Kind::Transfer)
+                        std::swap(ends[0], ends[1]);
+                    for (int e = 0; e < (d > options_.jointTolerance ? 2 : 1); ++e)
+                    {
+                        const Pose got = gripper(*ends[e].second);
+                        if (!posesEqual(got, expected))
+                            error(between + " (" + action + "): at " + ends[e].first +
+                                  " the gripper is not at objectPose(placement) * gripperInObject(grasp) for " +
+                                  placementText(transit.placement) + " and " + graspText(transfer.grasp) +
+                                  ": the robot does not hold the object where it lies; gripper pose " +
+                                  poseDiff(got, expected));
+                    }
+                }
+            }
+
+            void checkCollisions(std::size_t s)
+            {
+                const PathSegment &sg = path_.segments[s];
+                const ObjectState object =
+                    sg.kind == PathSegment::Kind::Transit ?
+                        ObjectState::atRest(problem_.objectPose(sg.placement)) :
+                        ObjectState::attached(problem_.gripperInObject(sg.grasp).inverse());
+                const std::string mode = sg.kind == PathSegment::Kind::Transit ? "object at rest" : "object attached";
+                CollisionReport cr;
+                if (problem_.collision->inCollision(data_, sg.waypoints[0], object, &cr))
+                    error(wp(s, 0) + ": collision between '" + cr.bodyA + "' and '" + cr.bodyB + "' (" + mode +
+                          ") at q = " + vec(sg.waypoints[0]));
+                for (std::size_t i = 0; i + 1 < sg.waypoints.size(); ++i)
+                {
+                    const Eigen::VectorXd &qa = sg.waypoints[i];
+                    const Eigen::VectorXd &qb = sg.waypoints[i + 1];
+                    const double dist = (qb - qa).norm();
+                    const auto steps =
+                        std::max<long>(1, static_cast<long>(std::ceil(dist / options_.resolution - 1e-12)));
+                    for (long k = 1; k <= steps; ++k)
+                    {
+                        const double t = static_cast<double>(k) / static_cast<double>(steps);
+                        const Eigen::VectorXd q = k == steps ? qb : Eigen::VectorXd(qa + t * (qb - qa));
+                        CollisionReport r;
+                        if (problem_.collision->inCollision(data_, q, object, &r))
+                        {
+                            error(seg(s) + " motion waypoints[" + std::to_string(i) + "] -> waypoints[" +
+                                  std::to_string(i + 1) + "]: collision between '" + r.bodyA + "' and '" + r.bodyB +
+                                  "' (" + mode + ") at t = " + num(t) + ", q = " + vec(q));
+                            break;
+                        }
+                    }
+                }
+            }
+
+            const ManipulationProblem &problem_;
+            const ManipulationPath &path_;
+            const PathValidatorOptions &options_;
+            const PlanningGroup &group_;
+            const std::vector<std::string> names_;
+            CollisionData data_;
+            std::vector<bool> segmentOk_;
+            PathValidationReport report_;
+        };
+    }  // namespace
+
+    PathValidationReport validatePath(const ManipulationProblem &problem, const ManipulationPath &path,
+                                      const PathValidatorOptions &options)
+    {
+        if (!problem.group || !problem.collision)
+            throw Exception("validatePath: the problem is not finalized (no planning group or collision world; call "
+                            "ManipulationProblem::finalize())");
+        if (!(options.resolution > 0.0) || !std::isfinite(options.resolution))
+            throw Exception("validatePath: resolution must be a positive number, got " + num(options.resolution));
+        if (!(options.jointTolerance >= 0.0) || !(options.poseTolerance >= 0.0))
+            throw Exception("validatePath: tolerances must be >= 0, got joint " + num(options.jointTolerance) +
+                            ", pose " + num(options.poseTolerance));
+        Validator v(problem, path, options);
+        return v.run();
+    }
+}  // namespace ompl_manip

@@ -1,0 +1,1299 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "ompl_manip/planners/ManipulationPlanner.h"
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <mutex>
+#include <numeric>
+#include <ompl/base/goals/GoalState.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/util/Time.h>
+#include "ompl_manip/planners/SubQuerySolver.h"
+#include "ompl_manip/spaces/CGCPSpace.h"
+#include "ompl_manip/spaces/ManipulationStateSpace.h"
+#include "ompl_manip/util/Exception.h"
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace ompl_manip
+{
+    namespace
+    {
+        double jointLength(const std::vector<Eigen::VectorXd> &w)
+        {
+            double l = 0.0;
+            for (std::size_t i = 1; i < w.size(); ++i)
+                l += (w[i] - w[i - 1]).norm();
+            return l;
+        }
+
+        double segmentsLength(const std::vector<PathSegment> &s)
+        {
+            double l = 0.0;
+            for (const PathSegment &x : s)
+                l += jointLength(x.waypoints);
+            return l;
+        }
+
+        PathSegment transitSegment(const Placement &p, std::vector<Eigen::VectorXd> w)
+        {
+            PathSegment s;
+            s.kind = PathSegment::Kind::Transit;
+            s.placement = p;
+            s.waypoints = std::move(w);
+            return s;
+        }
+
+        PathSegment transferSegment(const Grasp &g, std::vector<Eigen::VectorXd> w)
+        {
+            PathSegment s;
+            s.kind = PathSegment::Kind::Transfer;
+            s.grasp = g;
+            s.waypoints = std::move(w);
+            return s;
+        }
+
+        bool sameGrasp(const Grasp &a, const Grasp &b)
+        {
+            return a.graspClass == b.graspClass && a.params.size() == b.params.size() &&
+                   (a.params.size() == 0 || (a.params - b.params).cwiseAbs().maxCoeff() <= 1e-12);
+        }
+
+        bool samePlacement(const Placement &a, const Placement &b)
+        {
+            return a.region == b.region && std::abs(a.x - b.x) <= 1e-12 && std::abs(a.y - b.y) <= 1e-12 &&
+                   std::abs(a.theta - b.theta) <= 1e-12;
+        }
+
+        /** Segments from b to a given segments from a to b. */
+        std::vector<PathSegment> reversed(std::vector<PathSegment> s)
+        {
+            std::reverse(s.begin(), s.end());
+            for (PathSegment &x : s)
+                std::reverse(x.waypoints.begin(), x.waypoints.end());
+            return s;
+        }
+
+        /** ParamSet::declareParam with a range suggestion (Planner::declareParam takes member pointers only). */
+        template <typename T, typename S, typename G>
+        void declare(ob::ParamSet &ps, const std::string &name, S setter, G getter, const std::string &range = "")
+        {
+            ps.declareParam<T>(name, setter, getter);
+            if (!range.empty())
+                ps[name].setRangeSuggestion(range);
+        }
+
+        class ScopedTimer
+        {
+        public:
+            explicit ScopedTimer(std::atomic<double> &acc) : acc_(acc), t0_(ompl::time::now())
+            {
+            }
+            ~ScopedTimer()
+            {
+                const double dt = ompl::time::seconds(ompl::time::now() - t0_);
+                double cur = acc_.load();
+                while (!acc_.compare_exchange_weak(cur, cur + dt))
+                {
+                }
+            }
+
+        private:
+            std::atomic<double> &acc_;
+            ompl::time::point t0_;
+        };
+    }  // namespace
+
+    struct ManipulationPlanner::Impl
+    {
+        ManipulationPlanner *owner{nullptr};
+        ManipulationProblem::ConstPtr problem;
+        ManipulationContext::ConstPtr ctx;
+        const ManipulationStateSpace *space{nullptr};
+        std::unique_ptr<ompl::RNG> rng;
+        ManipulationGraph graph;
+        bool graphInitialized{false};
+        int startNode{-1}, goalNode{-1};
+        std::vector<std::vector<CGCPSpace::Ptr>> pairSpaces;  // [class][region], null if degenerate
+        std::unique_ptr<SubQuerySolver> transit, transfer;
+        ManipulationPath solution;
+        const ob::PlannerTerminationCondition *ptc{nullptr};
+
+        // parameters
+        unsigned int maxNtry{100};
+        unsigned int maxNodes{300};
+        double inGnPBias{0.8};
+        double regraspRatio{0.5};
+        double existingNodeRatio{0.5};
+        unsigned int ikRetries{10};
+        double simplifyTime{0.05};
+        double geodesicStep{0.05};
+        bool useVisibility{true};
+        bool expandInCGCP{true};
+        unsigned int linkCandidates{8};
+        unsigned int transferCandidates{3};
+        unsigned int queryNodes{4};
+
+        // progress and statistics
+        std::atomic<unsigned int> nodes{0}, components{0}, manipulationPaths{0};
+        std::atomic<double> timeCGCP{0.0}, timeTransit{0.0}, timeTransfer{0.0};
+        mutable std::mutex statsMutex;
+        ManipulationStatistics stats;
+        std::vector<ob::State *> dataStates;
+
+        void updateProgress()
+        {
+            nodes = static_cast<unsigned int>(graph.numNodes());
+            components = static_cast<unsigned int>(graph.numComponents());
+            manipulationPaths = static_cast<unsigned int>(graph.countEdges(ManipulationEdgeKind::Transit) +
+                                                          graph.countEdges(ManipulationEdgeKind::Transfer) +
+                                                          graph.countEdges(ManipulationEdgeKind::TransitTransfer));
+        }
+
+        bool stop() const
+        {
+            return ptc != nullptr && (*ptc)();
+        }
+
+        const CGCPSpace *pairSpace(int cls, int region) const
+        {
+            return pairSpaces[cls][region].get();
+        }
+
+        Eigen::VectorXd pack(const ManipulationNode &n) const
+        {
+            return pairSpace(n.grasp.graspClass, n.placement.region)->pack(n.q, n.grasp, n.placement);
+        }
+
+        // ------------------------------------------------------------------------------------------------
+        // Node generation
+
+        /** NEW_NODE (Figure 5): random region and placement (unless \e fixedPlacement), random class and grasp
+            parameters, IK seeded by \e seed then random configurations, then a CG∩CP projection; the node must be
+            valid in CG∩CP (bounds, object at rest, no collision). */
+        bool newNode(ManipulationNode &out, const Placement *fixedPlacement = nullptr,
+                     const Eigen::VectorXd *seed = nullptr)
+        {
+            ScopedTimer timer(timeCGCP);
+            KinematicsData &kd = ctx->data().kinematics;
+            Eigen::VectorXd q;
+            for (unsigned int attempt = 0; attempt < ikRetries && !stop(); ++attempt)
+            {
+                const Placement p = fixedPlacement != nullptr ? *fixedPlacement : ctx->samplePlacement(*rng);
+                const Grasp g = ctx->sampleGrasp(*rng);
+                const CGCPSpace *sp = pairSpace(g.graspClass, p.region);
+                if (sp == nullptr)
+                    continue;
+                const Eigen::VectorXd s = (attempt == 0 && seed != nullptr) ? *seed : ctx->sampleConfiguration(*rng);
+                if (!ctx->ik().solve(ctx->graspTarget(p, g), s, *rng, kd, q))
+                    continue;
+                // IK satisfies the pose up to its tolerance: refine with the grasp and placement fixed so that
+                // the node has exactly its sampled placement (start/goal placements must stay exact)
+                Eigen::VectorXd x = sp->pack(q, g, p);
+                if (!sp->constraint()->projectJoints(x) || !sp->isValid(x))
+                    continue;
+                out.kind = ManipulationNode::Kind::CGCP;
+                sp->unpack(x, out.q, out.grasp, out.placement);
+                return true;
+            }
+            return false;
+        }
+
+        /** Node at placement \e p with grasp \e g (a virtual node of Figure 7, or N2 of SAME_PLACEMENT_NODES),
+            IK seeded by \e seed first. */
+        bool nodeAt(const Placement &p, const Grasp &g, const Eigen::VectorXd &seed, ManipulationNode &out)
+        {
+            ScopedTimer timer(timeCGCP);
+            const CGCPSpace *sp = pairSpace(g.graspClass, p.region);
+            if (sp == nullptr)
+                return false;
+            KinematicsData &kd = ctx->data().kinematics;
+            Eigen::VectorXd q;
+            for (unsigned int attempt = 0; attempt < std::max(1u, ikRetries / 2) && !stop(); ++attempt)
+            {
+                const Eigen::VectorXd s = attempt == 0 ? seed : ctx->sampleConfiguration(*rng);
+                if (!ctx->ik().solve(ctx->graspTarget(p, g), s, *rng, kd, q))
+                    continue;
+                Eigen::VectorXd x = sp->pack(q, g, p);
+                if (!sp->constraint()->projectJoints(x) || !sp->isValid(x))
+                    continue;
+                out.kind = ManipulationNode::Kind::CGCP;
+                out.q = x.head(ctx->dimension());
+                out.grasp = g;
+                out.placement = p;
+                return true;
+            }
+            return false;
+        }
+
+        // ------------------------------------------------------------------------------------------------
+        // CG∩CP links
+
+        /** LINKED_IN_GnP (Figure 5): tries CG∩CP paths from node \e n to the nodes of the same (G_i, P_j) in the
+            component \e comp (nearest first, at most link_candidates); on success returns the edge. */
+        bool linkedInGnP(const ManipulationNode &n, int comp, ManipulationEdge &edge, int nodeIndex = -1)
+        {
+            if (!expandInCGCP || n.kind != ManipulationNode::Kind::CGCP)
+                return false;
+            ScopedTimer timer(timeCGCP);
+            const CGCPSpace *sp = pairSpace(n.grasp.graspClass, n.placement.region);
+            const Eigen::VectorXd xn = sp->pack(n.q, n.grasp, n.placement);
+            std::vector<std::pair<double, int>> cands;
+            for (int m : graph.pairNodes(n.grasp.graspClass, n.placement.region))
+                if (m != nodeIndex && graph.component(m) == comp)
+                    cands.emplace_back((pack(graph.node(m)) - xn).norm(), m);
+            std::sort(cands.begin(), cands.end());
+            if (cands.size() > linkCandidates)
+                cands.resize(linkCandidates);
+            for (const auto &c : cands)
+            {
+                if (stop())
+                    return false;
+                std::vector<Eigen::VectorXd> geo;
+                if (sp->connect(xn, pack(graph.node(c.second)), &geo))
+                {
+                    edge = ManipulationEdge();
+                    edge.b = c.second;
+                    edge.kind = ManipulationEdgeKind::CGCP;
+                    double len = 0.0;
+                    const int nq = static_cast<int>(ctx->dimension());
+                    for (std::size_t i = 1; i < geo.size(); ++i)
+                        len += (geo[i].head(nq) - geo[i - 1].head(nq)).norm();
+                    edge.length = len;
+                    edge.cgcp = std::move(geo);
+                    return true;
+                }
+            }
+            return false;
+        }
+
+        /** Adds node \e n with its \e links (edge.b set, edge.a filled here); returns the node index. */
+        int addNodeWithEdges(ManipulationNode n, std::vector<ManipulationEdge> links)
+        {
+            const int id = graph.addNode(std::move(n));
+            for (ManipulationEdge &e : links)
+            {
+                e.a = id;
+                graph.addEdge(std::move(e));
+            }
+            updateProgress();
+            return id;
+        }
+
+        // ------------------------------------------------------------------------------------------------
+        // Transit and transfer
+
+        /** TRANSIT_PATH (Figure 6): robot path from \e a to \e b with the object at rest at \e p. */
+        bool transitPath(const Eigen::VectorXd &a, const Eigen::VectorXd &b, const Placement &p,
+                         std::vector<Eigen::VectorXd> &path)
+        {
+            ScopedTimer timer(timeTransit);
+            return transit->solve(a, b, ctx->atRest(p), path, ptc);
+        }
+
+        /** Transfer path from \e a to \e b with the object held at \e g. */
+        bool transferPath(const Eigen::VectorXd &a, const Eigen::VectorXd &b, const Grasp &g,
+                          std::vector<Eigen::VectorXd> &path)
+        {
+            ScopedTimer timer(timeTransfer);
+            return transfer->solve(a, b, ctx->attached(g), path, ptc);
+        }
+
+        /** LINKED_OUT_OF_GnP (Figure 7) between nodes \e n and \e m through the virtual nodes
+            Nv1 = (p_n, g_m) (transit n -> Nv1, transfer Nv1 -> m) and Nv2 = (p_m, g_n) (transfer n -> Nv2, transit
+            Nv2 -> m). Same placement: a transit only; same grasp: a transfer only. */
+        bool linkedOutOfGnPPair(const ManipulationNode &n, const ManipulationNode &m, std::vector<PathSegment> &segs)
+        {
+            segs.clear();
+            std::vector<Eigen::VectorXd> p1, p2;
+            if (samePlacement(n.placement, m.placement))
+            {
+                if (!transitPath(n.q, m.q, n.placement, p1))
+                    return false;
+                segs.push_back(transitSegment(n.placement, p1));
+                return true;
+            }
+            if (n.kind == ManipulationNode::Kind::CGCP && m.kind == ManipulationNode::Kind::CGCP &&
+                sameGrasp(n.grasp, m.grasp))
+            {
+                if (!transferPath(n.q, m.q, n.grasp, p1))
+                    return false;
+                segs.push_back(transferSegment(n.grasp, p1));
+                return true;
+            }
+            if (n.kind != ManipulationNode::Kind::CGCP || m.kind != ManipulationNode::Kind::CGCP)
+                return false;
+            ManipulationNode v;
+            // transit N -> Nv1 then transfer Nv1 -> Nij
+            if (!stop() && nodeAt(n.placement, m.grasp, n.q, v) && transitPath(n.q, v.q, n.placement, p1) &&
+                transferPath(v.q, m.q, m.grasp, p2))
+            {
+                segs.push_back(transitSegment(n.placement, p1));
+                segs.push_back(transferSegment(m.grasp, p2));
+                return true;
+            }
+            // transfer N -> Nv2 then transit Nv2 -> Nij
+            if (!stop() && nodeAt(m.placement, n.grasp, m.q, v) && transferPath(n.q, v.q, n.grasp, p1) &&
+                transitPath(v.q, m.q, m.placement, p2))
+            {
+                segs.push_back(transferSegment(n.grasp, p1));
+                segs.push_back(transitSegment(m.placement, p2));
+                return true;
+            }
+            return false;
+        }
+
+        /** LINKED_OUT_OF_GnP (Figure 7): tries nodes of component \e comp (random order, at most
+            transfer_candidates) until one is linked to \e n by transfer/transit paths. */
+        bool linkedOutOfGnP(int n, int comp, ManipulationEdge &edge)
+        {
+            std::vector<int> cands;
+            for (std::size_t m = 0; m < graph.numNodes(); ++m)
+                if (graph.component(static_cast<int>(m)) == comp &&
+                    graph.node(static_cast<int>(m)).kind == ManipulationNode::Kind::CGCP)
+                    cands.push_back(static_cast<int>(m));
+            for (std::size_t i = cands.size(); i > 1; --i)
+                std::swap(cands[i - 1], cands[rng->uniformInt(0, static_cast<int>(i) - 1)]);
+            if (cands.size() > transferCandidates)
+                cands.resize(transferCandidates);
+            for (int m : cands)
+            {
+                if (stop())
+                    return false;
+                std::vector<PathSegment> segs;
+                if (linkedOutOfGnPPair(graph.node(n), graph.node(m), segs))
+                {
+                    edge = ManipulationEdge();
+                    edge.a = n;
+                    edge.b = m;
+                    edge.kind = segs.size() == 1 ? (segs[0].kind == PathSegment::Kind::Transit ?
+                                                        ManipulationEdgeKind::Transit :
+                                                        ManipulationEdgeKind::Transfer) :
+                                                   ManipulationEdgeKind::TransitTransfer;
+                    edge.length = segmentsLength(segs);
+                    edge.segments = std::move(segs);
+                    return true;
+                }
+            }
+            return false;
+        }
+
+        std::vector<int> componentsSnapshot() const
+        {
+            return graph.components();
+        }
+
+        /** A random existing CG∩CP node, -1 if none. */
+        int existingNode()
+        {
+            std::vector<int> ids;
+            for (std::size_t i = 0; i < graph.numNodes(); ++i)
+                if (graph.node(static_cast<int>(i)).kind == ManipulationNode::Kind::CGCP)
+                    ids.push_back(static_cast<int>(i));
+            if (ids.empty())
+                return -1;
+            return ids[rng->uniformInt(0, static_cast<int>(ids.size()) - 1)];
+        }
+
+        // ------------------------------------------------------------------------------------------------
+        // Expansion strategies (Figures 4-7)
+
+        /** EXPAND_IN_GnP (Figure 5): NEW_NODE, LINKED_IN_GnP to every component, visibility rule: keep N if it
+            links none or several components (then merged). */
+        bool expandInGnP()
+        {
+            if (graph.numNodes() >= maxNodes)
+                return false;
+            ManipulationNode n;
+            if (!newNode(n))
+                return false;
+            std::vector<ManipulationEdge> links;
+            for (int comp : componentsSnapshot())
+            {
+                if (stop())
+                    return false;
+                ManipulationEdge e;
+                if (linkedInGnP(n, comp, e))
+                    links.push_back(std::move(e));
+            }
+            if (useVisibility && links.size() == 1)
+                return false;
+            addNodeWithEdges(std::move(n), std::move(links));
+            return true;
+        }
+
+        /** SAME_PLACEMENT_NODES (Figure 6): N1 is an existing node (probability existing_node_ratio) or a new node
+            at a new placement; N2 has the same placement and a random grasp (any class). */
+        bool sameplacementNodes(int &n1Index, ManipulationNode &n1, ManipulationNode &n2)
+        {
+            n1Index = -1;
+            if (rng->uniform01() < existingNodeRatio)
+                n1Index = existingNode();
+            if (n1Index >= 0)
+                n1 = graph.node(n1Index);
+            else if (graph.numNodes() + 2 > maxNodes || !newNode(n1))
+                return false;
+            if (graph.numNodes() + (n1Index >= 0 ? 1 : 2) > maxNodes)
+                return false;
+            for (unsigned int attempt = 0; attempt < std::max(1u, ikRetries / 2) && !stop(); ++attempt)
+            {
+                const Grasp g = ctx->sampleGrasp(*rng);
+                if (nodeAt(n1.placement, g, n1.q, n2))
+                    return true;
+            }
+            return false;
+        }
+
+        /** REGRASP_IN_GnP (Figure 6): whether N1 and N2 (same placement) are linked by a CG∩CP path. */
+        bool regraspInGnP(const ManipulationNode &n1, const ManipulationNode &n2)
+        {
+            if (!expandInCGCP || n1.grasp.graspClass != n2.grasp.graspClass)
+                return false;
+            ScopedTimer timer(timeCGCP);
+            const CGCPSpace *sp = pairSpace(n1.grasp.graspClass, n1.placement.region);
+            return sp->connect(sp->pack(n1.q, n1.grasp, n1.placement), sp->pack(n2.q, n2.grasp, n2.placement),
+                               nullptr);
+        }
+
+        /** EXPAND_USING_REGRASPING (Figure 6). */
+        bool expandUsingRegrasping()
+        {
+            int n1Index;
+            ManipulationNode n1, n2;
+            if (!sameplacementNodes(n1Index, n1, n2))
+                return false;
+            if (regraspInGnP(n1, n2))
+                return false;
+            std::vector<Eigen::VectorXd> path;
+            if (!transitPath(n1.q, n2.q, n1.placement, path))
+                return false;
+            const int ownComp = n1Index >= 0 ? graph.component(n1Index) : -1;
+            std::vector<ManipulationEdge> links;
+            for (int comp : componentsSnapshot())
+            {
+                if (stop())
+                    return false;
+                if (comp == ownComp)
+                    continue;
+                ManipulationEdge e;
+                if (linkedInGnP(n2, comp, e))
+                    links.push_back(std::move(e));
+            }
+            if (links.empty())
+                return false;
+            const int i1 = n1Index >= 0 ? n1Index : addNodeWithEdges(n1, {});
+            const int i2 = addNodeWithEdges(n2, std::move(links));
+            ManipulationEdge t;
+            t.a = i1;
+            t.b = i2;
+            t.kind = ManipulationEdgeKind::Transit;
+            t.segments.push_back(transitSegment(n1.placement, path));
+            t.length = segmentsLength(t.segments);
+            graph.addEdge(std::move(t));
+            updateProgress();
+            return true;
+        }
+
+        /** EXPAND_USING_TRANSFER (Figure 7): EXISTING_NODE N, LINKED_OUT_OF_GnP to every other component. */
+        bool expandUsingTransfer()
+        {
+            const int n = existingNode();
+            if (n < 0)
+                return false;
+            const int own = graph.component(n);
+            bool linked = false;
+            for (int comp : componentsSnapshot())
+            {
+                if (stop())
+                    break;
+                if (comp == own || graph.connected(n, comp))
+                    continue;
+                ManipulationEdge e;
+                if (linkedOutOfGnP(n, comp, e))
+                {
+                    graph.addEdge(std::move(e));
+                    linked = true;
+                }
+            }
+            updateProgress();
+            return linked;
+        }
+
+        /** RANDOM_STRATEGY (section 3): 0 = EXPAND_IN_GnP with probability in_gnp_bias * (1 - r) +
+            (1 - in_gnp_bias) * r, r = ntry / MAX_NTRY; the rest split by regrasp_ratio between 1 =
+            EXPAND_USING_REGRASPING and 2 = EXPAND_USING_TRANSFER. Only 0 while the graph has fewer than 2 nodes;
+            never 0 once max_nodes is reached. */
+        int randomStrategy(unsigned int ntry)
+        {
+            std::size_t cgcpNodes = 0;
+            for (std::size_t i = 0; i < graph.numNodes(); ++i)
+                if (graph.node(static_cast<int>(i)).kind == ManipulationNode::Kind::CGCP)
+                    ++cgcpNodes;
+            if (cgcpNodes < 2 && graph.numNodes() < maxNodes)
+                return 0;
+            const double r = maxNtry > 0 ? static_cast<double>(ntry) / maxNtry : 1.0;
+            double pIn = inGnPBias * (1.0 - r) + (1.0 - inGnPBias) * r;
+            if (graph.numNodes() >= maxNodes)
+                pIn = 0.0;
+            const double u = rng->uniform01();
+            if (u < pIn)
+                return 0;
+            const bool regraspPossible = graph.numNodes() + 1 < maxNodes;
+            if (regraspPossible && (u - pIn) < regraspRatio * (1.0 - pIn))
+                return 1;
+            return 2;
+        }
+
+        /** EXPAND_GRAPH (Figure 4): up to MAX_NTRY random strategies until one expands the graph. */
+        bool expandGraph()
+        {
+            unsigned int ntry = 0;
+            bool expanded = false;
+            while (ntry < maxNtry && !expanded && !stop())
+            {
+                switch (randomStrategy(ntry))
+                {
+                    case 0:
+                        expanded = expandInGnP();
+                        break;
+                    case 1:
+                        expanded = expandUsingRegrasping();
+                        break;
+                    default:
+                        expanded = expandUsingTransfer();
+                        break;
+                }
+                ++ntry;
+            }
+            return expanded;
+        }
+
+        // ------------------------------------------------------------------------------------------------
+        // Query
+
+        /** Links the query node \e qn (start or goal) by a transit path to a new node at its own placement
+            (random grasp, IK seeded by its configuration); that node joins the graph like any node (linked by
+            LINKED_IN_GnP to every component, no visibility rule). */
+        bool attachQueryNode(int qn)
+        {
+            std::size_t attached = graph.incident(qn).size();
+            if (attached >= queryNodes || graph.numNodes() >= maxNodes)
+                return false;
+            const ManipulationNode query = graph.node(qn);
+            ManipulationNode n;
+            if (!newNode(n, &query.placement, &query.q))
+                return false;
+            std::vector<Eigen::VectorXd> path;
+            if (!transitPath(query.q, n.q, query.placement, path))
+                return false;
+            std::vector<ManipulationEdge> links;
+            for (int comp : componentsSnapshot())
+            {
+                if (stop())
+                    return false;
+                ManipulationEdge e;
+                if (linkedInGnP(n, comp, e))
+                    links.push_back(std::move(e));
+            }
+            const int id = addNodeWithEdges(std::move(n), std::move(links));
+            ManipulationEdge t;
+            t.a = qn;
+            t.b = id;
+            t.kind = ManipulationEdgeKind::Transit;
+            t.segments.push_back(transitSegment(query.placement, path));
+            t.length = segmentsLength(t.segments);
+            graph.addEdge(std::move(t));
+            updateProgress();
+            return true;
+        }
+
+        /** Refines a CG∩CP edge (ambient states \e X of pair \e sp) into alternating transfer (grasp fixed,
+            placement moves) and transit (placement fixed, grasp moves) pieces: greedily carries the object with the
+            current grasp along the edge's placements as far as valid, then regrasps at the last placement; falls back
+            to one transit + one transfer per geodesic step. Returns false if a step cannot be made valid. */
+        bool refineCGCP(const CGCPSpace &sp, const std::vector<Eigen::VectorXd> &X, std::vector<PathSegment> &out)
+        {
+            const std::size_t m = X.size() - 1;
+            std::vector<Eigen::VectorXd> q(X.size());
+            std::vector<Grasp> g(X.size());
+            std::vector<Placement> p(X.size());
+            for (std::size_t i = 0; i < X.size(); ++i)
+                sp.unpack(X[i], q[i], g[i], p[i]);
+            const CollisionWorld &cw = ctx->collision();
+            const double res = ctx->resolution();
+            const int nq = static_cast<int>(ctx->dimension());
+            auto fixJoints = [&](const Eigen::VectorXd &seed, const Grasp &gg, const Placement &pp,
+                                 Eigen::VectorXd &qq) {
+                Eigen::VectorXd x = sp.pack(seed, gg, pp);
+                if (!sp.constraint()->projectJoints(x))
+                    return false;
+                qq = x.head(nq);
+                return true;
+            };
+            std::size_t i = 0;
+            while (i < m)
+            {
+                if (stop())
+                    return false;
+                const ObjectState held = ctx->attached(g[i]);
+                std::vector<Eigen::VectorXd> W{q[i]};
+                std::size_t j = i;
+                while (j < m)
+                {
+                    Eigen::VectorXd qn;
+                    if (!fixJoints(q[j + 1], g[i], p[j + 1], qn) || !ctx->validAttached(qn, g[i]) ||
+                        !cw.motionValid(ctx->data(), W.back(), qn, held, res))
+                        break;
+                    W.push_back(qn);
+                    ++j;
+                }
+                bool done = false;
+                for (std::size_t k = j; k > i && !done; --k)
+                {
+                    if (cw.motionValid(ctx->data(), W[k - i], q[k], ctx->atRest(p[k]), res))
+                    {
+                        out.push_back(transferSegment(g[i], std::vector<Eigen::VectorXd>(W.begin(), W.begin() + (k - i) + 1)));
+                        out.push_back(transitSegment(p[k], {W[k - i], q[k]}));
+                        i = k;
+                        done = true;
+                    }
+                }
+                if (done)
+                    continue;
+                // one step: transit at p_i to grasp g_{i+1}, then transfer to X[i+1]; or the other order
+                Eigen::VectorXd qv;
+                if (fixJoints(q[i + 1], g[i + 1], p[i], qv) && ctx->validAtRest(qv, p[i]) &&
+                    cw.motionValid(ctx->data(), q[i], qv, ctx->atRest(p[i]), res) &&
+                    cw.motionValid(ctx->data(), qv, q[i + 1], ctx->attached(g[i + 1]), res))
+                {
+                    out.push_back(transitSegment(p[i], {q[i], qv}));
+                    out.push_back(transferSegment(g[i + 1], {qv, q[i + 1]}));
+                }
+                else if (fixJoints(q[i + 1], g[i], p[i + 1], qv) && ctx->validAttached(qv, g[i]) &&
+                         cw.motionValid(ctx->data(), q[i], qv, held, res) &&
+                         cw.motionValid(ctx->data(), qv, q[i + 1], ctx->atRest(p[i + 1]), res))
+                {
+                    out.push_back(transferSegment(g[i], {q[i], qv}));
+                    out.push_back(transitSegment(p[i + 1], {qv, q[i + 1]}));
+                }
+                else
+                    return false;
+                ++i;
+            }
+            return true;
+        }
+
+        /** Merges consecutive segments of the same mode (same placement / grasp) and drops zero-length segments
+            whose neighbours then merge (or that begin or end the path). */
+        static void mergeSegments(std::vector<PathSegment> &segs)
+        {
+            auto mergeable = [](const PathSegment &a, const PathSegment &b) {
+                if (a.kind != b.kind)
+                    return false;
+                return a.kind == PathSegment::Kind::Transit ? samePlacement(a.placement, b.placement) :
+                                                              sameGrasp(a.grasp, b.grasp);
+            };
+            bool changed = true;
+            while (changed)
+            {
+                changed = false;
+                std::vector<PathSegment> out;
+                for (PathSegment &s : segs)
+                {
+                    if (!out.empty() && mergeable(out.back(), s))
+                    {
+                        out.back().waypoints.insert(out.back().waypoints.end(), s.waypoints.begin() + 1,
+                                                    s.waypoints.end());
+                        changed = true;
+                    }
+                    else
+                        out.push_back(std::move(s));
+                }
+                segs = std::move(out);
+                for (std::size_t k = 0; k < segs.size() && segs.size() > 1; ++k)
+                {
+                    if (jointLength(segs[k].waypoints) > 0.0)
+                        continue;
+                    const bool ends = k == 0 || k + 1 == segs.size();
+                    // the first and last segments are the transits at the start / goal: keep those
+                    if (ends)
+                        continue;
+                    if (mergeable(segs[k - 1], segs[k + 1]))
+                    {
+                        segs.erase(segs.begin() + static_cast<long>(k));
+                        changed = true;
+                        break;
+                    }
+                }
+            }
+            // remove consecutive duplicate waypoints inside segments (keeps at least two)
+            for (PathSegment &s : segs)
+            {
+                std::vector<Eigen::VectorXd> w;
+                for (const Eigen::VectorXd &q : s.waypoints)
+                    if (w.empty() || (q - w.back()).norm() > 0.0)
+                        w.push_back(q);
+                if (w.size() == 1)
+                    w.push_back(w.front());
+                s.waypoints = std::move(w);
+            }
+        }
+
+        /** Builds the manipulation path along \e edges from \e from; false (and \e badEdge set) when a CG∩CP edge
+            cannot be refined. */
+        bool buildSolution(int from, const std::vector<int> &edges, ManipulationPath &path, int &badEdge)
+        {
+            std::vector<PathSegment> segs;
+            int cur = from;
+            for (int e : edges)
+            {
+                const ManipulationEdge &E = graph.edge(e);
+                const bool forward = E.a == cur;
+                const int next = forward ? E.b : E.a;
+                if (E.kind == ManipulationEdgeKind::CGCP)
+                {
+                    const ManipulationNode &na = graph.node(E.a);
+                    const CGCPSpace *sp = pairSpace(na.grasp.graspClass, na.placement.region);
+                    std::vector<Eigen::VectorXd> X = E.cgcp;
+                    if (!forward)
+                        std::reverse(X.begin(), X.end());
+                    if (!refineCGCP(*sp, X, segs))
+                    {
+                        badEdge = e;
+                        return false;
+                    }
+                }
+                else
+                {
+                    std::vector<PathSegment> s = forward ? E.segments : reversed(E.segments);
+                    segs.insert(segs.end(), s.begin(), s.end());
+                }
+                cur = next;
+            }
+            mergeSegments(segs);
+            // shortcut each segment inside its own mode
+            for (PathSegment &s : segs)
+            {
+                if (stop())
+                    break;
+                if (s.kind == PathSegment::Kind::Transit)
+                    transit->simplify(s.waypoints, ctx->atRest(s.placement), simplifyTime);
+                else
+                    transfer->simplify(s.waypoints, ctx->attached(s.grasp), simplifyTime);
+            }
+            path.segments = std::move(segs);
+            return true;
+        }
+
+        /** The query: attaches start and goal, then searches the graph (Dijkstra) and refines the route. */
+        bool tryQuery(ManipulationPath &path)
+        {
+            for (int qn : {startNode, goalNode})
+            {
+                if (stop())
+                    return false;
+                if (graph.connected(startNode, goalNode))
+                    break;
+                attachQueryNode(qn);
+            }
+            if (!graph.connected(startNode, goalNode))
+                return false;
+            for (int attempt = 0; attempt < 20 && !stop(); ++attempt)
+            {
+                std::vector<int> edges;
+                if (!graph.shortestPath(startNode, goalNode, edges))
+                    return false;
+                int bad = -1;
+                if (buildSolution(startNode, edges, path, bad))
+                    return true;
+                if (bad < 0)
+                    return false;
+                graph.edge(bad).disabled = true;
+            }
+            return false;
+        }
+
+        /** The PathGeometric of \e mp on the top-level space (boundary states take the at-rest representation). */
+        std::shared_ptr<og::PathGeometric> toGeometric(const ManipulationPath &mp) const
+        {
+            auto pg = std::make_shared<og::PathGeometric>(owner->getSpaceInformation());
+            ob::State *st = owner->getSpaceInformation()->allocState();
+            for (std::size_t s = 0; s < mp.segments.size(); ++s)
+            {
+                const PathSegment &seg = mp.segments[s];
+                for (std::size_t k = 0; k < seg.waypoints.size(); ++k)
+                {
+                    const bool boundaryStart = k == 0 && s > 0;
+                    const bool boundaryEnd = k + 1 == seg.waypoints.size() && s + 1 < mp.segments.size();
+                    if (boundaryStart)
+                    {
+                        // the previous segment emitted this waypoint; a transit replaces a transfer's state
+                        if (seg.kind == PathSegment::Kind::Transit)
+                        {
+                            space->setAtRest(st, seg.waypoints[k], seg.placement);
+                            owner->getSpaceInformation()->copyState(pg->getState(pg->getStateCount() - 1), st);
+                        }
+                        continue;
+                    }
+                    if (seg.kind == PathSegment::Kind::Transit)
+                        space->setAtRest(st, seg.waypoints[k], seg.placement);
+                    else if (boundaryEnd && mp.segments[s + 1].kind == PathSegment::Kind::Transit)
+                        space->setAtRest(st, seg.waypoints[k], mp.segments[s + 1].placement);
+                    else
+                        space->setAttached(st, seg.waypoints[k], seg.grasp);
+                    pg->append(st);
+                }
+            }
+            owner->getSpaceInformation()->freeState(st);
+            return pg;
+        }
+
+        void resetGraph()
+        {
+            graph.reset(static_cast<int>(problem->grasps.size()), static_cast<int>(problem->placements.size()));
+            graphInitialized = false;
+            startNode = goalNode = -1;
+            solution = ManipulationPath();
+            freeDataStates();
+            timeCGCP = 0.0;
+            timeTransit = 0.0;
+            timeTransfer = 0.0;
+            updateProgress();
+        }
+
+        void freeDataStates()
+        {
+            for (ob::State *s : dataStates)
+                owner->getSpaceInformation()->freeState(s);
+            dataStates.clear();
+        }
+
+        /** Decodes a CS state at rest: joints and placement; false if not a valid state at rest at a placement. */
+        bool decodeQueryState(const ob::State *s, ManipulationNode &n) const
+        {
+            if (!owner->getSpaceInformation()->isValid(s))
+                return false;
+            n.q = space->joints(s);
+            if (!ctx->findPlacement(space->objectPose(s), n.placement))
+                return false;
+            return true;
+        }
+    };
+
+    ManipulationPlanner::ManipulationPlanner(const ob::SpaceInformationPtr &si, ManipulationProblem::ConstPtr problem)
+      : ob::Planner(si, "ManipulationPlanner"), impl_(std::make_unique<Impl>())
+    {
+        Impl &I = *impl_;
+        I.owner = this;
+        I.problem = std::move(problem);
+        I.space = dynamic_cast<const ManipulationStateSpace *>(si->getStateSpace().get());
+        if (I.space == nullptr)
+            throw Exception("ManipulationPlanner: the SpaceInformation must be built on a ManipulationStateSpace "
+                            "(use ManipulationSetup or createManipulationSpaceInformation)");
+        I.ctx = I.space->contextPtr();
+        if (I.problem == nullptr)
+            I.problem = I.ctx->problemPtr();
+        if (I.problem != I.ctx->problemPtr())
+            throw Exception("ManipulationPlanner: the problem differs from the one of the SpaceInformation");
+        I.transit = std::make_unique<SubQuerySolver>(I.ctx);
+        I.transfer = std::make_unique<SubQuerySolver>(I.ctx);
+        I.transit->setTimeLimit(0.25);
+        I.transfer->setTimeLimit(0.25);
+        I.transit->setSimplifyTime(0.02);
+        I.transfer->setSimplifyTime(0.02);
+        I.rng = std::make_unique<ompl::RNG>();
+        I.graph.reset(static_cast<int>(I.problem->grasps.size()), static_cast<int>(I.problem->placements.size()));
+
+        specs_.approximateSolutions = false;
+        specs_.multithreaded = false;
+        specs_.optimizingPaths = false;
+        specs_.directed = false;
+
+        Impl *p = impl_.get();
+        declare<unsigned int>(params(), "max_ntry", [p](unsigned int v) { p->maxNtry = std::max(1u, v); },
+                                   [p] { return p->maxNtry; }, "1:10000");
+        declare<unsigned int>(params(), "max_nodes", [p](unsigned int v) { p->maxNodes = std::max(3u, v); },
+                                   [p] { return p->maxNodes; }, "3:100000");
+        declare<double>(params(), "in_gnp_bias",
+                             [p](double v) {
+                                 if (!(v >= 0.0 && v <= 1.0))
+                                     throw Exception("in_gnp_bias must be in [0, 1], got " + std::to_string(v));
+                                 p->inGnPBias = v;
+                             },
+                             [p] { return p->inGnPBias; }, "0.:0.05:1.");
+        declare<double>(params(), "regrasp_ratio",
+                             [p](double v) {
+                                 if (!(v >= 0.0 && v <= 1.0))
+                                     throw Exception("regrasp_ratio must be in [0, 1], got " + std::to_string(v));
+                                 p->regraspRatio = v;
+                             },
+                             [p] { return p->regraspRatio; }, "0.:0.05:1.");
+        declare<double>(params(), "existing_node_ratio",
+                             [p](double v) {
+                                 if (!(v >= 0.0 && v <= 1.0))
+                                     throw Exception("existing_node_ratio must be in [0, 1], got " +
+                                                     std::to_string(v));
+                                 p->existingNodeRatio = v;
+                             },
+                             [p] { return p->existingNodeRatio; }, "0.:0.05:1.");
+        declare<unsigned int>(params(), "ik_retries", [p](unsigned int v) { p->ikRetries = std::max(1u, v); },
+                                   [p] { return p->ikRetries; }, "1:1000");
+        declare<double>(params(), "subquery_time",
+                             [p](double v) {
+                                 p->transit->setTimeLimit(v);
+                                 p->transfer->setTimeLimit(v);
+                             },
+                             [p] { return p->transit->timeLimit(); }, "0.01:0.01:10.");
+        declare<double>(params(), "simplify_time", [p](double v) { p->simplifyTime = std::max(0.0, v); },
+                             [p] { return p->simplifyTime; }, "0.:0.01:10.");
+        declare<double>(params(), "resolution", [p](double v) { p->ctx->setResolution(v); },
+                             [p] { return p->ctx->resolution(); }, "0.001:0.001:1.");
+        declare<double>(params(), "geodesic_step",
+                             [p](double v) {
+                                 if (!(v > 0.0))
+                                     throw Exception("geodesic_step must be positive, got " + std::to_string(v));
+                                 p->geodesicStep = v;
+                                 for (auto &row : p->pairSpaces)
+                                     for (auto &s : row)
+                                         if (s)
+                                             s->setDelta(v);
+                             },
+                             [p] { return p->geodesicStep; }, "0.005:0.005:1.");
+        declare<bool>(params(), "use_visibility", [p](bool v) { p->useVisibility = v; },
+                           [p] { return p->useVisibility; }, "0,1");
+        declare<bool>(params(), "expand_in_cgcp", [p](bool v) { p->expandInCGCP = v; },
+                           [p] { return p->expandInCGCP; }, "0,1");
+        declare<unsigned int>(params(), "link_candidates",
+                                   [p](unsigned int v) { p->linkCandidates = std::max(1u, v); },
+                                   [p] { return p->linkCandidates; }, "1:1000");
+        declare<unsigned int>(params(), "transfer_candidates",
+                                   [p](unsigned int v) { p->transferCandidates = std::max(1u, v); },
+                                   [p] { return p->transferCandidates; }, "1:1000");
+        declare<unsigned int>(params(), "query_nodes", [p](unsigned int v) { p->queryNodes = std::max(1u, v); },
+                                   [p] { return p->queryNodes; }, "1:1000");
+        declare<std::string>(params(), "transit_planner",
+                                  [this, p](const std::string &v) {
+                                      p->transit->setPlannerName(v);
+                                      params().include(p->transit->prototype()->params(), "transit_planner.");
+                                  },
+                                  [p] { return p->transit->plannerName(); });
+        declare<std::string>(params(), "transfer_planner",
+                                  [this, p](const std::string &v) {
+                                      p->transfer->setPlannerName(v);
+                                      params().include(p->transfer->prototype()->params(), "transfer_planner.");
+                                  },
+                                  [p] { return p->transfer->plannerName(); });
+        params().include(I.transit->prototype()->params(), "transit_planner.");
+        params().include(I.transfer->prototype()->params(), "transfer_planner.");
+
+        addPlannerProgressProperty("nodes INTEGER", [p] { return std::to_string(p->nodes.load()); });
+        addPlannerProgressProperty("components INTEGER", [p] { return std::to_string(p->components.load()); });
+        addPlannerProgressProperty("manipulation paths INTEGER",
+                                   [p] { return std::to_string(p->manipulationPaths.load()); });
+    }
+
+    ManipulationPlanner::~ManipulationPlanner()
+    {
+        impl_->freeDataStates();
+    }
+
+    void ManipulationPlanner::setup()
+    {
+        Planner::setup();
+        Impl &I = *impl_;
+        if (I.pairSpaces.empty())
+        {
+            I.pairSpaces.resize(I.problem->grasps.size());
+            for (std::size_t c = 0; c < I.problem->grasps.size(); ++c)
+            {
+                I.pairSpaces[c].resize(I.problem->placements.size());
+                for (std::size_t r = 0; r < I.problem->placements.size(); ++r)
+                {
+                    const std::size_t dim = I.ctx->dimension() + I.problem->grasps[c].dimension() + 3;
+                    if (dim <= 6)
+                    {
+                        OMPL_WARN("%s: grasp class '%s' x region '%s' has no CG∩CP freedom (dimension %zu); skipped",
+                                  getName().c_str(), I.problem->grasps[c].name.c_str(),
+                                  I.problem->placements[r].name.c_str(), dim);
+                        continue;
+                    }
+                    I.pairSpaces[c][r] = std::make_shared<CGCPSpace>(I.ctx, static_cast<int>(c), static_cast<int>(r));
+                    I.pairSpaces[c][r]->setDelta(I.geodesicStep);
+                }
+            }
+        }
+    }
+
+    void ManipulationPlanner::clear()
+    {
+        Planner::clear();
+        impl_->resetGraph();
+        impl_->rng = std::make_unique<ompl::RNG>();
+        std::lock_guard<std::mutex> lock(impl_->statsMutex);
+        impl_->stats = ManipulationStatistics();
+    }
+
+    ob::PlannerStatus ManipulationPlanner::solve(const ob::PlannerTerminationCondition &ptc)
+    {
+        checkValidity();
+        Impl &I = *impl_;
+        const ompl::time::point t0 = ompl::time::now();
+        I.ptc = &ptc;
+        struct Reset
+        {
+            Impl &I;
+            ~Reset()
+            {
+                I.ptc = nullptr;
+            }
+        } reset{I};
+
+        // start and goal: CS states with the object at rest at a placement
+        const ob::State *start = pdef_->getStartStateCount() > 0 ? pdef_->getStartState(0) : nullptr;
+        ManipulationNode s, g;
+        s.kind = ManipulationNode::Kind::Start;
+        g.kind = ManipulationNode::Kind::Goal;
+        if (start == nullptr || !I.decodeQueryState(start, s))
+        {
+            OMPL_ERROR("%s: start state is not valid (collision, bounds, or the object not at rest at a placement)",
+                       getName().c_str());
+            return ob::PlannerStatus::INVALID_START;
+        }
+        const auto *goalState = dynamic_cast<const ob::GoalState *>(pdef_->getGoal().get());
+        if (goalState == nullptr)
+        {
+            OMPL_ERROR("%s: the goal must be an ompl::base::GoalState", getName().c_str());
+            return ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
+        }
+        if (!I.decodeQueryState(goalState->getState(), g))
+        {
+            OMPL_ERROR("%s: goal state is not valid (collision, bounds, or the object not at rest at a placement)",
+                       getName().c_str());
+            return ob::PlannerStatus::INVALID_GOAL;
+        }
+        if (ptc())
+            return ob::PlannerStatus::TIMEOUT;
+
+        auto sameQuery = [](const ManipulationNode &a, const ManipulationNode &b) {
+            return a.q.size() == b.q.size() && (a.q - b.q).norm() == 0.0 && samePlacement(a.placement, b.placement);
+        };
+        if (!I.graphInitialized || !sameQuery(I.graph.node(I.startNode), s))
+        {
+            if (!I.graphInitialized && I.graph.numNodes() == 0)
+                I.rng = std::make_unique<ompl::RNG>();
+            I.startNode = I.graph.addNode(s);
+        }
+        if (!I.graphInitialized || !sameQuery(I.graph.node(I.goalNode), g))
+            I.goalNode = I.graph.addNode(g);
+        I.graphInitialized = true;
+        I.updateProgress();
+
+        ob::PlannerStatus status = ob::PlannerStatus::TIMEOUT;
+        ManipulationPath path;
+        bool solved = false;
+        while (!ptc())
+        {
+            if (I.tryQuery(path))
+            {
+                solved = true;
+                break;
+            }
+            if (ptc())
+                break;
+            if (!I.expandGraph())
+            {
+                if (!ptc())
+                {
+                    OMPL_INFORM("%s: %u expansion tries failed in a row: the graph is exhausted", getName().c_str(),
+                                I.maxNtry);
+                    status = ob::PlannerStatus::ABORT;
+                }
+                break;
+            }
+        }
+
+        ManipulationStatistics st;
+        st.nodes = static_cast<unsigned int>(I.graph.numNodes());
+        st.components = static_cast<unsigned int>(I.graph.numComponents());
+        st.manipulationPaths = I.manipulationPaths.load();
+        st.timeCGCP = I.timeCGCP.load();
+        st.timeTransit = I.timeTransit.load();
+        st.timeTransfer = I.timeTransfer.load();
+        if (solved)
+        {
+            I.solution = std::move(path);
+            st.regrasps = I.solution.numRegrasps();
+            st.pathSegments = static_cast<unsigned int>(I.solution.segments.size());
+            auto pg = I.toGeometric(I.solution);
+            pdef_->addSolutionPath(pg, false, 0.0, getName());
+            status = ob::PlannerStatus::EXACT_SOLUTION;
+        }
+        st.timeTotal = ompl::time::seconds(ompl::time::now() - t0);
+        I.solution.info["planner"] = getName();
+        I.solution.info["nodes"] = std::to_string(st.nodes);
+        I.solution.info["components"] = std::to_string(st.components);
+        I.solution.info["manipulation paths"] = std::to_string(st.manipulationPaths);
+        I.solution.info["time"] = std::to_string(st.timeTotal);
+        {
+            std::lock_guard<std::mutex> lock(I.statsMutex);
+            I.stats = st;
+        }
+        OMPL_INFORM("%s: %s after %.3f s: %u nodes, %u components, %u manipulation paths", getName().c_str(),
+                    status.asString().c_str(), st.timeTotal, st.nodes, st.components, st.manipulationPaths);
+        return status;
+    }
+
+    void ManipulationPlanner::getPlannerData(ob::PlannerData &data) const
+    {
+        Planner::getPlannerData(data);
+        Impl &I = *impl_;
+        I.freeDataStates();
+        const ManipulationGraph &G = I.graph;
+        std::vector<ob::State *> states(G.numNodes());
+        for (std::size_t i = 0; i < G.numNodes(); ++i)
+        {
+            const ManipulationNode &n = G.node(static_cast<int>(i));
+            states[i] = si_->allocState();
+            I.space->setAtRest(states[i], n.q, n.placement);
+            I.dataStates.push_back(states[i]);
+            const ob::PlannerDataVertex v(states[i], G.component(static_cast<int>(i)));
+            if (n.kind == ManipulationNode::Kind::Start)
+                data.addStartVertex(v);
+            else if (n.kind == ManipulationNode::Kind::Goal)
+                data.addGoalVertex(v);
+            else
+                data.addVertex(v);
+        }
+        for (std::size_t e = 0; e < G.numEdges(); ++e)
+        {
+            const ManipulationEdge &E = G.edge(static_cast<int>(e));
+            const ob::PlannerDataVertex va(states[E.a], G.component(E.a)), vb(states[E.b], G.component(E.b));
+            data.addEdge(va, vb, ManipulationGraphEdge(E.kind), ob::Cost(E.length));
+        }
+    }
+
+    const ManipulationPath &ManipulationPlanner::manipulationPath() const
+    {
+        return impl_->solution;
+    }
+
+    ManipulationStatistics ManipulationPlanner::statistics() const
+    {
+        std::lock_guard<std::mutex> lock(impl_->statsMutex);
+        return impl_->stats;
+    }
+
+    const ManipulationGraph &ManipulationPlanner::graph() const
+    {
+        return impl_->graph;
+    }
+
+    const ManipulationContext::ConstPtr &ManipulationPlanner::context() const
+    {
+        return impl_->ctx;
+    }
+
+    void ManipulationPlanner::postRunEvent(const ob::PlannerPtr &planner, ompl::tools::Benchmark::RunProperties &run)
+    {
+        const auto *mp = dynamic_cast<const ManipulationPlanner *>(planner.get());
+        if (mp == nullptr)
+            return;
+        const ManipulationStatistics st = mp->statistics();
+        run["nodes INTEGER"] = std::to_string(st.nodes);
+        run["components INTEGER"] = std::to_string(st.components);
+        run["manipulation paths INTEGER"] = std::to_string(st.manipulationPaths);
+        run["regrasps INTEGER"] = std::to_string(st.regrasps);
+        run["time cgcp REAL"] = std::to_string(st.timeCGCP);
+        run["time transit REAL"] = std::to_string(st.timeTransit);
+        run["time transfer REAL"] = std::to_string(st.timeTransfer);
+        run["path segments INTEGER"] = std::to_string(st.pathSegments);
+    }
+
+    // -------------------------------------------------------------------------------------------------------------
+
+    ManipulationSetup::ManipulationSetup(ManipulationProblem::ConstPtr problem) : problem_(std::move(problem))
+    {
+        if (!problem_)
+            throw Exception("ManipulationSetup: null problem");
+        context_ = std::make_shared<ManipulationContext>(problem_);
+        ob::SpaceInformationPtr si = createManipulationSpaceInformation(context_);
+        ss_ = std::make_shared<og::SimpleSetup>(si);
+        const auto *space = si->getStateSpace()->as<ManipulationStateSpace>();
+        ob::ScopedState<> start(si), goal(si);
+        space->setAtRest(start.get(), problem_->start.robot, problem_->start.object);
+        space->setAtRest(goal.get(), problem_->goal.robot, problem_->goal.object);
+        ss_->setStartAndGoalStates(start, goal);
+        planner_ = std::make_shared<ManipulationPlanner>(si, problem_);
+        ss_->setPlanner(planner_);
+    }
+
+    ompl::geometric::SimpleSetup &ManipulationSetup::simpleSetup()
+    {
+        return *ss_;
+    }
+
+    const ob::SpaceInformationPtr &ManipulationSetup::spaceInformation() const
+    {
+        return ss_->getSpaceInformation();
+    }
+
+    std::shared_ptr<ManipulationPlanner> ManipulationSetup::planner() const
+    {
+        return planner_;
+    }
+
+    void ManipulationSetup::applyParameters(const std::map<std::string, std::string> &overrides)
+    {
+        std::map<std::string, std::string> all = problem_->plannerParams;
+        for (const auto &kv : overrides)
+            all[kv.first] = kv.second;
+        // planner names first: selecting a sub-planner declares its own parameters
+        std::vector<std::pair<std::string, std::string>> ordered;
+        for (const auto &kv : all)
+            if (kv.first == "transit_planner" || kv.first == "transfer_planner")
+                ordered.emplace_back(kv);
+        for (const auto &kv : all)
+            if (kv.first != "transit_planner" && kv.first != "transfer_planner")
+                ordered.emplace_back(kv);
+        ob::ParamSet &ps = planner_->params();
+        for (const auto &kv : ordered)
+        {
+            const std::string key = "planner.params." + kv.first;
+            if (!ps.hasParam(kv.first))
+            {
+                std::vector<std::string> names;
+                ps.getParamNames(names);
+                std::string known;
+                for (const std::string &n : names)
+                    known += (known.empty() ? "" : ", ") + n;
+                throw InputError(problem_->sourceFile, key,
+                                 "unknown planner parameter '" + kv.first + "' (known: " + known + ")");
+            }
+            bool ok = false;
+            try
+            {
+                ok = ps.setParam(kv.first, kv.second);
+            }
+            catch (const std::exception &e)
+            {
+                throw InputError(problem_->sourceFile, key, "bad value '" + kv.second + "': " + e.what());
+            }
+            if (!ok)
+                throw InputError(problem_->sourceFile, key,
+                                 "bad value '" + kv.second + "' for planner parameter '" + kv.first + "'");
+        }
+    }
+
+    ob::PlannerStatus ManipulationSetup::solve(double seconds)
+    {
+        ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(problem_->seed == 0 ? 1 : problem_->seed));
+        planner_->clear();
+        return ss_->solve(seconds);
+    }
+
+    const ManipulationPath &ManipulationSetup::manipulationPath() const
+    {
+        return planner_->manipulationPath();
+    }
+}  // namespace ompl_manip

@@ -1,0 +1,89 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+#include <Eigen/Core>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+#include <ompl/base/Planner.h>
+#include <ompl/base/SpaceInformation.h>
+#include "ompl_manip/spaces/ManipulationContext.h"
+
+namespace ompl_manip
+{
+    /** \brief Allocates an OMPL geometric planner by name on \e si: RRTConnect, RRT, RRTstar, LazyRRT, TRRT, BiTRRT,
+        PRM, PRMstar, LazyPRM, LazyPRMstar, SPARS, SPARStwo, KPIECE1, BKPIECE1, LBKPIECE1, EST, BiEST, SBL, STRIDE,
+        PDST. Throws Exception listing the known names otherwise. */
+    ompl::base::PlannerPtr allocateGeometricPlanner(const std::string &name, const ompl::base::SpaceInformationPtr &si);
+
+    /** \brief Names accepted by allocateGeometricPlanner(). */
+    const std::vector<std::string> &geometricPlannerNames();
+
+    /** \brief Transit or transfer sub-query solver on the group's joint space with the object in a fixed
+        ObjectState (at rest at a placement, or attached at a grasp). Tries the straight joint-space motion first,
+        then an OMPL planner chosen by name (RRTConnect by default) within a time budget, then shortcuts the path.
+        The planner's parameters live on one prototype instance per planner name (prototype()->params()); each query
+        runs a fresh instance with the prototype's values copied. Not thread-safe (one solver per planner thread). */
+    class SubQuerySolver
+    {
+    public:
+        explicit SubQuerySolver(ManipulationContext::ConstPtr context, const std::string &plannerName = "RRTConnect");
+
+        /** \brief Selects the planner by name (throws Exception for an unknown name). */
+        void setPlannerName(const std::string &name);
+        const std::string &plannerName() const
+        {
+            return plannerName_;
+        }
+        /** \brief The prototype of the selected planner (whose params() are copied onto each query's planner). */
+        const ompl::base::PlannerPtr &prototype() const;
+        /** \brief Maximum time of one planner query, seconds. */
+        void setTimeLimit(double seconds);
+        double timeLimit() const
+        {
+            return timeLimit_;
+        }
+        /** \brief Time spent shortcutting one result, seconds (0: no simplification). */
+        void setSimplifyTime(double seconds)
+        {
+            simplifyTime_ = seconds;
+        }
+        double simplifyTime() const
+        {
+            return simplifyTime_;
+        }
+
+        /** \brief Joint-space path from \e a to \e b (both included) collision-free with \e object, checked at the
+            context's resolution. The planner stops after timeLimit() or when \e outer (if not null) becomes true. */
+        bool solve(const Eigen::VectorXd &a, const Eigen::VectorXd &b, const ObjectState &object,
+                   std::vector<Eigen::VectorXd> &path, const ompl::base::PlannerTerminationCondition *outer = nullptr);
+        /** \brief Shortcuts \e path (endpoints kept) for at most \e seconds with \e object. */
+        void simplify(std::vector<Eigen::VectorXd> &path, const ObjectState &object, double seconds);
+
+        /** \brief The joint-space SpaceInformation (validity = bounds + no collision with the current object). */
+        const ompl::base::SpaceInformationPtr &spaceInformation() const
+        {
+            return si_;
+        }
+
+        /** \brief Number of planner calls (straight-line successes excluded) and straight-line successes. */
+        unsigned int plannerCalls() const
+        {
+            return plannerCalls_;
+        }
+        unsigned int straightLines() const
+        {
+            return straightLines_;
+        }
+
+    private:
+        ManipulationContext::ConstPtr context_;
+        ompl::base::SpaceInformationPtr si_;
+        std::shared_ptr<ObjectState> object_;
+        std::string plannerName_;
+        std::map<std::string, ompl::base::PlannerPtr> prototypes_;
+        double timeLimit_{0.5};
+        double simplifyTime_{0.05};
+        unsigned int plannerCalls_{0}, straightLines_{0};
+    };
+}  // namespace ompl_manip

@@ -1,0 +1,277 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "ompl_manip/spaces/ManipulationStateSpace.h"
+#include <cmath>
+#include <ompl/base/SpaceInformation.h>
+
+namespace ob = ompl::base;
+
+namespace ompl_manip
+{
+    namespace
+    {
+        using RV = ob::RealVectorStateSpace::StateType;
+        using SE3 = ob::SE3StateSpace::StateType;
+    }  // namespace
+
+    ManipulationStateSpace::ManipulationStateSpace(ManipulationContext::ConstPtr context) : context_(std::move(context))
+    {
+        setName("ManipulationCS");
+        const std::size_t n = context_->dimension();
+        auto joints = std::make_shared<ob::RealVectorStateSpace>(static_cast<unsigned int>(n));
+        ob::RealVectorBounds jb(static_cast<unsigned int>(n));
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            jb.setLow(i, context_->lower()[i]);
+            jb.setHigh(i, context_->upper()[i]);
+        }
+        joints->setBounds(jb);
+        joints->setName("joints");
+        const std::vector<std::string> names = context_->group().variableNames();
+        for (std::size_t i = 0; i < n && i < names.size(); ++i)
+            joints->setDimensionName(i, names[i]);
+
+        auto object = std::make_shared<ob::SE3StateSpace>();
+        object->setName("object");
+        // bounds: every placement region's rectangle and the robot root, 10 m margin
+        Eigen::Vector3d lo = context_->group().rootPose().translation(), hi = lo;
+        for (const PlacementRegion &r : context_->problem().placements)
+            for (double x : {r.xMin, r.xMax})
+                for (double y : {r.yMin, r.yMax})
+                {
+                    const Eigen::Vector3d c = r.support * Eigen::Vector3d(x, y, 0.0);
+                    lo = lo.cwiseMin(c);
+                    hi = hi.cwiseMax(c);
+                }
+        ob::RealVectorBounds ob3(3);
+        for (int i = 0; i < 3; ++i)
+        {
+            ob3.setLow(i, lo[i] - 10.0);
+            ob3.setHigh(i, hi[i] + 10.0);
+        }
+        object->setBounds(ob3);
+        addSubspace(joints, 1.0);
+        addSubspace(object, 1.0);
+        lock();
+    }
+
+    void ManipulationStateSpace::getJoints(const ob::State *state, Eigen::Ref<Eigen::VectorXd> q) const
+    {
+        const double *v = state->as<ob::CompoundState>()->as<RV>(0)->values;
+        for (int i = 0; i < q.size(); ++i)
+            q[i] = v[i];
+    }
+
+    Eigen::VectorXd ManipulationStateSpace::joints(const ob::State *state) const
+    {
+        Eigen::VectorXd q(context_->dimension());
+        getJoints(state, q);
+        return q;
+    }
+
+    void ManipulationStateSpace::setJoints(ob::State *state, const Eigen::Ref<const Eigen::VectorXd> &q) const
+    {
+        double *v = state->as<ob::CompoundState>()->as<RV>(0)->values;
+        for (int i = 0; i < q.size(); ++i)
+            v[i] = q[i];
+    }
+
+    Pose ManipulationStateSpace::objectPose(const ob::State *state) const
+    {
+        const auto *s = state->as<ob::CompoundState>()->as<SE3>(1);
+        const auto &r = s->rotation();
+        Pose p = Pose::Identity();
+        p.translation() = Eigen::Vector3d(s->getX(), s->getY(), s->getZ());
+        p.linear() = Eigen::Quaterniond(r.w, r.x, r.y, r.z).normalized().toRotationMatrix();
+        return p;
+    }
+
+    void ManipulationStateSpace::setObjectPose(ob::State *state, const Pose &pose) const
+    {
+        auto *s = state->as<ob::CompoundState>()->as<SE3>(1);
+        s->setXYZ(pose.translation().x(), pose.translation().y(), pose.translation().z());
+        Eigen::Quaterniond q(pose.linear());
+        q.normalize();
+        s->rotation().w = q.w();
+        s->rotation().x = q.x();
+        s->rotation().y = q.y();
+        s->rotation().z = q.z();
+    }
+
+    void ManipulationStateSpace::setAtRest(ob::State *state, const Eigen::Ref<const Eigen::VectorXd> &q,
+                                           const Placement &p) const
+    {
+        setJoints(state, q);
+        setObjectPose(state, context_->problem().objectPose(p));
+    }
+
+    void ManipulationStateSpace::setAttached(ob::State *state, const Eigen::Ref<const Eigen::VectorXd> &q,
+                                             const Grasp &g) const
+    {
+        setJoints(state, q);
+        setObjectPose(state, context_->gripperPose(q) * context_->problem().gripperInObject(g).inverse());
+    }
+
+    ManipulationStateSpace::Motion ManipulationStateSpace::classify(const ob::State *a, const ob::State *b,
+                                                                    Pose *gripper_T_object) const
+    {
+        const double tol = context_->tolerances().sameObject;
+        const Pose oa = objectPose(a), ob_ = objectPose(b);
+        if (samePose(oa, ob_, tol))
+            return Motion::Transit;
+        const Eigen::VectorXd qa = joints(a), qb = joints(b);
+        const Pose ga = context_->gripperPose(qa).inverse() * oa;
+        const Pose gb = context_->gripperPose(qb).inverse() * ob_;
+        if (samePose(ga, gb, tol))
+        {
+            if (gripper_T_object != nullptr)
+                *gripper_T_object = ga;
+            return Motion::Transfer;
+        }
+        return Motion::Other;
+    }
+
+    void ManipulationStateSpace::interpolate(const ob::State *from, const ob::State *to, double t,
+                                             ob::State *state) const
+    {
+        if (t <= 0.0)
+        {
+            copyState(state, from);
+            return;
+        }
+        if (t >= 1.0)
+        {
+            copyState(state, to);
+            return;
+        }
+        Pose grasp;
+        const Motion m = classify(from, to, &grasp);
+        if (m == Motion::Other)
+        {
+            CompoundStateSpace::interpolate(from, to, t, state);
+            return;
+        }
+        getSubspace(0)->interpolate(from->as<ob::CompoundState>()->components[0],
+                                    to->as<ob::CompoundState>()->components[0], t,
+                                    state->as<ob::CompoundState>()->components[0]);
+        if (m == Motion::Transit)
+            getSubspace(1)->copyState(state->as<ob::CompoundState>()->components[1],
+                                      from->as<ob::CompoundState>()->components[1]);
+        else
+            setObjectPose(state, context_->gripperPose(joints(state)) * grasp);
+    }
+
+    ManipulationValidityChecker::ManipulationValidityChecker(const ob::SpaceInformationPtr &si,
+                                                             ManipulationContext::ConstPtr context)
+      : ob::StateValidityChecker(si)
+      , context_(std::move(context))
+      , space_(si->getStateSpace()->as<ManipulationStateSpace>())
+    {
+    }
+
+    bool ManipulationValidityChecker::isValid(const ob::State *state) const
+    {
+        const Eigen::VectorXd q = space_->joints(state);
+        if (!context_->withinBounds(q))
+            return false;
+        const Pose obj = space_->objectPose(state);
+        Placement p;
+        if (context_->findPlacement(obj, p))
+            return !context_->collision().inCollision(context_->data(), q, ObjectState::atRest(obj));
+        const Pose gTo = context_->gripperPose(q).inverse() * obj;
+        Grasp g;
+        if (context_->findGrasp(gTo.inverse(), g))
+            return !context_->collision().inCollision(context_->data(), q, ObjectState::attached(gTo));
+        return false;
+    }
+
+    ManipulationMotionValidator::ManipulationMotionValidator(const ob::SpaceInformationPtr &si,
+                                                             ManipulationContext::ConstPtr context)
+      : ob::MotionValidator(si)
+      , context_(std::move(context))
+      , space_(si->getStateSpace()->as<ManipulationStateSpace>())
+    {
+    }
+
+    bool ManipulationMotionValidator::motionObject(const ob::State *s1, const ob::State *s2, ObjectState &object) const
+    {
+        const Eigen::VectorXd q1 = space_->joints(s1), q2 = space_->joints(s2);
+        if (!context_->withinBounds(q1) || !context_->withinBounds(q2))
+            return false;
+        const double tol = context_->tolerances().sameObject;
+        const Pose o1 = space_->objectPose(s1), o2 = space_->objectPose(s2);
+        Placement p;
+        if (samePose(o1, o2, tol) && context_->findPlacement(o1, p))
+        {
+            object = ObjectState::atRest(o1);
+            return true;
+        }
+        const Pose g1 = context_->gripperPose(q1).inverse() * o1;
+        const Pose g2 = context_->gripperPose(q2).inverse() * o2;
+        Grasp g;
+        if (samePose(g1, g2, tol) && context_->findGrasp(g1.inverse(), g))
+        {
+            object = ObjectState::attached(g1);
+            return true;
+        }
+        return false;
+    }
+
+    bool ManipulationMotionValidator::checkMotion(const ob::State *s1, const ob::State *s2) const
+    {
+        ObjectState object;
+        if (!motionObject(s1, s2, object))
+        {
+            invalid_++;
+            return false;
+        }
+        const bool ok = context_->collision().motionValid(context_->data(), space_->joints(s1), space_->joints(s2),
+                                                          object, context_->resolution());
+        if (ok)
+            valid_++;
+        else
+            invalid_++;
+        return ok;
+    }
+
+    bool ManipulationMotionValidator::checkMotion(const ob::State *s1, const ob::State *s2,
+                                                  std::pair<ob::State *, double> &lastValid) const
+    {
+        ObjectState object;
+        if (!motionObject(s1, s2, object))
+        {
+            if (lastValid.first != nullptr)
+                si_->copyState(lastValid.first, s1);
+            lastValid.second = 0.0;
+            invalid_++;
+            return false;
+        }
+        const Eigen::VectorXd q1 = space_->joints(s1), q2 = space_->joints(s2);
+        const int steps = std::max(1, static_cast<int>(std::ceil((q2 - q1).norm() / context_->resolution())));
+        Eigen::VectorXd q(q1.size());
+        for (int i = 1; i <= steps; ++i)
+        {
+            const double t = static_cast<double>(i) / steps;
+            q = q1 + t * (q2 - q1);
+            if (context_->collision().inCollision(context_->data(), q, object))
+            {
+                lastValid.second = static_cast<double>(i - 1) / steps;
+                if (lastValid.first != nullptr)
+                    space_->interpolate(s1, s2, lastValid.second, lastValid.first);
+                invalid_++;
+                return false;
+            }
+        }
+        valid_++;
+        return true;
+    }
+
+    ob::SpaceInformationPtr createManipulationSpaceInformation(const ManipulationContext::ConstPtr &context)
+    {
+        auto space = std::make_shared<ManipulationStateSpace>(context);
+        auto si = std::make_shared<ob::SpaceInformation>(space);
+        si->setStateValidityChecker(std::make_shared<ManipulationValidityChecker>(si, context));
+        si->setMotionValidator(std::make_shared<ManipulationMotionValidator>(si, context));
+        si->setup();
+        return si;
+    }
+}  // namespace ompl_manip

@@ -1,0 +1,103 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// A hand-made manipulation path on tests/resources/problems/pick_place.yaml for the replay tests: pick the bar at
+// its start placement, put it down at an intermediate placement, regrasp it at another grasp, carry it to the goal
+// placement, go to the goal configuration (5 segments: transit, transfer, transit = regrasp, transfer, transit).
+// Grasp configurations come from the IK solver; nothing is collision-checked (the replay does not need it).
+#pragma once
+#include <ompl/util/RandomNumbers.h>
+#include <stdexcept>
+#include <string>
+#include "ompl_manip/kinematics/IKSolver.h"
+#include "ompl_manip/path/ManipulationPath.h"
+#include "ompl_manip/problem/ManipulationProblem.h"
+
+namespace ompl_manip_test
+{
+    struct ReplayFixture
+    {
+        ompl_manip::ManipulationProblem::Ptr problem;
+        ompl_manip::ManipulationPath path;
+    };
+
+    /** \brief Group configuration grasping the object at placement \e p with grasp \e g (IK seeded at \e seed). */
+    inline Eigen::VectorXd graspConfiguration(const ompl_manip::ManipulationProblem &problem,
+                                              const ompl_manip::Placement &p, const ompl_manip::Grasp &g,
+                                              const Eigen::VectorXd &seed)
+    {
+        ompl_manip::IKOptions options;
+        options.maxTime = 1.0;
+        options.maxRestarts = 200;
+        ompl_manip::IKSolver ik(problem.group, options);
+        ompl_manip::KinematicsData data(*problem.robot);
+        ompl::RNG rng(42);
+        Eigen::VectorXd q;
+        const ompl_manip::Pose target = problem.objectPose(p) * problem.gripperInObject(g);
+        if (!ik.solve(target, seed, rng, data, q))
+            throw std::runtime_error("ReplayFixture: no IK solution for a grasp configuration");
+        return q;
+    }
+
+    /** \brief \e q with the wrist slide (variable 2 of the SCARA) raised to \e slide metres. */
+    inline Eigen::VectorXd lifted(Eigen::VectorXd q, double slide = 0.04)
+    {
+        q[2] = slide;
+        return q;
+    }
+
+    inline ReplayFixture makeReplayFixture(const std::string &problemFile)
+    {
+        using namespace ompl_manip;
+        ReplayFixture f;
+        f.problem = loadProblem(problemFile);
+        const ManipulationProblem &pb = *f.problem;
+        Placement middle;
+        middle.region = 0;
+        middle.x = 0.35;
+        middle.y = 0.25;
+        middle.theta = 0.0;
+        Grasp centre;
+        centre.graspClass = 0;
+        centre.params = Eigen::VectorXd::Zero(2);
+        Grasp shifted = centre;
+        shifted.params << 0.12, 0.3;
+
+        const Eigen::VectorXd q0 = pb.start.robot;
+        const Eigen::VectorXd pick = graspConfiguration(pb, pb.start.object, centre, q0);
+        const Eigen::VectorXd drop = graspConfiguration(pb, middle, centre, pick);
+        const Eigen::VectorXd regrasp = graspConfiguration(pb, middle, shifted, drop);
+        const Eigen::VectorXd place = graspConfiguration(pb, pb.goal.object, shifted, regrasp);
+        const Eigen::VectorXd q1 = pb.goal.robot;
+
+        PathSegment s;
+        s.kind = PathSegment::Kind::Transit;
+        s.placement = pb.start.object;
+        s.waypoints = {q0, lifted(pick), pick};
+        f.path.segments.push_back(s);
+
+        s = PathSegment();
+        s.kind = PathSegment::Kind::Transfer;
+        s.grasp = centre;
+        s.waypoints = {pick, lifted(pick), lifted(drop), drop};
+        f.path.segments.push_back(s);
+
+        s = PathSegment();
+        s.kind = PathSegment::Kind::Transit;
+        s.placement = middle;
+        s.waypoints = {drop, lifted(drop), lifted(regrasp), regrasp};
+        f.path.segments.push_back(s);
+
+        s = PathSegment();
+        s.kind = PathSegment::Kind::Transfer;
+        s.grasp = shifted;
+        s.waypoints = {regrasp, lifted(regrasp), lifted(place), place};
+        f.path.segments.push_back(s);
+
+        s = PathSegment();
+        s.kind = PathSegment::Kind::Transit;
+        s.placement = pb.goal.object;
+        s.waypoints = {place, lifted(place), q1};
+        f.path.segments.push_back(s);
+        f.path.info["source"] = "hand-made test path (tests/io/ReplayFixture.h)";
+        return f;
+    }
+}  // namespace ompl_manip_test

@@ -1,0 +1,330 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Path JSON (docs/path-format.md): round trip, and each malformed file gives its InputError naming file and key.
+#include <gtest/gtest.h>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <unistd.h>
+#include "ompl_manip/kinematics/Kinematics.h"
+#include "ompl_manip/path/ManipulationPath.h"
+#include "ompl_manip/path/PathValidator.h"
+#include "ompl_manip/util/Exception.h"
+#include "path/gantry_paths.h"
+
+using namespace ompl_manip;
+using Json = nlohmann::ordered_json;
+
+namespace
+{
+    class PathJsonTest : public ::testing::Test
+    {
+    protected:
+        static void SetUpTestSuite()
+        {
+            problem_ = loadProblem(gantry::problemFile());
+            dir_ = std::filesystem::temp_directory_path() /
+                   ("ompl_manip_test_path_json_" + std::to_string(static_cast<long>(getpid())));
+            std::filesystem::create_directories(dir_);
+        }
+        static void TearDownTestSuite()
+        {
+            std::error_code ec;
+            std::filesystem::remove_all(dir_, ec);
+            problem_.reset();
+        }
+
+        static std::string file(const std::string &name)
+        {
+            return (dir_ / name).string();
+        }
+
+        static std::string writeText(const std::string &name, const std::string &text)
+        {
+            const std::string f = file(name);
+            std::ofstream(f, std::ios::binary) << text;
+            return f;
+        }
+
+        /** The valid 5-segment path as a JSON document, to corrupt. */
+        static Json validJson()
+        {
+            return Json::parse(pathToJson(*problem_, gantry::withRegrasp(gantry::placement(0.1, 0.4, -0.5))));
+        }
+
+        /** Writes \e j as \e name and expects readPathJson to throw InputError with that file, \e key and a
+            message containing \e message. */
+        static void expectError(const std::string &name, const Json &j, const std::string &key,
+                                const std::string &message)
+        {
+            expectErrorText(name, j.dump(1), key, message);
+        }
+
+        static void expectErrorText(const std::string &name, const std::string &text, const std::string &key,
+                                    const std::string &message, int line = 0)
+        {
+            const std::string f = writeText(name, text);
+            try
+            {
+                readPathJson(*problem_, f);
+                ADD_FAILURE() << name << ": no InputError";
+            }
+            catch (const InputError &e)
+            {
+                EXPECT_EQ(e.file(), f) << e.what();
+                EXPECT_EQ(e.key(), key) << e.what();
+                EXPECT_NE(e.message().find(message), std::string::npos)
+                    << name << ": message '" << e.message() << "' lacks '" << message << "'";
+                if (line > 0)
+                {
+                    EXPECT_EQ(e.line(), line) << e.what();
+                }
+                EXPECT_NE(std::string(e.what()).find(f), std::string::npos) << e.what();
+            }
+        }
+
+        static ManipulationProblem::Ptr problem_;
+        static std::filesystem::path dir_;
+    };
+    ManipulationProblem::Ptr PathJsonTest::problem_;
+    std::filesystem::path PathJsonTest::dir_;
+
+    void expectSamePath(const ManipulationPath &a, const ManipulationPath &b)
+    {
+        ASSERT_EQ(a.segments.size(), b.segments.size());
+        for (std::size_t s = 0; s < a.segments.size(); ++s)
+        {
+            const PathSegment &x = a.segments[s], &y = b.segments[s];
+            EXPECT_EQ(x.kind, y.kind) << s;
+            if (x.kind == PathSegment::Kind::Transit)
+            {
+                EXPECT_EQ(x.placement.region, y.placement.region) << s;
+                EXPECT_EQ(x.placement.x, y.placement.x) << s;
+                EXPECT_EQ(x.placement.y, y.placement.y) << s;
+                EXPECT_EQ(x.placement.theta, y.placement.theta) << s;
+            }
+            else
+            {
+                EXPECT_EQ(x.grasp.graspClass, y.grasp.graspClass) << s;
+                EXPECT_EQ(x.grasp.params, y.grasp.params) << s;
+            }
+            ASSERT_EQ(x.waypoints.size(), y.waypoints.size()) << s;
+            for (std::size_t i = 0; i < x.waypoints.size(); ++i)
+                EXPECT_EQ(x.waypoints[i], y.waypoints[i]) << s << " " << i;  // bit-exact: JSON keeps 17 digits
+        }
+        EXPECT_EQ(a.info, b.info);
+    }
+}  // namespace
+
+TEST_F(PathJsonTest, RoundTripIsExact)
+{
+    ManipulationPath path = gantry::withRegrasp(gantry::placement(0.1, 0.4, -0.5));
+    path.info["time cgcp REAL"] = "0.125";
+    path.segments[0].waypoints[1][3] = 1.0 / 3.0;  // a value without a short decimal form
+    const std::string f = file("roundtrip.path.json");
+    writePathJson(*problem_, path, f);
+    const ManipulationPath back = readPathJson(*problem_, f);
+    expectSamePath(path, back);
+    EXPECT_EQ(pathToJson(*problem_, back), pathToJson(*problem_, path));
+}
+
+TEST_F(PathJsonTest, DocumentHoldsTheDocumentedFields)
+{
+    const ManipulationPath path = gantry::withRegrasp(gantry::placement(0.1, 0.4, -0.5));
+    const Json j = Json::parse(pathToJson(*problem_, path));
+    EXPECT_EQ(j["format"], "ompl_manip.path");
+    EXPECT_EQ(j["version"], 1);
+    EXPECT_EQ(j["problem"]["name"], "validator_gantry");
+    EXPECT_EQ(j["problem"]["file"], problem_->sourceFile);
+    EXPECT_EQ(j["robot"]["name"], "validator_gantry");
+    EXPECT_EQ(j["robot"]["joints"], Json(problem_->group->variableNames()));
+    ASSERT_EQ(j["segments"].size(), 5u);
+    EXPECT_EQ(j["segments"][0]["kind"], "transit");
+    EXPECT_EQ(j["segments"][0]["placement"]["region"], "table");
+    EXPECT_EQ(j["segments"][0]["placement"]["x"], -0.3);
+    // object_pose = objectPose(placement): (x, y, 0.02 + 0.002), Rz(theta) -> quat (1, 0, 0, 0) at theta 0.
+    EXPECT_NEAR(j["segments"][2]["object_pose"]["xyz"][2].get<double>(), 0.022, 1e-15);
+    EXPECT_NEAR(j["segments"][2]["object_pose"]["quat_wxyz"][0].get<double>(), std::cos(-0.25), 1e-15);
+    EXPECT_NEAR(j["segments"][2]["object_pose"]["quat_wxyz"][3].get<double>(), std::sin(-0.25), 1e-15);
+    EXPECT_EQ(j["segments"][1]["kind"], "transfer");
+    EXPECT_EQ(j["segments"][1]["grasp"]["class"], "top");
+    EXPECT_EQ(j["segments"][1]["grasp"]["params"]["slide"], 0.03);
+    EXPECT_EQ(j["segments"][1]["grasp"]["params"]["twist"], 0.1);
+    EXPECT_NEAR(j["segments"][1]["gripper_in_object"]["xyz"][0].get<double>(), 0.03, 1e-15);
+    EXPECT_EQ(j["segments"][1]["waypoints"].size(), 4u);
+    EXPECT_EQ(j["segments"][1]["waypoints"][0].size(), 4u);
+    EXPECT_EQ(j["info"]["planner"], "hand-made");
+    EXPECT_EQ(j["summary"]["segments"], 5);
+    EXPECT_EQ(j["summary"]["transits"], 3);
+    EXPECT_EQ(j["summary"]["transfers"], 2);
+    EXPECT_EQ(j["summary"]["regrasps"], 1);
+    EXPECT_DOUBLE_EQ(j["summary"]["length"].get<double>(), path.length());
+}
+
+TEST_F(PathJsonTest, LengthCountsAndObjectPoses)
+{
+    const ManipulationPath path = gantry::pickPlace(gantry::grasp(0.0, 0.0));
+    // Closed form: home (0,0,0.3,0) -> (-0.3,0,0.3,0) -> (-0.3,0,0.022,0) | up 0.278, (0.6, 0.2, 0, pi/2), down
+    // 0.278 | up 0.278, (0.3, 0.2, 0, pi/2) back home.
+    const double carry = std::sqrt(0.6 * 0.6 + 0.2 * 0.2 + M_PI * M_PI / 4);
+    const double back = std::sqrt(0.3 * 0.3 + 0.2 * 0.2 + M_PI * M_PI / 4);
+    EXPECT_NEAR(path.segments[0].length(), 0.3 + 0.278, 1e-12);
+    EXPECT_NEAR(path.segments[1].length(), 2 * 0.278 + carry, 1e-12);
+    EXPECT_NEAR(path.length(), 0.3 + 4 * 0.278 + carry + back, 1e-12);
+    EXPECT_EQ(path.numTransfers(), 1u);
+    EXPECT_EQ(path.numRegrasps(), 0u);
+    ManipulationPath two = path;
+    two.segments.insert(two.segments.begin() + 2, two.segments[1]);  // consecutive transfers: still no regrasp
+    EXPECT_EQ(two.numRegrasps(), 0u);
+    EXPECT_EQ(gantry::withRegrasp(gantry::placement(0.1, 0.4, -0.5)).numRegrasps(), 1u);
+
+    KinematicsData data(*problem_->robot);
+    // Transit: the placement's pose; transfer: FK of the gantry (closed form Trans(q0, q1, q2) Rz(q3)) * grasp^-1.
+    const Pose p0 = path.objectPoseAt(*problem_, data, 0, 1);
+    EXPECT_TRUE(p0.isApprox(problem_->objectPose(gantry::startPlacement()), 1e-12));
+    const Pose lifted = path.objectPoseAt(*problem_, data, 1, 2);
+    EXPECT_NEAR(lifted.translation().x(), 0.3, 1e-12);
+    EXPECT_NEAR(lifted.translation().y(), 0.2, 1e-12);
+    EXPECT_NEAR(lifted.translation().z(), 0.3, 1e-12);
+    EXPECT_NEAR(std::atan2(lifted.rotation()(1, 0), lifted.rotation()(0, 0)), M_PI / 2, 1e-12);
+    EXPECT_THROW(path.objectPoseAt(*problem_, data, 3, 0), Exception);
+}
+
+TEST_F(PathJsonTest, MalformedFilesGiveTheirInputError)
+{
+    Json j = validJson();
+    j["version"] = 2;
+    expectError("version.json", j, "version", "expected 1");
+
+    j = validJson();
+    j["format"] = "something.else";
+    expectError("format.json", j, "format", "expected \"ompl_manip.path\"");
+
+    j = validJson();
+    j["segments"][2]["placement"]["region"] = "shelf";
+    expectError("region.json", j, "segments[2].placement.region", "(table), got 'shelf'");
+
+    j = validJson();
+    j["segments"][1]["grasp"]["class"] = "side";
+    expectError("class.json", j, "segments[1].grasp.class", "(top), got 'side'");
+
+    j = validJson();
+    j["segments"][1]["grasp"]["params"].erase("twist");
+    expectError("param.json", j, "segments[1].grasp.params.twist", "missing required key");
+
+    j = validJson();
+    j["segments"][3]["kind"] = "carry";
+    expectError("kind.json", j, "segments[3].kind", "expected \"transit\" or \"transfer\", got \"carry\"");
+
+    j = validJson();
+    j["segments"][1]["waypoints"][2].erase(3);
+    expectError("size.json", j, "segments[1].waypoints[2]", "expected 4 joint values (x, y, z, yaw), got 3");
+
+    j = validJson();
+    j["segments"][0]["waypoints"][1][2] = std::nan("");  // written as null
+    expectError("nan.json", j, "segments[0].waypoints[1][2]", "expected a finite number, got null");
+
+    j = validJson();
+    j["segments"][0]["waypoints"][1][2] = "0.3";
+    expectError("string.json", j, "segments[0].waypoints[1][2]", "expected a finite number, got the string \"0.3\"");
+
+    j = validJson();
+    j["segments"][1].erase("grasp");
+    expectError("missing.json", j, "segments[1].grasp", "missing required key");
+
+    j = validJson();
+    j["segments"][4]["waypoint"] = j["segments"][4]["waypoints"];
+    expectError("typo.json", j, "segments[4].waypoint", "unknown key (allowed keys:");
+
+    j = validJson();
+    j["segments"][4]["waypoints"] = Json::array();
+    expectError("empty.json", j, "segments[4].waypoints", "expected at least one waypoint");
+
+    j = validJson();
+    j["robot"]["joints"][1] = "why";
+    expectError("joints.json", j, "robot.joints", "expected the group joints [x, y, z, yaw], got [x, why, z, yaw]");
+
+    j = validJson();
+    j["problem"]["name"] = "other";
+    expectError("problem.json", j, "problem.name", "expected 'validator_gantry' (the problem given), got 'other'");
+
+    j = validJson();
+    j["segments"][0]["object_pose"]["xyz"][0] = 0.5;
+    expectError("pose.json", j, "segments[0].object_pose", "does not match the object pose of the placement");
+
+    j = validJson();
+    j["segments"][1]["gripper_in_object"]["quat_wxyz"] = {0.6, 0.0, 0.0, 0.6};
+    expectError("quat.json", j, "segments[1].gripper_in_object.quat_wxyz", "expected a unit quaternion");
+
+    j = validJson();
+    j["summary"]["regrasps"] = 0;
+    expectError("summary.json", j, "summary.regrasps", "expected 1 (counted in segments), got 0");
+
+    j = validJson();
+    j["segments"][0]["waypoints"][0][0] = 0.01;
+    expectError("length.json", j, "summary.length", "(sum of the joint-space distances between waypoints)");
+
+    j = validJson();
+    j["info"]["n"] = 3;
+    expectError("info.json", j, "info.n", "expected a string, got 3");
+
+    j = validJson();
+    j.erase("summary");
+    expectError("nosummary.json", j, "summary", "missing required key");
+
+    expectErrorText("notjson.json", "{\n  \"format\": \"ompl_manip.path\",\n  \"version\": 1,,\n}", "",
+                    "expected a JSON document", 3);
+    expectErrorText("literal_nan.json", "[NaN]", "", "expected a JSON document", 1);
+    expectErrorText("overflow.json", "[1e999]", "", "number overflow");
+    expectErrorText("array.json", "[1, 2]", "", "expected an object, got an array of 2 elements");
+}
+
+TEST_F(PathJsonTest, MissingFileAndUnwritableFile)
+{
+    const std::string f = file("does_not_exist.json");
+    try
+    {
+        readPathJson(*problem_, f);
+        ADD_FAILURE() << "no InputError";
+    }
+    catch (const InputError &e)
+    {
+        EXPECT_EQ(e.file(), f);
+        EXPECT_EQ(e.message(), "cannot open the file for reading");
+    }
+    EXPECT_THROW(writePathJson(*problem_, gantry::pickPlace(), file("no_such_dir/x.json")), Exception);
+    ManipulationPath bad = gantry::pickPlace();
+    bad.segments[0].waypoints[0][0] = std::nan("");
+    EXPECT_THROW(pathToJson(*problem_, bad), Exception);
+}
+
+TEST_F(PathJsonTest, ResourcePathFilesMatchTheHandMadePaths)
+{
+    // tests/resources/paths/ (used by the CLI tests) hold exactly the fixture's paths.
+    const ManipulationPath valid = readPathJson(*problem_, ompl_manip_test::resource("paths/validator_gantry.path.json"));
+    ManipulationPath expected = gantry::pickPlace();
+    expected.info["source"] = "tests/path/gantry_paths.h: gantry::pickPlace()";
+    expectSamePath(valid, expected);
+    EXPECT_TRUE(validatePath(*problem_, valid).valid);
+
+    const ManipulationPath colliding =
+        readPathJson(*problem_, ompl_manip_test::resource("paths/validator_gantry_collision.path.json"));
+    const PathValidationReport r = validatePath(*problem_, colliding);
+    EXPECT_FALSE(r.valid);
+    ASSERT_EQ(r.errors.size(), 1u);
+    EXPECT_EQ(r.errors[0].rfind("segments[2] motion waypoints[2] -> waypoints[3]: collision between", 0), 0u)
+        << r.errors[0];
+
+    const std::string bad = ompl_manip_test::resource("paths/validator_gantry_bad_region.path.json");
+    try
+    {
+        readPathJson(*problem_, bad);
+        ADD_FAILURE() << "no InputError";
+    }
+    catch (const InputError &e)
+    {
+        EXPECT_EQ(e.key(), "segments[2].placement.region");
+        EXPECT_EQ(e.file(), bad);
+    }
+}

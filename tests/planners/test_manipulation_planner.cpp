@@ -1,0 +1,303 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// ManipulationPlanner on the test problems (SCARA-like 4-DOF arm + bar on a table): solutions re-checked by the
+// independent path validator and by OMPL's PathGeometric::check(), OMPL planner contract, Benchmark properties.
+#include <gtest/gtest.h>
+#include <algorithm>
+#include <chrono>
+#include <cstdlib>
+#include <ompl/base/goals/GoalState.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/PathSimplifier.h>
+#include <ompl/tools/benchmark/Benchmark.h>
+#include <ompl/util/Console.h>
+#include "ompl_manip/path/PathValidator.h"
+#include "ompl_manip/planners/ManipulationPlanner.h"
+#include "ompl_manip/spaces/ManipulationStateSpace.h"
+#include "ompl_manip/util/Exception.h"
+#include "test_util.h"
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+using namespace ompl_manip;
+
+namespace
+{
+    ManipulationProblem::Ptr load(const std::string &name)
+    {
+        return loadProblem(ompl_manip_test::resource("problems/" + name + ".yaml"));
+    }
+
+    struct RunResult
+    {
+        ob::PlannerStatus status;
+        double seconds;
+    };
+
+    RunResult solve(ManipulationSetup &setup, double seconds)
+    {
+        const auto t0 = std::chrono::steady_clock::now();
+        const ob::PlannerStatus st = setup.solve(seconds);
+        return {st, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()};
+    }
+
+    /** Every check a solution must pass: the independent validator, PathGeometric::check(), and the same after
+        OMPL's PathSimplifier and PathGeometric::interpolate(). */
+    void expectValidSolution(ManipulationSetup &setup)
+    {
+        const ManipulationProblem &problem = *setup.problem();
+        const ManipulationPath &mp = setup.manipulationPath();
+        ASSERT_FALSE(mp.segments.empty());
+        const PathValidationReport report = validatePath(problem, mp);
+        std::string errors;
+        for (const std::string &e : report.errors)
+            errors += e + "\n";
+        EXPECT_TRUE(report.valid) << errors;
+
+        auto &ss = setup.simpleSetup();
+        ASSERT_TRUE(ss.haveExactSolutionPath());
+        og::PathGeometric path = ss.getSolutionPath();
+        EXPECT_TRUE(path.check());
+        // starts and ends at the query states
+        const ob::SpaceInformationPtr &si = setup.spaceInformation();
+        EXPECT_LT(si->distance(path.getState(0), ss.getProblemDefinition()->getStartState(0)), 1e-6);
+        const auto *goal = ss.getProblemDefinition()->getGoal()->as<ob::GoalState>();
+        EXPECT_LT(si->distance(path.getState(path.getStateCount() - 1), goal->getState()), 1e-6);
+
+        og::PathGeometric simplified = path;
+        og::PathSimplifier simplifier(si);
+        simplifier.reduceVertices(simplified);
+        simplifier.shortcutPath(simplified);
+        EXPECT_TRUE(simplified.check());
+        EXPECT_LE(simplified.length(), path.length() + 1e-9);
+        simplified.interpolate();
+        EXPECT_TRUE(simplified.check());
+        // interpolation states keep the modes: each consecutive pair is a transit or a transfer
+        const auto *space = si->getStateSpace()->as<ManipulationStateSpace>();
+        for (std::size_t i = 1; i < simplified.getStateCount(); ++i)
+            EXPECT_NE(space->classify(simplified.getState(i - 1), simplified.getState(i)),
+                      ManipulationStateSpace::Motion::Other)
+                << "state " << i;
+    }
+}  // namespace
+
+class PlannerTest : public ::testing::Test
+{
+protected:
+    void SetUp() override
+    {
+        ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    }
+};
+
+TEST_F(PlannerTest, PickPlaceSolvedAndValid)
+{
+    ManipulationSetup setup(load("pick_place"));
+    setup.applyParameters();
+    const RunResult r = solve(setup, 5.0);
+    ASSERT_EQ(r.status, ob::PlannerStatus::EXACT_SOLUTION);
+    expectValidSolution(setup);
+    const ManipulationStatistics st = setup.planner()->statistics();
+    EXPECT_GE(st.nodes, 2u);
+    EXPECT_GE(setup.manipulationPath().numTransfers(), 1u);
+}
+
+TEST_F(PlannerTest, RegraspSolvedWithRegrasp)
+{
+    ManipulationSetup setup(load("regrasp"));
+    setup.applyParameters();
+    const RunResult r = solve(setup, 10.0);
+    ASSERT_EQ(r.status, ob::PlannerStatus::EXACT_SOLUTION);
+    expectValidSolution(setup);
+    EXPECT_GE(setup.manipulationPath().numRegrasps(), 1u);
+}
+
+TEST_F(PlannerTest, InfeasibleNotSolvedWithinLimit)
+{
+    ManipulationSetup setup(load("infeasible"));
+    setup.applyParameters();
+    const RunResult r = solve(setup, 2.0);
+    EXPECT_NE(r.status, ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_TRUE(r.status == ob::PlannerStatus::TIMEOUT || r.status == ob::PlannerStatus::ABORT) << r.status.asString();
+    EXPECT_LT(r.seconds, 2.0 + 1.0);
+    EXPECT_TRUE(setup.manipulationPath().segments.empty());
+}
+
+TEST_F(PlannerTest, SameSeedSamePath)
+{
+    auto problem = load("pick_place");
+    std::vector<std::vector<Eigen::VectorXd>> runs;
+    for (int k = 0; k < 2; ++k)
+    {
+        ManipulationSetup setup(problem);
+        ASSERT_EQ(setup.solve(5.0), ob::PlannerStatus::EXACT_SOLUTION);
+        std::vector<Eigen::VectorXd> w;
+        for (const PathSegment &s : setup.manipulationPath().segments)
+            w.insert(w.end(), s.waypoints.begin(), s.waypoints.end());
+        runs.push_back(w);
+    }
+    ASSERT_EQ(runs[0].size(), runs[1].size());
+    for (std::size_t i = 0; i < runs[0].size(); ++i)
+        EXPECT_EQ(runs[0][i], runs[1][i]) << "waypoint " << i;
+}
+
+TEST_F(PlannerTest, SolveClearSolveAndContinue)
+{
+    ManipulationSetup setup(load("pick_place"));
+    auto planner = setup.planner();
+    auto &ss = setup.simpleSetup();
+    ASSERT_EQ(ss.solve(5.0), ob::PlannerStatus::EXACT_SOLUTION);
+    const std::size_t nodes1 = planner->graph().numNodes();
+    EXPECT_GT(nodes1, 2u);
+    // solving again continues with the same graph
+    ss.getProblemDefinition()->clearSolutionPaths();
+    ASSERT_EQ(ss.solve(5.0), ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_GE(planner->graph().numNodes(), nodes1);
+    // clear, then solve from scratch
+    ss.clear();
+    EXPECT_EQ(planner->graph().numNodes(), 0u);
+    ASSERT_EQ(ss.solve(5.0), ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_TRUE(ss.getSolutionPath().check());
+}
+
+TEST_F(PlannerTest, TerminationConditionAlreadyTrue)
+{
+    ManipulationSetup setup(load("pick_place"));
+    auto &ss = setup.simpleSetup();
+    ss.setup();
+    const auto t0 = std::chrono::steady_clock::now();
+    const ob::PlannerStatus st = ss.getPlanner()->solve(ob::PlannerTerminationCondition([] { return true; }));
+    const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    EXPECT_EQ(st, ob::PlannerStatus::TIMEOUT);
+    EXPECT_LT(dt, 0.1);
+}
+
+TEST_F(PlannerTest, StartInCollisionIsInvalidStart)
+{
+    ManipulationSetup setup(load("pick_place"));
+    auto &ss = setup.simpleSetup();
+    const auto *space = setup.spaceInformation()->getStateSpace()->as<ManipulationStateSpace>();
+    const ManipulationProblem &pb = *setup.problem();
+    Eigen::VectorXd q = pb.start.robot;
+    q[2] = 0.30;  // wrist slide fully down: the gripper goes through the table
+    ob::ScopedState<> start(setup.spaceInformation()), goal(setup.spaceInformation());
+    space->setAtRest(start.get(), q, pb.start.object);
+    space->setAtRest(goal.get(), pb.goal.robot, pb.goal.object);
+    ASSERT_FALSE(setup.spaceInformation()->isValid(start.get()));
+    ss.setStartAndGoalStates(start, goal);
+    EXPECT_EQ(ss.solve(1.0), ob::PlannerStatus::INVALID_START);
+    // and a goal in collision
+    space->setAtRest(start.get(), pb.start.robot, pb.start.object);
+    Eigen::VectorXd qg = pb.goal.robot;
+    qg[2] = 0.30;
+    space->setAtRest(goal.get(), qg, pb.goal.object);
+    ss.setStartAndGoalStates(start, goal);
+    EXPECT_EQ(ss.solve(1.0), ob::PlannerStatus::INVALID_GOAL);
+}
+
+TEST_F(PlannerTest, UnknownParameterIsInputError)
+{
+    auto problem = load("pick_place");
+    ManipulationSetup setup(problem);
+    try
+    {
+        setup.applyParameters({{"no_such_param", "1"}});
+        FAIL() << "expected InputError";
+    }
+    catch (const InputError &e)
+    {
+        EXPECT_EQ(e.file(), problem->sourceFile);
+        EXPECT_NE(std::string(e.what()).find("no_such_param"), std::string::npos) << e.what();
+    }
+    EXPECT_THROW(setup.applyParameters({{"transit_planner", "NoSuchPlanner"}}), InputError);
+    EXPECT_THROW(setup.applyParameters({{"max_ntry", "many"}}), InputError);
+    // known ones are applied, sub-planner parameters included under their prefix
+    setup.applyParameters({{"max_ntry", "42"}, {"transit_planner", "PRM"}, {"transit_planner.max_nearest_neighbors", "7"}});
+    EXPECT_EQ(setup.planner()->params().getParam("max_ntry")->getValue(), "42");
+    EXPECT_EQ(setup.planner()->params().getParam("transit_planner")->getValue(), "PRM");
+    EXPECT_EQ(setup.planner()->params().getParam("transit_planner.max_nearest_neighbors")->getValue(), "7");
+    EXPECT_TRUE(setup.planner()->params().hasParam("transfer_planner.range"));
+}
+
+TEST_F(PlannerTest, RunsUnderBenchmarkWithRunProperties)
+{
+    ManipulationSetup setup(load("pick_place"));
+    ompl::tools::Benchmark b(setup.simpleSetup(), "test");
+    b.addPlanner(setup.planner());
+    b.setPostRunEvent(&ManipulationPlanner::postRunEvent);
+    ompl::tools::Benchmark::Request req(5.0, 1024.0, 1);
+    req.displayProgress = false;
+    req.simplify = false;
+    b.benchmark(req);
+    const auto &exp = b.getRecordedExperimentData();
+    ASSERT_EQ(exp.planners.size(), 1u);
+    ASSERT_EQ(exp.planners[0].runs.size(), 1u);
+    const auto &run = exp.planners[0].runs[0];
+    for (const char *key : {"nodes INTEGER", "components INTEGER", "manipulation paths INTEGER", "regrasps INTEGER",
+                            "time cgcp REAL", "time transit REAL", "time transfer REAL", "path segments INTEGER"})
+        EXPECT_EQ(run.count(key), 1u) << key;
+    ASSERT_EQ(run.count("solved BOOLEAN"), 1u);
+    EXPECT_EQ(run.at("solved BOOLEAN"), "1");
+    EXPECT_EQ(run.at("correct solution BOOLEAN"), "1");
+    EXPECT_GT(std::stoi(run.at("nodes INTEGER")), 0);
+    EXPECT_GT(std::stoi(run.at("path segments INTEGER")), 0);
+}
+
+TEST_F(PlannerTest, PlannerDataTagsComponentsAndEdgeKinds)
+{
+    ManipulationSetup setup(load("pick_place"));
+    ASSERT_EQ(setup.solve(5.0), ob::PlannerStatus::EXACT_SOLUTION);
+    ob::PlannerData data(setup.spaceInformation());
+    setup.planner()->getPlannerData(data);
+    const ManipulationGraph &g = setup.planner()->graph();
+    ASSERT_EQ(data.numVertices(), g.numNodes());
+    EXPECT_EQ(data.numStartVertices(), 1u);
+    EXPECT_EQ(data.numGoalVertices(), 1u);
+    // start and goal are in the same component in a solved graph
+    EXPECT_EQ(data.getStartVertex(0).getTag(), data.getGoalVertex(0).getTag());
+    std::size_t transit = 0;
+    for (unsigned int v = 0; v < data.numVertices(); ++v)
+    {
+        std::vector<unsigned int> out;
+        data.getEdges(v, out);
+        for (unsigned int w : out)
+        {
+            const auto *e = dynamic_cast<const ManipulationGraphEdge *>(&data.getEdge(v, w));
+            ASSERT_NE(e, nullptr);
+            transit += e->kind == ManipulationEdgeKind::Transit ? 1 : 0;
+        }
+    }
+    EXPECT_GE(transit, 2u);  // start and goal are linked by transit paths
+}
+
+// Success rate and median time over 20 seeds for each test problem (run with --gtest_also_run_disabled_tests).
+TEST_F(PlannerTest, DISABLED_Statistics)
+{
+    for (const char *name : {"pick_place", "regrasp", "infeasible"})
+    {
+        auto problem = load(name);
+        std::vector<double> times;
+        int solved = 0;
+        unsigned int regrasps = 0;
+        const int runs = std::getenv("OMPL_MANIP_RUNS") ? std::atoi(std::getenv("OMPL_MANIP_RUNS")) : 20;
+        for (int seed = 1; seed <= runs; ++seed)
+        {
+            problem->seed = static_cast<unsigned long>(seed);
+            ManipulationSetup setup(problem);
+            setup.applyParameters();
+            const RunResult r = solve(setup, problem->timeLimit);
+            times.push_back(r.seconds);
+            if (r.status == ob::PlannerStatus::EXACT_SOLUTION)
+            {
+                const bool valid = validatePath(*problem, setup.manipulationPath()).valid;
+                solved += valid ? 1 : 0;
+                regrasps += setup.manipulationPath().numRegrasps();
+                if (!valid)
+                    std::printf("  seed %d: solution fails validatePath\n", seed);
+            }
+        }
+        std::sort(times.begin(), times.end());
+        std::printf("%s: solved %d/%zu, median time %.3f s (limit %.1f s), max %.3f s, mean regrasps %.2f\n", name,
+                    solved, times.size(), times[times.size() / 2], problem->timeLimit, times.back(),
+                    solved ? double(regrasps) / solved : 0.0);
+    }
+}

@@ -1,0 +1,456 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// loadProblem(): the documented example and the test problems load; every class of bad input gives its documented
+// InputError (file, key path, message text, 1-based line).
+#include <gtest/gtest.h>
+#include <unistd.h>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <string>
+#include "ompl_manip/problem/ManipulationProblem.h"
+#include "ompl_manip/util/Exception.h"
+#include "test_util.h"
+
+using namespace ompl_manip;
+namespace fs = std::filesystem;
+
+namespace
+{
+    /** A valid problem; the error tests change one thing in it. The URDF path is filled in by text(). */
+    const char *const kBase = R"(name: base
+robot:
+  urdf: @URDF@
+  group:
+    base_link: base_link
+    tip_link: gripper
+    fixed: {finger_joint: 0.0}
+  gripper:
+    offset: {xyz: [0, 0, -0.07], rpy: [0, 0, 0]}
+object:
+  name: bar
+  shapes:
+    - {box: [0.6, 0.04, 0.04]}
+scene:
+  - name: table
+    shapes:
+      - {box: [2.4, 2.4, 0.05]}
+    pose: {xyz: [0.2, 0.2, -0.025], rpy: [0, 0, 0]}
+grasps:
+  - name: along
+    base: {xyz: [0, 0, 0], rpy: [0, 0, 0]}
+    params:
+      - {name: along, translate: x, interval: [-0.25, 0.25]}
+      - {name: yaw, rotate: z, interval: [-0.5, 0.5]}
+placements:
+  - name: table
+    support: {xyz: [0, 0, 0], rpy: [0, 0, 0]}
+    stable: {xyz: [0, 0, 0.02], rpy: [0, 0, 0]}
+    x: [-0.9, 1.1]
+    y: [-0.9, 1.1]
+    theta: [-3.2, 3.2]
+    clearance: 0.002
+start:
+  robot: [-1.5, 1.2, 0.05, 0.0]
+  object: {region: table, x: 0.45, y: -0.25, theta: 0.4}
+goal:
+  robot: [1.8, -0.8, 0.05, 0.0]
+  object: {region: table, x: -0.15, y: 0.45, theta: -0.6}
+planner:
+  time_limit: 5
+  seed: 1
+)";
+
+    class ProblemLoaderTest : public ::testing::Test
+    {
+    protected:
+        void SetUp() override
+        {
+            dir_ = fs::temp_directory_path() /
+                   ("ompl_manip_problem_" + std::to_string(::getpid()) + "_" +
+                    ::testing::UnitTest::GetInstance()->current_test_info()->name());
+            fs::create_directories(dir_);
+        }
+        void TearDown() override
+        {
+            std::error_code ec;
+            fs::remove_all(dir_, ec);
+        }
+
+        static std::string base()
+        {
+            std::string s = kBase;
+            const std::string urdf = fs::absolute(ompl_manip_test::resource("urdf/test_scara_4dof.urdf")).string();
+            s.replace(s.find("@URDF@"), 6, urdf);
+            return s;
+        }
+        /** base() with the first occurrence of \e from replaced by \e to (which must exist). */
+        static std::string edit(const std::string &from, const std::string &to, std::string s = base())
+        {
+            const std::size_t p = s.find(from);
+            EXPECT_NE(p, std::string::npos) << "test bug: '" << from << "' not in the base problem";
+            if (p != std::string::npos)
+                s.replace(p, from.size(), to);
+            return s;
+        }
+        /** 1-based line of the first line of \e text containing \e marker. */
+        static int lineOf(const std::string &text, const std::string &marker)
+        {
+            const std::size_t p = text.find(marker);
+            if (p == std::string::npos)
+                return -1;
+            return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(p), '\n'));
+        }
+        std::string write(const std::string &text, const std::string &name = "problem.yaml")
+        {
+            const std::string path = (dir_ / name).string();
+            std::ofstream(path) << text;
+            return path;
+        }
+
+        /** Loads \e text, expects an InputError naming this file, \e key, a message containing \e message and, if
+            \e line > 0, that line. */
+        void expectError(const std::string &text, const std::string &key, const std::string &message, int line)
+        {
+            const std::string path = write(text);
+            try
+            {
+                loadProblem(path);
+                ADD_FAILURE() << "no error; expected " << key << ": " << message;
+            }
+            catch (const InputError &e)
+            {
+                EXPECT_EQ(e.file(), path) << e.what();
+                EXPECT_EQ(e.key(), key) << e.what();
+                EXPECT_NE(e.message().find(message), std::string::npos)
+                    << "message '" << e.message() << "' lacks '" << message << "'";
+                if (line > 0)
+                {
+                    EXPECT_EQ(e.line(), line) << e.what();
+                }
+                // what() is "FILE:LINE: KEY: MESSAGE".
+                EXPECT_EQ(std::string(e.what()).rfind(path + ":", 0), 0u) << e.what();
+            }
+            catch (const std::exception &e)
+            {
+                ADD_FAILURE() << "expected an InputError, got: " << e.what();
+            }
+        }
+
+        fs::path dir_;
+    };
+}  // namespace
+
+TEST_F(ProblemLoaderTest, BaseProblemLoads)
+{
+    const auto pb = loadProblem(write(base()));
+    EXPECT_EQ(pb->name, "base");
+    EXPECT_EQ(pb->group->dimension(), 4u);
+    EXPECT_EQ(pb->grasps.size(), 1u);
+    EXPECT_EQ(pb->grasps[0].params[1].kind, GraspParameter::Kind::Rotation);
+    EXPECT_EQ(pb->grasps[0].params[1].axis, 2);
+    EXPECT_DOUBLE_EQ(pb->grasps[0].params[0].lower, -0.25);
+    EXPECT_DOUBLE_EQ(pb->placements[0].clearance, 0.002);
+    EXPECT_DOUBLE_EQ(pb->start.object.theta, 0.4);
+    EXPECT_DOUBLE_EQ(pb->goal.robot[0], 1.8);
+    EXPECT_DOUBLE_EQ(pb->timeLimit, 5.0);
+    EXPECT_EQ(pb->seed, 1u);
+    ASSERT_TRUE(pb->collision);
+    ASSERT_EQ(pb->scene->bodies.size(), 1u);
+    EXPECT_EQ(pb->scene->bodies[0].body.name, "table");
+    EXPECT_NEAR(pb->scene->bodies[0].pose.translation().z(), -0.025, 1e-15);
+    EXPECT_NEAR(pb->group->tipOffset().translation().z(), -0.07, 1e-15);
+}
+
+TEST_F(ProblemLoaderTest, DocumentedExampleLoads)
+{
+    const std::string file = std::string(OMPL_MANIP_SOURCE_DIR) + "/docs/example-problem.yaml";
+    const auto pb = loadProblem(file);
+    EXPECT_EQ(pb->name, "example");
+    EXPECT_EQ(pb->sourceFile, file);
+    EXPECT_EQ(pb->robot->name(), "test_scara_4dof");
+    EXPECT_EQ(pb->group->dimension(), 4u);
+    EXPECT_EQ(pb->group->gripperLinks().size(), 3u);
+    EXPECT_EQ(pb->object->name, "bar");
+    ASSERT_EQ(pb->scene->bodies.size(), 4u);
+    EXPECT_EQ(pb->scene->bodies[1].body.geometries.size(), 2u);
+    EXPECT_EQ(pb->scene->bodies[1].body.geometries[0].shape.type, Shape::Type::Cylinder);
+    EXPECT_EQ(pb->scene->bodies[1].body.geometries[1].shape.type, Shape::Type::Sphere);
+    ASSERT_EQ(pb->scene->bodies[2].body.geometries.size(), 1u);
+    const Shape &mesh = pb->scene->bodies[2].body.geometries[0].shape;
+    ASSERT_EQ(mesh.type, Shape::Type::Mesh);
+    ASSERT_TRUE(mesh.mesh);
+    EXPECT_EQ(mesh.mesh->triangles.size(), 4u);
+    double zmax = 0.0;
+    for (const auto &v : mesh.mesh->vertices)
+        zmax = std::max(zmax, v.z());
+    EXPECT_NEAR(zmax, 0.2, 1e-6);  // scale [1, 1, 2] applied (assimp stores floats)
+    EXPECT_EQ(pb->scene->bodies[3].body.name, "spare_bar");  // URDF body renamed by the problem
+    ASSERT_EQ(pb->grasps.size(), 2u);
+    EXPECT_EQ(pb->grasps[1].dimension(), 1u);
+    EXPECT_NEAR(pb->grasps[1].base.linear()(0, 0), -1.0, 1e-12);
+    EXPECT_EQ(pb->seed, 42u);
+    EXPECT_EQ(pb->plannerParams.at("max_nodes"), "200");
+    EXPECT_TRUE(pb->collisionOptions.robotMeshesAsConvexHulls);
+    // fixed: finger_joint = 0 is a full-configuration entry outside the group.
+    EXPECT_EQ(pb->group->fixedConfiguration().size(), static_cast<Eigen::Index>(pb->robot->numVariables()));
+}
+
+TEST_F(ProblemLoaderTest, TestProblemsLoad)
+{
+    for (const char *name : {"pick_place", "regrasp", "infeasible"})
+    {
+        SCOPED_TRACE(name);
+        const auto pb = loadProblem(ompl_manip_test::resource(std::string("problems/") + name + ".yaml"));
+        EXPECT_EQ(pb->name, name);
+        EXPECT_EQ(pb->group->dimension(), 4u);
+        EXPECT_TRUE(pb->collision);
+    }
+}
+
+TEST_F(ProblemLoaderTest, SharedDataVariableAndFixedValuesAndQuaternions)
+{
+    // ${OMPL_MANIP_SHARED_DATA} expands to the environment variable.
+    const std::string urdfDir = fs::absolute(ompl_manip_test::resource("urdf")).string();
+    ::setenv("OMPL_MANIP_SHARED_DATA", urdfDir.c_str(), 1);
+    std::string text = base();
+    const std::string urdf = fs::absolute(ompl_manip_test::resource("urdf/test_scara_4dof.urdf")).string();
+    text.replace(text.find(urdf), urdf.size(), "${OMPL_MANIP_SHARED_DATA}/test_scara_4dof.urdf");
+    text = edit("fixed: {finger_joint: 0.0}", "fixed: {finger_joint: 0.005}", text);
+    text = edit("offset: {xyz: [0, 0, -0.07], rpy: [0, 0, 0]}", "offset: {xyz: [0, 0, -0.07], quat: [0, 0, 0, 2]}",
+                text);
+    const auto pb = loadProblem(write(text));
+    ::setenv("OMPL_MANIP_SHARED_DATA", ompl_manip_test::sharedData().c_str(), 1);
+    const int j = pb->robot->jointIndex("finger_joint");
+    EXPECT_DOUBLE_EQ(pb->group->fixedConfiguration()[pb->robot->joints()[j].variable], 0.005);
+    // quat [w, x, y, z] = [0, 0, 0, 2] normalised: half a turn about z.
+    EXPECT_NEAR(pb->group->tipOffset().linear()(0, 0), -1.0, 1e-12);
+    EXPECT_NEAR(pb->group->tipOffset().linear()(1, 1), -1.0, 1e-12);
+}
+
+TEST_F(ProblemLoaderTest, MalformedYamlGivesTheLine)
+{
+    const std::string text = edit("  seed: 1\n", "  seed: [1, 2\n");
+    const std::string path = write(text);
+    try
+    {
+        loadProblem(path);
+        ADD_FAILURE() << "no error";
+    }
+    catch (const InputError &e)
+    {
+        EXPECT_EQ(e.file(), path);
+        EXPECT_EQ(e.key(), "");
+        EXPECT_NE(e.message().find("malformed YAML"), std::string::npos) << e.what();
+        EXPECT_GE(e.line(), lineOf(text, "seed: [1, 2")) << e.what();
+    }
+}
+
+TEST_F(ProblemLoaderTest, MissingProblemFile)
+{
+    const std::string path = (dir_ / "nope.yaml").string();
+    try
+    {
+        loadProblem(path);
+        ADD_FAILURE() << "no error";
+    }
+    catch (const InputError &e)
+    {
+        EXPECT_EQ(e.file(), path);
+        EXPECT_EQ(e.message(), "problem file not found");
+    }
+}
+
+TEST_F(ProblemLoaderTest, UnknownKeysListTheAllowedOnes)
+{
+    std::string t = edit("name: base\n", "name: base\nnmae: typo\n");
+    expectError(t, "nmae", "unknown key 'nmae' (allowed keys: name, resource_paths, packages, robot, object", 2);
+    t = edit("{name: along, translate: x, interval: [-0.25, 0.25]}",
+             "{name: along, translate: x, intervall: [-0.25, 0.25]}");
+    expectError(t, "grasps[0].params[0].intervall",
+                "unknown key 'intervall' (allowed keys: name, translate, rotate, interval)", lineOf(t, "intervall"));
+    t = edit("    clearance: 0.002\n", "    clearence: 0.002\n");
+    expectError(t, "placements[0].clearence", "unknown key 'clearence'", lineOf(t, "clearence"));
+    t = edit("  time_limit: 5\n", "  time_limit: 5\n  time_limit: 6\n");
+    expectError(t, "planner.time_limit", "duplicate key 'time_limit'", lineOf(t, "time_limit: 6"));
+}
+
+TEST_F(ProblemLoaderTest, MissingRequiredKeys)
+{
+    std::string t = base();
+    t = t.substr(0, t.find("goal:"));
+    expectError(t, "goal", "missing required key 'goal'", 0);
+    t = edit("    tip_link: gripper\n", "");
+    expectError(t, "robot.group.tip_link", "missing required key 'tip_link'", lineOf(t, "base_link: base_link"));
+    t = edit("    x: [-0.9, 1.1]\n", "");
+    expectError(t, "placements[0].x", "missing required key 'x'", 0);
+    t = edit("{region: table, x: 0.45, y: -0.25, theta: 0.4}", "{region: table, x: 0.45, y: -0.25}");
+    expectError(t, "start.object.theta", "missing required key 'theta'", lineOf(t, "{region: table, x: 0.45"));
+}
+
+TEST_F(ProblemLoaderTest, WrongTypes)
+{
+    std::string t = edit("x: 0.45, y: -0.25", "x: abc, y: -0.25");
+    expectError(t, "start.object.x", "expected a number, got 'abc'", lineOf(t, "x: abc"));
+    t = edit("{box: [0.6, 0.04, 0.04]}", "{box: [0.6, 0.04]}");
+    expectError(t, "object.shapes[0].box", "expected [size_x, size_y, size_z], got a list of 2 values",
+                lineOf(t, "[0.6, 0.04]"));
+    t = edit("{box: [0.6, 0.04, 0.04]}", "{box: [0.6, -0.04, 0.04]}");
+    expectError(t, "object.shapes[0].box[1]", "expected a side length > 0, got -0.04", 0);
+    t = edit("{box: [0.6, 0.04, 0.04]}", "{box: [0.6, 0.04, 0.04], sphere: 0.1}");
+    expectError(t, "object.shapes[0]", "expected exactly one of box, sphere, cylinder, mesh, got 2", 0);
+    t = edit("translate: x,", "translate: w,");
+    expectError(t, "grasps[0].params[0].translate", "expected an axis x, y or z, got 'w'", lineOf(t, "translate: w"));
+    t = edit("  seed: 1\n", "  seed: -3\n");
+    expectError(t, "planner.seed", "expected a non-negative integer, got '-3'", lineOf(t, "seed: -3"));
+    t = edit("  time_limit: 5\n", "  time_limit: 0\n");
+    expectError(t, "planner.time_limit", "expected a number > 0, got 0", lineOf(t, "time_limit: 0"));
+    t = edit("  time_limit: 5\n", "  time_limit: 5\n  collision: {robot_meshes: hull}\n");
+    expectError(t, "planner.collision.robot_meshes", "expected convex_hull or mesh, got 'hull'",
+                lineOf(t, "robot_meshes"));
+    t = edit("rpy: [0, 0, 0]}\nobject", "rpy: [0, 0, 0], quat: [1, 0, 0, 0]}\nobject");
+    expectError(t, "robot.gripper.offset.quat", "expected either 'rpy' or 'quat', not both", 0);
+    t = edit("  name: bar\n", "  name: [bar]\n");
+    expectError(t, "object.name", "expected a non-empty string, got a list", lineOf(t, "name: [bar]"));
+    t = edit("  shapes:\n    - {box: [0.6", "  urdf: bar.urdf\n  shapes:\n    - {box: [0.6");
+    expectError(t, "object", "expected exactly one of 'urdf' or 'shapes'", 0);
+}
+
+TEST_F(ProblemLoaderTest, NanAndInfinityAreRejected)
+{
+    std::string t = edit("theta: 0.4}", "theta: .nan}");
+    expectError(t, "start.object.theta", "expected a finite number, got '.nan'", lineOf(t, ".nan"));
+    t = edit("robot: [1.8, -0.8, 0.05, 0.0]", "robot: [1.8, -0.8, .inf, 0.0]");
+    expectError(t, "goal.robot[2]", "expected a finite number, got '.inf'", lineOf(t, ".inf"));
+    t = edit("interval: [-0.5, 0.5]", "interval: [-0.5, .NaN]");
+    expectError(t, "grasps[0].params[1].interval[1]", "expected a finite number, got '.NaN'", lineOf(t, ".NaN"));
+}
+
+TEST_F(ProblemLoaderTest, EmptyOrInvertedIntervals)
+{
+    std::string t = edit("interval: [-0.25, 0.25]", "interval: [0.4, 0.1]");
+    expectError(t, "grasps[0].params[0].interval", "expected [lower, upper] with lower <= upper, got [0.4, 0.1]",
+                lineOf(t, "[0.4, 0.1]"));
+    t = edit("    y: [-0.9, 1.1]\n", "    y: []\n");
+    expectError(t, "placements[0].y", "expected [lower, upper] with lower <= upper, got an empty list",
+                lineOf(t, "y: []"));
+    t = edit("    theta: [-3.2, 3.2]\n", "    theta: [1, 2, 3]\n");
+    expectError(t, "placements[0].theta", "expected [lower, upper] with lower <= upper, got a list of 3 values",
+                lineOf(t, "theta: [1, 2, 3]"));
+    t = edit("    clearance: 0.002\n", "    clearance: -0.002\n");
+    expectError(t, "placements[0].clearance", "expected a height >= 0 (m), got -0.002", lineOf(t, "clearance"));
+}
+
+TEST_F(ProblemLoaderTest, UnknownNames)
+{
+    std::string t = edit("{region: table, x: 0.45", "{region: shelf, x: 0.45");
+    expectError(t, "start.object.region", "unknown placement region 'shelf' (regions: table)", lineOf(t, "shelf"));
+    t = edit("tip_link: gripper", "tip_link: hand");
+    expectError(t, "robot.group.tip_link", "robot 'test_scara_4dof' has no link 'hand' (links: base_link, upper_arm",
+                lineOf(t, "tip_link: hand"));
+    t = edit("fixed: {finger_joint: 0.0}", "fixed: {finger: 0.0}");
+    expectError(t, "robot.group.fixed.finger", "robot 'test_scara_4dof' has no joint 'finger' (joints: shoulder",
+                lineOf(t, "fixed:"));
+    t = edit("    fixed: {finger_joint: 0.0}\n", "    fixed: {finger_joint: 0.0}\n    extra_joints: [rail]\n");
+    expectError(t, "robot.group.extra_joints[0]", "has no joint 'rail'", lineOf(t, "extra_joints"));
+    t = edit("rpy: [0, 0, 0]}\nobject", "rpy: [0, 0, 0]}\n    links: [gripper, thumb]\nobject");
+    expectError(t, "robot.gripper.links[1]", "has no link 'thumb'", lineOf(t, "thumb"));
+    t = edit("fixed: {finger_joint: 0.0}", "fixed: {elbow: 0.1}");
+    expectError(t, "robot.group.fixed.elbow", "joint is part of the planning group", lineOf(t, "elbow: 0.1"));
+    t = edit("fixed: {finger_joint: 0.0}", "fixed: {finger_joint: 0.5}");
+    expectError(t, "robot.group.fixed.finger_joint", "value 0.5 is outside the limits [-0.015, 0.01]",
+                lineOf(t, "finger_joint: 0.5"));
+    t = edit("  - name: table\n    shapes", "  - name: table\n    shapes:\n      - {sphere: 0.1}\n  - name: table\n    shapes");
+    expectError(t, "scene[1].name", "duplicate scene body name 'table'", 0);
+}
+
+TEST_F(ProblemLoaderTest, StartAndGoalSizesLimitsAndRegions)
+{
+    std::string t = edit("robot: [-1.5, 1.2, 0.05, 0.0]", "robot: [-1.5, 1.2, 0.05]");
+    expectError(t, "start.robot", "expected 4 values (shoulder, elbow, wrist_slide, wrist), got 3",
+                lineOf(t, "robot: [-1.5, 1.2, 0.05]"));
+    t = edit("robot: [1.8, -0.8, 0.05, 0.0]", "robot: [1.8, 3.0, 0.05, 0.0]");
+    expectError(t, "goal.robot[1]", "value 3 of 'elbow' is outside its limits [-2.6, 2.6]", lineOf(t, "3.0, 0.05"));
+    t = edit("robot: [-1.5, 1.2, 0.05, 0.0]", "robot: [-1.5, 1.2, -0.05, 0.0]");
+    expectError(t, "start.robot[2]", "value -0.05 of 'wrist_slide' is outside its limits [0, 0.3]",
+                lineOf(t, "-0.05"));
+    t = edit("x: 0.45, y: -0.25", "x: 1.5, y: -0.25");
+    expectError(t, "start.object.x", "x = 1.5 is outside region 'table' x interval [-0.9, 1.1]", lineOf(t, "x: 1.5"));
+    t = edit("theta: -0.6}", "theta: -3.5}");
+    expectError(t, "goal.object.theta", "theta = -3.5 is outside region 'table' theta interval [-3.2, 3.2]",
+                lineOf(t, "theta: -3.5"));
+}
+
+TEST_F(ProblemLoaderTest, MissingFilesNameTheResolvedPath)
+{
+    const std::string urdf = fs::absolute(ompl_manip_test::resource("urdf/test_scara_4dof.urdf")).string();
+    std::string t = edit(urdf, "missing/robot.urdf");
+    expectError(t, "robot.urdf", "file not found: " + (dir_ / "missing/robot.urdf").string(), lineOf(t, "missing/"));
+    t = edit("  shapes:\n    - {box: [0.6, 0.04, 0.04]}", "  shapes:\n    - {mesh: {file: bar.stl}}");
+    expectError(t, "object.shapes[0].mesh.file", "file not found: " + (dir_ / "bar.stl").string(), 0);
+    t = edit("name: base\n", "name: base\nresource_paths: [nowhere]\n");
+    expectError(t, "resource_paths[0]", "directory not found: " + (dir_ / "nowhere").string(), 2);
+    t = edit(urdf, "${HOME}/robot.urdf");
+    expectError(t, "robot.urdf", "unknown variable in '${HOME}/robot.urdf'", 0);
+}
+
+TEST_F(ProblemLoaderTest, ResourcePathsAreSearchedForRelativeFiles)
+{
+    const std::string urdf = fs::absolute(ompl_manip_test::resource("urdf/test_scara_4dof.urdf")).string();
+    const std::string urdfDir = fs::absolute(ompl_manip_test::resource("urdf")).string();
+    std::string t = edit(urdf, "test_scara_4dof.urdf");
+    t = edit("name: base\n", "name: base\nresource_paths: [" + urdfDir + "]\n", t);
+    t = edit("  shapes:\n    - {box: [0.6, 0.04, 0.04]}", "  urdf: test_bar.urdf", t);
+    const auto pb = loadProblem(write(t));
+    EXPECT_EQ(pb->robot->name(), "test_scara_4dof");
+    EXPECT_EQ(pb->object->name, "bar");
+    ASSERT_EQ(pb->object->geometries.size(), 1u);
+    EXPECT_NEAR(pb->object->geometries[0].shape.size.x(), 0.6, 1e-12);
+}
+
+TEST_F(ProblemLoaderTest, FinalizeChecksHandBuiltProblems)
+{
+    auto pb = loadProblem(write(base()));
+    ManipulationProblem copy = *pb;
+    copy.sourceFile = "built-in-code";
+    copy.grasps[0].params[1].lower = 1.0;
+    try
+    {
+        copy.finalize();
+        ADD_FAILURE() << "no error";
+    }
+    catch (const InputError &e)
+    {
+        EXPECT_EQ(e.file(), "built-in-code");
+        EXPECT_EQ(e.key(), "grasps[0].params[1].interval");
+        EXPECT_EQ(e.message(), "expected [lower, upper] with lower <= upper, got [1, 0.5]");
+    }
+    copy = *pb;
+    copy.start.object.region = 3;
+    EXPECT_THROW(copy.finalize(), InputError);
+    copy = *pb;
+    copy.goal.object.y = std::nan("");
+    try
+    {
+        copy.finalize();
+        ADD_FAILURE() << "no error";
+    }
+    catch (const InputError &e)
+    {
+        EXPECT_EQ(e.key(), "goal.object.y");
+        EXPECT_NE(e.message().find("expected a finite number"), std::string::npos);
+    }
+    copy = *pb;
+    copy.placements.push_back(copy.placements[0]);
+    try
+    {
+        copy.finalize();
+        ADD_FAILURE() << "no error";
+    }
+    catch (const InputError &e)
+    {
+        EXPECT_EQ(e.key(), "placements[1].name");
+        EXPECT_EQ(e.message(), "duplicate placement region name 'table'");
+    }
+}

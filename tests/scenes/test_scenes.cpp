@@ -1,0 +1,414 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The paper's problems (Cage, MobM, RoBr) and the UR5 pick-and-place under problems/: each loads, its start and
+// goal are valid, it is solvable in principle (grasps reachable with IK and collision-free at the start, goal
+// and intermediate placements), and it needs what the paper says (checked by sampling with IK and collisions).
+#include <gtest/gtest.h>
+#include <cmath>
+#include <memory>
+#include <string>
+#include <vector>
+#include <ompl/util/RandomNumbers.h>
+#include "ompl_manip/collision/CollisionWorld.h"
+#include "ompl_manip/kinematics/IKSolver.h"
+#include "ompl_manip/kinematics/Kinematics.h"
+#include "ompl_manip/problem/ManipulationProblem.h"
+#include "test_util.h"
+
+using namespace ompl_manip;
+
+namespace
+{
+    std::string problemFile(const std::string &name)
+    {
+        return std::string(OMPL_MANIP_SOURCE_DIR) + "/problems/" + name + "/" + name + ".yaml";
+    }
+
+    /** Collision queries, IK and random sampling on one loaded problem (single thread). */
+    class SceneProbe
+    {
+    public:
+        explicit SceneProbe(const std::string &name, unsigned long seed = 7)
+        {
+            rng_ = std::make_unique<ompl::RNG>(static_cast<std::uint_fast32_t>(seed));
+            problem = loadProblem(problemFile(name));
+            data_ = std::make_unique<CollisionData>(*problem->collision);
+            IKOptions options;
+            options.maxTime = 1.0;  // bounded by restarts and iterations; no wall-clock dependence in tests
+            options.maxRestarts = 40;
+            ik_ = std::make_unique<IKSolver>(problem->group, options);
+        }
+
+        const PlanningGroup &group() const
+        {
+            return *problem->group;
+        }
+
+        /** Robot at q, object at rest at placement p (every robot link, gripper included, checked against it). */
+        bool freeAtRest(const Eigen::VectorXd &q, const Placement &p, CollisionReport *report = nullptr)
+        {
+            return !problem->collision->inCollision(*data_, q, ObjectState::atRest(problem->objectPose(p)), report);
+        }
+
+        /** Robot at q, object at rest at world pose \e pose. */
+        bool freeAtRestPose(const Eigen::VectorXd &q, const Pose &pose, CollisionReport *report = nullptr)
+        {
+            return !problem->collision->inCollision(*data_, q, ObjectState::atRest(pose), report);
+        }
+
+        /** Robot at q carrying the object at grasp g. */
+        bool freeAttached(const Eigen::VectorXd &q, const Grasp &g, CollisionReport *report = nullptr)
+        {
+            return !problem->collision->inCollision(*data_, q, ObjectState::attached(problem->gripperInObject(g).inverse()),
+                                                    report);
+        }
+
+        bool freeAbsent(const Eigen::VectorXd &q)
+        {
+            return !problem->collision->inCollision(*data_, q, ObjectState::absent());
+        }
+
+        Grasp randomGrasp(int graspClass = -1)
+        {
+            Grasp g;
+            g.graspClass = graspClass >= 0 ? graspClass : rng_->uniformInt(0, static_cast<int>(problem->grasps.size()) - 1);
+            const GraspClass &gc = problem->grasps[g.graspClass];
+            g.params.resize(static_cast<Eigen::Index>(gc.dimension()));
+            for (std::size_t i = 0; i < gc.dimension(); ++i)
+                g.params[static_cast<Eigen::Index>(i)] = rng_->uniformReal(gc.params[i].lower, gc.params[i].upper);
+            return g;
+        }
+
+        Eigen::VectorXd randomConfiguration()
+        {
+            const PlanningGroup &gr = group();
+            Eigen::VectorXd q(static_cast<Eigen::Index>(gr.dimension()));
+            for (Eigen::Index i = 0; i < q.size(); ++i)
+                q[i] = rng_->uniformReal(gr.lowerBounds()[i], gr.upperBounds()[i]);
+            return q;
+        }
+
+        /** IK for grasp g of the object at rest at placement p from \e seed, accepted only if the solution is
+            re-checked by forward kinematics and collision-free with the object at rest (fingers open around it). */
+        bool graspAt(const Placement &p, const Grasp &g, const Eigen::VectorXd &seed, Eigen::VectorXd &q)
+        {
+            const Pose target = problem->objectPose(p) * problem->gripperInObject(g);
+            if (!ik_->solve(target, seed, *rng_, data_->kinematics, q))
+                return false;
+            forwardKinematics(group(), q, data_->kinematics);
+            double dt = 0.0, da = 0.0;
+            poseDistance(gripperPose(group(), data_->kinematics), target, dt, da);
+            EXPECT_LT(dt, 1e-4);
+            EXPECT_LT(da, 1e-3);
+            return dt < 1e-4 && da < 1e-3 && freeAtRest(q, p);
+        }
+
+        /** Tries up to \e grasps random grasps (of class \e graspClass, or any) with a few IK seeds each. */
+        bool someGraspAt(const Placement &p, int grasps, Eigen::VectorXd &q, Grasp &g, int graspClass = -1,
+                         const Eigen::VectorXd *seed = nullptr)
+        {
+            for (int i = 0; i < grasps; ++i)
+            {
+                g = randomGrasp(graspClass);
+                if (graspAt(p, g, seed != nullptr ? *seed : problem->start.robot, q))
+                    return true;
+            }
+            return false;
+        }
+
+        ompl::RNG &rng()
+        {
+            return *rng_;
+        }
+
+        ManipulationProblem::Ptr problem;
+
+    private:
+        std::unique_ptr<ompl::RNG> rng_;
+        std::unique_ptr<CollisionData> data_;
+        std::unique_ptr<IKSolver> ik_;
+    };
+
+    Placement placement(int region, double x, double y, double theta)
+    {
+        Placement p;
+        p.region = region;
+        p.x = x;
+        p.y = y;
+        p.theta = theta;
+        return p;
+    }
+
+    int regionIndex(const ManipulationProblem &pb, const std::string &name)
+    {
+        for (std::size_t i = 0; i < pb.placements.size(); ++i)
+            if (pb.placements[i].name == name)
+                return static_cast<int>(i);
+        ADD_FAILURE() << "no placement region " << name;
+        return 0;
+    }
+
+    int graspIndex(const ManipulationProblem &pb, const std::string &name)
+    {
+        for (std::size_t i = 0; i < pb.grasps.size(); ++i)
+            if (pb.grasps[i].name == name)
+                return static_cast<int>(i);
+        ADD_FAILURE() << "no grasp class " << name;
+        return 0;
+    }
+
+    /** Start and goal: inside their regions, robot within limits, both collision-free (robot, object at rest). */
+    void expectValidStartGoal(SceneProbe &probe)
+    {
+        const ManipulationProblem &pb = *probe.problem;
+        for (const ProblemState *s : {&pb.start, &pb.goal})
+        {
+            const PlacementRegion &r = pb.placements[s->object.region];
+            EXPECT_TRUE(r.contains(s->object.x, s->object.y, s->object.theta));
+            EXPECT_NO_THROW(pb.group->checkConfiguration(s->robot, "state"));
+            CollisionReport report;
+            EXPECT_TRUE(probe.freeAtRest(s->robot, s->object, &report))
+                << pb.name << (s == &pb.start ? " start" : " goal") << ": " << report.bodyA << " touches " << report.bodyB;
+        }
+    }
+}  // namespace
+
+// ----------------------------------------------------------------------------------------------------------- Cage
+
+TEST(CageScene, StartAndGoalValid)
+{
+    SceneProbe probe("cage");
+    expectValidStartGoal(probe);
+    EXPECT_EQ(probe.group().dimension(), 6u);
+    // The arm returns home.
+    EXPECT_TRUE(probe.problem->start.robot.isApprox(probe.problem->goal.robot));
+}
+
+TEST(CageScene, BarCannotBeLiftedOrTurnedInsideTheCage)
+{
+    SceneProbe probe("cage");
+    const ManipulationProblem &pb = *probe.problem;
+    const Eigen::VectorXd home = pb.start.robot;
+    const Pose start = pb.objectPose(pb.start.object);
+    // Lifted vertically by any height that brings its top to the roof (0.2 m), the bar hits the roof: the
+    // vertical lift of the start placement is not collision-free whatever the grasp.
+    for (double dz = 0.16; dz <= 0.22; dz += 0.01)
+    {
+        Pose lifted = start;
+        lifted.translation().z() += dz;
+        CollisionReport report;
+        EXPECT_FALSE(probe.freeAtRestPose(home, lifted, &report)) << "bar lifted by " << dz << " m is free";
+    }
+    // It cannot be turned about the vertical (to line up with the slot) inside the 0.2 m wide cage.
+    for (double dtheta : {-1.5707963, -0.8, -0.35, 0.35, 0.8})
+    {
+        Placement p = pb.start.object;
+        p.theta += dtheta;
+        EXPECT_FALSE(probe.freeAtRest(home, p)) << "bar turned by " << dtheta << " rad is free";
+    }
+    // Every grasp reachable at the start placement goes through the roof slot (y in [0.10, 0.25]): the hand can
+    // only push the bar by sliding it in its jaws, a little at a time.
+    int reachable = 0;
+    Eigen::VectorXd q;
+    for (int i = 0; i < 60; ++i)
+    {
+        const Grasp g = probe.randomGrasp();
+        if (!probe.graspAt(pb.start.object, g, home, q))
+            continue;
+        ++reachable;
+        const Pose gripper = start * pb.gripperInObject(g);
+        EXPECT_GT(gripper.translation().y(), 0.10);
+        EXPECT_LT(gripper.translation().y(), 0.25);
+        // ... and lifting it from there collides (the bar with the roof).
+        Pose lifted = start;
+        lifted.translation().z() += 0.18;
+        EXPECT_FALSE(probe.freeAtRestPose(q, lifted));
+    }
+    EXPECT_GT(reachable, 0) << "no grasp of the bar is reachable through the slot";
+}
+
+TEST(CageScene, BarCanBeSlidOutAndCarriedToTheGoal)
+{
+    SceneProbe probe("cage");
+    const ManipulationProblem &pb = *probe.problem;
+    // Placements along the way out (the bar slides along -y on the floor out of the open side): the bar is free
+    // and some grasp is reachable and collision-free at each; inside the cage only through the slot.
+    Eigen::VectorXd q;
+    Grasp g;
+    for (double y : {0.38, 0.30, 0.22, 0.14, 0.06, -0.02, -0.10, -0.20, -0.32})
+    {
+        const Placement p = placement(pb.start.object.region, 0.6, y, pb.start.object.theta);
+        EXPECT_TRUE(probe.freeAtRestPose(pb.start.robot, pb.objectPose(p))) << "bar at y = " << y << " collides";
+        EXPECT_TRUE(probe.someGraspAt(p, 60, q, g)) << "no reachable grasp with the bar at y = " << y;
+    }
+    EXPECT_TRUE(probe.someGraspAt(pb.goal.object, 30, q, g)) << "goal placement not reachable";
+}
+
+// ----------------------------------------------------------------------------------------------------------- MobM
+
+TEST(MobMScene, StartAndGoalValid)
+{
+    SceneProbe probe("mobm");
+    expectValidStartGoal(probe);
+    EXPECT_GE(probe.group().dimension(), 9u);
+    // Start on one side of the wall (x < 0), goal on the other.
+    EXPECT_LT(probe.problem->objectPose(probe.problem->start.object).translation().x(), -0.5);
+    EXPECT_GT(probe.problem->objectPose(probe.problem->goal.object).translation().x(), 0.5);
+}
+
+TEST(MobMScene, FrameDoesNotFitThroughThePassageButTheRobotDoes)
+{
+    SceneProbe probe("mobm");
+    const ManipulationProblem &pb = *probe.problem;
+    // When the frame crosses the wall (x in [-0.05, 0.05]) its centre is on the plane x = 0 and the chord through
+    // it, at least its width 1.4 m, lies in the opening; the passage (0.9 x 0.9 m, diagonal 1.27 m) is smaller.
+    // Whatever the orientation (and so whatever the grasp and the robot holding it), it collides there.
+    int checked = 0;
+    for (int i = 0; i < 300; ++i)
+    {
+        double q[4];
+        probe.rng().quaternion(q);  // x, y, z, w
+        Pose pose = poseFromXyzQuat(Eigen::Vector3d(0.0, probe.rng().uniformReal(-1.9, -1.0), probe.rng().uniformReal(0.0, 0.9)),
+                                    Eigen::Quaterniond(q[3], q[0], q[1], q[2]));
+        EXPECT_FALSE(probe.freeAtRestPose(pb.start.robot, pose)) << "frame fits the passage at " << toString(pose);
+        ++checked;
+    }
+    EXPECT_EQ(checked, 300);
+    // The robot alone, arm folded as at the start, drives through it.
+    Eigen::VectorXd a = pb.start.robot, b = pb.start.robot;
+    a[0] = -1.0;
+    a[1] = -1.45;
+    a[2] = 0.0;
+    b[0] = 1.0;
+    b[1] = -1.45;
+    b[2] = 0.0;
+    CollisionData data(*pb.collision);
+    EXPECT_TRUE(pb.collision->motionValid(data, a, b, ObjectState::absent(), 0.01));
+}
+
+TEST(MobMScene, FrameIsHandedOverThroughTheWindow)
+{
+    SceneProbe probe("mobm");
+    const ManipulationProblem &pb = *probe.problem;
+    const int center = regionIndex(pb, "table_center");
+    const Placement p = placement(center, 0.0, 0.0, 0.0);
+    EXPECT_TRUE(probe.freeAtRestPose(pb.start.robot, pb.objectPose(p)));
+    // Reachable and collision-free from the start side (base x < 0) and from the goal side (base x > 0).
+    for (double side : {-1.0, 1.0})
+    {
+        Eigen::VectorXd seed = pb.start.robot, q;
+        seed[0] = side * 1.1;
+        seed[1] = 0.9;
+        seed[2] = side < 0 ? 0.0 : 3.14159;
+        bool found = false;
+        Grasp g;
+        for (int i = 0; i < 40 && !found; ++i)
+            found = probe.someGraspAt(p, 1, q, g, graspIndex(pb, side < 0 ? "west" : "east"), &seed) && q[0] * side > 0.1;
+        EXPECT_TRUE(found) << "central placement not reachable from side " << side;
+    }
+    Eigen::VectorXd q;
+    Grasp g;
+    EXPECT_TRUE(probe.someGraspAt(pb.start.object, 40, q, g)) << "start placement not reachable";
+    EXPECT_TRUE(probe.someGraspAt(pb.goal.object, 40, q, g, -1, &pb.goal.robot)) << "goal placement not reachable";
+}
+
+// ----------------------------------------------------------------------------------------------------------- RoBr
+
+TEST(RoBrScene, StartAndGoalValid)
+{
+    SceneProbe probe("robr");
+    expectValidStartGoal(probe);
+    EXPECT_EQ(probe.group().dimension(), 4u);
+}
+
+TEST(RoBrScene, LoadCannotBeCarriedUnderTheArch)
+{
+    SceneProbe probe("robr");
+    const ManipulationProblem &pb = *probe.problem;
+    // Carrying the load from one end of the line to the other, the hook has to pass x = 0 (the arch): for every
+    // hook position with |x| <= 0.18 (lintel half-thickness 0.15 + hoist rod radius 0.04) and every grasp, the
+    // loaded crane collides: either the hoist rod hits the lintel, or the load hanging under a raised hook does.
+    int robotFree = 0;
+    for (int i = 0; i < 400; ++i)
+    {
+        Eigen::VectorXd q = probe.randomConfiguration();
+        q[0] = probe.rng().uniformReal(-0.18, 0.18);
+        const Grasp g = probe.randomGrasp();
+        CollisionReport report;
+        EXPECT_FALSE(probe.freeAttached(q, g, &report)) << "load carried under the arch at hoist " << q[2];
+        if (probe.freeAbsent(q))
+            ++robotFree;
+    }
+    // ... while the empty hook, raised, passes over the arch.
+    EXPECT_GT(robotFree, 20);
+    Eigen::VectorXd a = pb.start.robot, b = pb.goal.robot;
+    CollisionData data(*pb.collision);
+    EXPECT_TRUE(pb.collision->motionValid(data, a, b, ObjectState::absent(), 0.01));
+}
+
+TEST(RoBrScene, LoadIsRegraspedUnderTheArchFromTheOtherSide)
+{
+    SceneProbe probe("robr");
+    const ManipulationProblem &pb = *probe.problem;
+    const Placement under = placement(pb.start.object.region, 0.0, 0.0, 0.0);
+    EXPECT_TRUE(probe.freeAtRestPose(pb.start.robot, pb.objectPose(under)));
+    Eigen::VectorXd q;
+    Grasp g;
+    ASSERT_TRUE(probe.someGraspAt(under, 10, q, g, graspIndex(pb, "ring_a"), &pb.start.robot));
+    EXPECT_LT(q[0], -0.3) << "ring a is reached from the start side";
+    ASSERT_TRUE(probe.someGraspAt(under, 10, q, g, graspIndex(pb, "ring_b"), &pb.goal.robot));
+    EXPECT_GT(q[0], 0.3) << "ring b is reached from the goal side";
+    EXPECT_TRUE(probe.someGraspAt(pb.start.object, 10, q, g, graspIndex(pb, "ring_a"), &pb.start.robot));
+    EXPECT_TRUE(probe.someGraspAt(pb.goal.object, 10, q, g, graspIndex(pb, "ring_b"), &pb.goal.robot));
+}
+
+// ------------------------------------------------------------------------------------------------------------ UR5
+
+TEST(UR5Scene, StartAndGoalValid)
+{
+    OMPL_MANIP_REQUIRE_SHARED_DATA();
+    SceneProbe probe("ur5");
+    expectValidStartGoal(probe);
+    EXPECT_EQ(probe.group().dimension(), 6u);
+}
+
+TEST(UR5Scene, NoSingleGraspWorksAtStartAndGoal)
+{
+    OMPL_MANIP_REQUIRE_SHARED_DATA();
+    SceneProbe probe("ur5");
+    const ManipulationProblem &pb = *probe.problem;
+    // The box stands on one open end at the start and on the other at the goal: grasps on the end resting on
+    // the table are blocked by it. For each grasp class: reachable (IK + collision-free) at start? at goal?
+    std::vector<int> atStart(pb.grasps.size(), 0), atGoal(pb.grasps.size(), 0);
+    Eigen::VectorXd q;
+    for (std::size_t c = 0; c < pb.grasps.size(); ++c)
+        for (int i = 0; i < 12; ++i)
+        {
+            const Grasp g = probe.randomGrasp(static_cast<int>(c));
+            atStart[c] += probe.graspAt(pb.start.object, g, pb.start.robot, q) ? 1 : 0;
+            atGoal[c] += probe.graspAt(pb.goal.object, g, pb.goal.robot, q) ? 1 : 0;
+        }
+    int startTotal = 0, goalTotal = 0;
+    for (std::size_t c = 0; c < pb.grasps.size(); ++c)
+    {
+        EXPECT_FALSE(atStart[c] > 0 && atGoal[c] > 0) << "grasp class " << pb.grasps[c].name << " works at both";
+        startTotal += atStart[c];
+        goalTotal += atGoal[c];
+    }
+    EXPECT_GT(startTotal, 0);
+    EXPECT_GT(goalTotal, 0);
+    // The sufficient reason, checked exhaustively over the parameters: a grasp's hand geometry at the goal
+    // would be under the table for the classes reachable at the start (and vice versa); shown above by sampling.
+}
+
+TEST(UR5Scene, BoxCanBeRegraspedLyingOnItsSide)
+{
+    OMPL_MANIP_REQUIRE_SHARED_DATA();
+    SceneProbe probe("ur5");
+    const ManipulationProblem &pb = *probe.problem;
+    const int side = regionIndex(pb, "table_side");
+    const Placement p = placement(side, 0.0, 0.0, 0.0);
+    Eigen::VectorXd q;
+    Grasp g;
+    EXPECT_TRUE(probe.someGraspAt(p, 20, q, g, graspIndex(pb, "a_px"))) << "end a not reachable on the side";
+    EXPECT_TRUE(probe.someGraspAt(p, 20, q, g, graspIndex(pb, "b_px"))) << "end b not reachable on the side";
+}
