@@ -16,6 +16,7 @@
 #include <vector>
 #include <ompl/base/PlannerData.h>
 #include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
 #include "ompl_manip/io/GraphExport.h"
 #include "ompl_manip/io/HtmlReplay.h"
 #include "ompl_manip/path/ManipulationPath.h"
@@ -257,6 +258,9 @@ namespace
                                         opt.out :
                                         std::filesystem::path(opt.problemFile).stem().string() + ".path.json";
 
+        // Seed OMPL before anything creates an RNG (ManipulationSetup's planner does): seeding later does not
+        // reproduce the run. ManipulationSetup::solve() seeds again with the same value (seed 0 -> 1 as there).
+        ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(problem->seed == 0 ? 1 : problem->seed));
         ManipulationSetup setup(problem);
         if (!opt.planner.empty())
         {

@@ -1,14 +1,17 @@
 #!/usr/bin/env bash
 # Installs the Debian bookworm packages ompl_manip needs, only those that are missing.
-# Usage: scripts/install_deps.sh [--viewer]   (--viewer also installs node/npm/chromium for the HTML replay tests)
+# Usage: scripts/install_deps.sh   (nodejs + npm bundle three.js into the HTML replay at build time; chromium runs
+# the replay's browser test; an accepted legacy flag --viewer changes nothing)
 set -euo pipefail
 pkgs=(build-essential cmake pkg-config
       libompl-dev ompl-demos libfcl-dev libccd-dev liburdfdom-dev liburdfdom-headers-dev libtinyxml2-dev
       libeigen3-dev libboost-filesystem-dev libboost-system-dev libboost-serialization-dev
       libboost-program-options-dev libboost-thread-dev
       libassimp-dev libqhull-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
-      libgtest-dev libbenchmark-dev graphviz python3 python3-matplotlib)
-if [[ "${1:-}" == "--viewer" ]]; then pkgs+=(nodejs npm chromium); fi
+      libgtest-dev libbenchmark-dev graphviz python3 python3-matplotlib
+      nodejs chromium)
+# Debian's npm, unless an npm is already there (a nodejs from another source ships its own and conflicts with it).
+command -v npm >/dev/null 2>&1 || pkgs+=(npm)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -6,6 +6,8 @@
 #include <benchmark/benchmark.h>
 #include <algorithm>
 #include <chrono>
+#include <ctime>
+#include <numeric>
 #include <cstdlib>
 #include <filesystem>
 #include <functional>
@@ -124,6 +126,26 @@ namespace
         }
     }
 
+    /** \brief CPU time of this thread, microseconds (robust to other processes on a loaded machine). */
+    double threadCpuMicros()
+    {
+        timespec ts{};
+        clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+        return 1e6 * static_cast<double>(ts.tv_sec) + 1e-3 * static_cast<double>(ts.tv_nsec);
+    }
+
+    void setTimeCounters(benchmark::State &state, std::vector<double> times, std::vector<double> cpu)
+    {
+        std::sort(times.begin(), times.end());
+        std::sort(cpu.begin(), cpu.end());
+        state.counters["median_us"] = times[times.size() / 2];
+        state.counters["p95_us"] = times[std::min(times.size() - 1, times.size() * 95 / 100)];
+        state.counters["mean_us"] = std::accumulate(times.begin(), times.end(), 0.0) / static_cast<double>(times.size());
+        state.counters["median_cpu_us"] = cpu[cpu.size() / 2];
+        state.counters["mean_cpu_us"] = std::accumulate(cpu.begin(), cpu.end(), 0.0) / static_cast<double>(cpu.size());
+        state.counters["solves"] = static_cast<double>(times.size());
+    }
+
     /** \brief One iteration = one solve of a reachable target (FK of a random configuration) from a random seed. */
     void BM_IK(benchmark::State &state, const std::string &robot)
     {
@@ -146,21 +168,51 @@ namespace
         }
         ompl::RNG rng(5);
         Eigen::VectorXd solution;
-        std::vector<double> times;
+        std::vector<double> times, cpu;
         std::size_t i = 0, successes = 0;
         for (auto _ : state)
         {
             const std::size_t k = i++ % n;
+            const double c0 = threadCpuMicros();
             const auto t0 = std::chrono::steady_clock::now();
             const bool ok = ik.solve(targets[k], seeds[k], rng, data, solution);
             times.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
+            cpu.push_back(threadCpuMicros() - c0);
             successes += ok ? 1 : 0;
         }
-        std::sort(times.begin(), times.end());
         state.counters["success_rate"] = static_cast<double>(successes) / static_cast<double>(times.size());
-        state.counters["median_us"] = times[times.size() / 2];
-        state.counters["p95_us"] = times[std::min(times.size() - 1, times.size() * 95 / 100)];
-        state.counters["solves"] = static_cast<double>(times.size());
+        setTimeCounters(state, times, cpu);
+    }
+
+    /** \brief One iteration = one failing solve (default options) of a target 2 m beyond the robot's reach: the
+        cost of an unreachable IK query, as met by a planner sampling grasps and placements. */
+    void BM_IKUnreachable(benchmark::State &state, const std::string &robot)
+    {
+        auto g = group(robot);
+        if (!g)
+        {
+            state.SkipWithError("robot data not found");
+            return;
+        }
+        IKSolver ik(g);
+        KinematicsData data(g->model());
+        const auto seeds = configurations(*g, 64, 6);
+        ompl::RNG rng(7);
+        Pose target = Pose::Identity();
+        target.translation() = Eigen::Vector3d(3.0, 0.0, 0.5);
+        Eigen::VectorXd solution;
+        std::vector<double> times, cpu;
+        std::size_t i = 0, successes = 0;
+        for (auto _ : state)
+        {
+            const double c0 = threadCpuMicros();
+            const auto t0 = std::chrono::steady_clock::now();
+            successes += ik.solve(target, seeds[i++ & 63], rng, data, solution) ? 1 : 0;
+            times.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
+            cpu.push_back(threadCpuMicros() - c0);
+        }
+        state.counters["success_rate"] = static_cast<double>(successes) / static_cast<double>(times.size());
+        setTimeCounters(state, times, cpu);
     }
 }  // namespace
 
@@ -177,5 +229,10 @@ BENCHMARK_CAPTURE(BM_IK, arm6_primitives, std::string("arm6"))->Iterations(2000)
 BENCHMARK_CAPTURE(BM_IK, iiwa, std::string("iiwa"))->Iterations(2000)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_IK, mobile9, std::string("mobile9"))->Iterations(2000)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_IK, gantry4, std::string("gantry4"))->Iterations(2000)->Unit(benchmark::kMicrosecond);
+
+BENCHMARK_CAPTURE(BM_IKUnreachable, ur5, std::string("ur5"))->Iterations(200)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_IKUnreachable, arm6_primitives, std::string("arm6"))
+    ->Iterations(200)
+    ->Unit(benchmark::kMicrosecond);
 
 BENCHMARK_MAIN();

@@ -73,8 +73,11 @@ namespace ompl_manip
     /** \brief Immutable collision model of robot (group), movable object and static scene (FCL geometry shared by
         every thread). Pairs checked: robot self (RobotModel::selfCollisionEnabled), robot vs scene, object vs scene,
         object vs robot (minus gripper links when attached). Nothing else is excluded: the object rests a clearance
-        above its support and grasps leave the fingers open, so no other contact is ever legal.
-        At construction every checked pair is verified to be supported by FCL's collision and distance tables;
+        above its support and grasps leave the fingers open, so no other contact is ever legal. Robot links that no
+        group variable moves belong, with the scene, to the fixed world: pairs among them are never checked (they
+        cannot change during planning), each of them is checked against every moving link and the object.
+        Each pair is culled by a world-AABB overlap test before FCL's narrow phase; a check stops at the first
+        collision. At construction every checked pair is verified to be supported by FCL's collision and distance tables;
         an unsupported pair throws Exception naming both geometries (never reported as "no collision"). */
     class CollisionWorld
     {
@@ -154,8 +157,9 @@ namespace ompl_manip
         std::unique_ptr<Impl> impl_;
     };
 
-    /** \brief Per-thread scratch of a CollisionWorld: kinematics buffers and FCL objects carrying transforms.
-        One per thread; never shared. */
+    /** \brief Per-thread scratch of a CollisionWorld: kinematics buffers, world poses and AABBs of every geometry,
+        FCL request/result structs. One per thread, never shared; e.g. PerThread<CollisionData>
+        (util/PerThread.h) in a validity checker. Using it with another world throws Exception. */
     class CollisionData
     {
     public:

@@ -2,7 +2,6 @@
 #pragma once
 #include <fcl/narrowphase/detail/collision_func_matrix.h>
 #include <fcl/narrowphase/detail/distance_func_matrix.h>
-#include <fcl/narrowphase/detail/gjk_solver_indep.h>
 #include <fcl/narrowphase/detail/gjk_solver_libccd.h>
 
 namespace ompl_manip
@@ -10,7 +9,7 @@ namespace ompl_manip
     namespace fcl_tables
     {
         /** \brief The narrow-phase solver used by every check (FCL's default, as fcl::collide uses it). */
-        using Solver = fcl::detail::GJKSolver_indep<double>;
+        using Solver = fcl::detail::GJKSolver_libccd<double>;
         using CollideFunction = fcl::detail::CollisionFunctionMatrix<Solver>::CollisionFunc;
         using DistanceFunction = fcl::detail::DistanceFunctionMatrix<Solver>::DistanceFunc;
 

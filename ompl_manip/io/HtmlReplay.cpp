@@ -24,9 +24,11 @@ namespace ompl_manip
     {
         using nlohmann::json;
 
+        /** \e v rounded to a multiple of \e quantum (a power of ten <= 1), printed shortest by the JSON writer. */
         double roundTo(double v, double quantum)
         {
-            const double r = std::round(v / quantum) * quantum;
+            const double inverse = std::round(1.0 / quantum);  // an exact integer: the division is correctly rounded
+            const double r = std::round(v * inverse) / inverse;
             return r == 0.0 ? 0.0 : r;  // no "-0"
         }
 

@@ -171,7 +171,7 @@ namespace ompl_manip
         const double oriTol2 = options_.orientationTolerance * options_.orientationTolerance;
 
         Eigen::MatrixXd J(6, n);
-        Eigen::VectorXd dq(n), qNew(n);
+        Eigen::VectorXd dq(n), qNew(n), Jte(n);
         Eigen::Matrix<double, 6, 6> A;
         Eigen::MatrixXd B(n, n);
         Eigen::Matrix<double, 6, 1> e, eNew;
@@ -202,17 +202,27 @@ namespace ompl_manip
                 haveJacobian = true;
             }
             // Damped least squares: dq = (J^T J + l I)^-1 J^T e = J^T (J J^T + l I)^-1 e; solve the smaller system.
+            // The damped matrix is symmetric positive definite (lambda > 0): Cholesky, LDLT if rounding spoils it.
             if (n >= 6)
             {
                 A.noalias() = J * J.transpose();
                 A.diagonal().array() += lambda;
-                dq.noalias() = J.transpose() * A.ldlt().solve(e);
+                Eigen::LLT<Eigen::Matrix<double, 6, 6>> llt(A);
+                if (llt.info() == Eigen::Success)
+                    dq.noalias() = J.transpose() * llt.solve(e);
+                else
+                    dq.noalias() = J.transpose() * A.ldlt().solve(e);
             }
             else
             {
                 B.noalias() = J.transpose() * J;
                 B.diagonal().array() += lambda;
-                dq = B.ldlt().solve(J.transpose() * e);
+                Jte.noalias() = J.transpose() * e;
+                Eigen::LLT<Eigen::MatrixXd> llt(B);
+                if (llt.info() == Eigen::Success)
+                    dq = llt.solve(Jte);
+                else
+                    dq = B.ldlt().solve(Jte);
             }
             qNew = q + dq;
             enforceLimits(qNew);

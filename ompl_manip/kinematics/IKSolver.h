@@ -27,6 +27,11 @@ namespace ompl_manip
 
     /** \brief Inverse kinematics of a group's gripper frame: damped least squares / Levenberg-Marquardt with joint
         limits, a seed, random restarts (uniform in the bounds, through OMPL's RNG) and bounds on iterations and time.
+        Each iteration solves (J J^T + l I) y = e, dq = J^T y (or the n x n normal equations when n < 6) for the 6-D
+        pose error e = poseError(current, target), projects q + dq into the limits (enforceLimits()) and accepts the
+        step only if |e| decreases (then l /= 10, else l *= 10). An attempt is abandoned when its squared error does
+        not halve within 10 iterations, when l exceeds 1e8, or after maxIterations. With a fixed RNG seed and a
+        maxTime that is not reached, results are reproducible.
         Works for any number of group variables (4-DOF gantry, 6/7-DOF arms, redundant mobile manipulators).
         Const and thread-safe: each thread passes its own KinematicsData and RNG. */
     class IKSolver
@@ -41,8 +46,11 @@ namespace ompl_manip
             damping > 0, all finite except maxTime. solve() calls it too (setOptions() does not check). */
         static void checkOptions(const IKOptions &options);
 
-        /** \brief Brings a group configuration into the solver's domain in place: bounded variables clamped into
-            their limits, unbounded angles (continuous joints) wrapped into [-pi, pi], unbounded translations kept. */
+        /** \brief Brings a group configuration into the solver's domain in place (the projection applied after each
+            step): a bounded revolute angle outside its limits is replaced by an equivalent angle (+- 2 pi k, same
+            rotation) inside them when there is one, else by the limit nearest on the circle; bounded translations
+            are clamped; unbounded angles (continuous joints) are wrapped into [-pi, pi]; unbounded translations are
+            kept. */
         void enforceLimits(Eigen::Ref<Eigen::VectorXd> q) const;
 
         /** \brief Finds q within limits with gripperPose(q) == \e target (world frame) up to the tolerances.

@@ -651,10 +651,18 @@ namespace ompl_manip
                 bool done = false;
                 for (std::size_t k = j; k > i && !done; --k)
                 {
-                    if (cw.motionValid(ctx->data(), W[k - i], q[k], ctx->atRest(p[k]), res))
+                    // release at p_k and move to the geodesic's grasp there: for the longest transfer a transit
+                    // sub-query (straight line, then the transit planner), for shorter ones the straight line only
+                    std::vector<Eigen::VectorXd> release;
+                    const bool ok = k == j ? transitPath(W[k - i], q[k], p[k], release) :
+                                             cw.motionValid(ctx->data(), W[k - i], q[k], ctx->atRest(p[k]), res);
+                    if (ok)
                     {
-                        out.push_back(transferSegment(g[i], std::vector<Eigen::VectorXd>(W.begin(), W.begin() + (k - i) + 1)));
-                        out.push_back(transitSegment(p[k], {W[k - i], q[k]}));
+                        if (release.empty())
+                            release = {W[k - i], q[k]};
+                        out.push_back(
+                            transferSegment(g[i], std::vector<Eigen::VectorXd>(W.begin(), W.begin() + (k - i) + 1)));
+                        out.push_back(transitSegment(p[k], std::move(release)));
                         i = k;
                         done = true;
                     }
@@ -975,17 +983,17 @@ namespace ompl_manip
         declare<std::string>(params(), "transit_planner",
                                   [this, p](const std::string &v) {
                                       p->transit->setPlannerName(v);
-                                      params().include(p->transit->prototype()->params(), "transit_planner.");
+                                      params().include(p->transit->prototype()->params(), "transit_planner");
                                   },
                                   [p] { return p->transit->plannerName(); });
         declare<std::string>(params(), "transfer_planner",
                                   [this, p](const std::string &v) {
                                       p->transfer->setPlannerName(v);
-                                      params().include(p->transfer->prototype()->params(), "transfer_planner.");
+                                      params().include(p->transfer->prototype()->params(), "transfer_planner");
                                   },
                                   [p] { return p->transfer->plannerName(); });
-        params().include(I.transit->prototype()->params(), "transit_planner.");
-        params().include(I.transfer->prototype()->params(), "transfer_planner.");
+        params().include(I.transit->prototype()->params(), "transit_planner");
+        params().include(I.transfer->prototype()->params(), "transfer_planner");
 
         addPlannerProgressProperty("nodes INTEGER", [p] { return std::to_string(p->nodes.load()); });
         addPlannerProgressProperty("components INTEGER", [p] { return std::to_string(p->components.load()); });

@@ -813,6 +813,14 @@ namespace ompl_manip
 
     ManipulationProblem::Ptr loadProblem(const std::string &yamlPath)
     {
-        return Reader(yamlPath).read();
+        try
+        {
+            return Reader(yamlPath).read();
+        }
+        catch (const YAML::Exception &e)
+        {
+            // Every access is checked before it is made; this is a safety net, not a path the tests know of.
+            throw InputError(yamlPath, "", "unexpected YAML structure: " + e.msg, e.mark.is_null() ? 0 : e.mark.line + 1);
+        }
     }
 }  // namespace ompl_manip

@@ -124,7 +124,7 @@ namespace ompl_manip
         ManipulationProblem::ConstPtr problem_;
         std::shared_ptr<const IKSolver> ik_;
         PerThread<CollisionData> data_;
-        mutable std::atomic<double> resolution_{0.02};
+        mutable std::atomic<double> resolution_{0.005};
         ModeTolerances tol_;
         Eigen::VectorXd lower_, upper_;
     };

@@ -64,7 +64,7 @@ grasps:
     params:
       - {name: along, translate: y, interval: [-0.03, 0.03]}
   - name: ring_b
-    base: {xyz: [0.45, 0, 0.365], rpy: [3.14159265358979, 0, 3.14159265358979]}
+    base: {xyz: [0.45, 0, 0.365], rpy: [3.14159265358979, 0, 0]}
     params:
       - {name: along, translate: y, interval: [-0.03, 0.03]}
 

@@ -25,6 +25,7 @@ namespace
             auto space = std::make_shared<ob::RealVectorStateSpace>(2);
             space->setBounds(-1, 1);
             si = std::make_shared<ob::SpaceInformation>(space);
+            si->setStateValidityChecker([](const ob::State *) { return true; });
             si->setup();
             data = std::make_unique<ob::PlannerData>(si);
             const int tags[] = {4, 4, 9, 9, 2};

@@ -214,6 +214,7 @@ TEST(HtmlReplay, GraphNodesAtGripperOrObjectPositions)
     auto joints = std::make_shared<ob::RealVectorStateSpace>(static_cast<unsigned int>(dim));
     joints->setBounds(-4, 4);
     auto si = std::make_shared<ob::SpaceInformation>(joints);
+    si->setStateValidityChecker([](const ob::State *) { return true; });
     si->setup();
     ob::PlannerData graph(si);
     std::vector<ob::State *> states;
@@ -262,6 +263,7 @@ TEST(HtmlReplay, GraphNodesAtGripperOrObjectPositions)
     se3->setBounds(b);
     compound->addSubspace(se3, 1.0);
     auto si2 = std::make_shared<ob::SpaceInformation>(compound);
+    si2->setStateValidityChecker([](const ob::State *) { return true; });
     si2->setup();
     ob::PlannerData graph2(si2);
     ob::State *s = si2->allocState();

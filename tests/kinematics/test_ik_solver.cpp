@@ -40,9 +40,17 @@ namespace
         return dt <= options.positionTolerance * (1 + 1e-9) && da <= options.orientationTolerance * (1 + 1e-9);
     }
 
+    /** \brief Default options, but a time budget that is never reached: results depend only on the seed. */
+    IKOptions deterministicOptions()
+    {
+        IKOptions o;
+        o.maxTime = 10.0;
+        return o;
+    }
+
     /** \brief Number of successful round trips out of \e trials. */
     int roundTrips(const PlanningGroup::ConstPtr &group, int trials, std::uint_fast32_t seed,
-                   const IKOptions &options = IKOptions())
+                   const IKOptions &options = deterministicOptions())
     {
         IKSolver ik(group, options);
         ompl::RNG rng(seed);
@@ -107,7 +115,7 @@ TEST(IKSolver, ContinuousJointIsWrapped)
     auto group = mobileArmGroup();
     const std::size_t yaw = 2;  // base_x, base_y, base_yaw, then the arm
     ASSERT_FALSE(group->bounded(yaw));
-    IKSolver ik(group);
+    IKSolver ik(group, deterministicOptions());
     ompl::RNG rng(26);
     KinematicsData data(group->model());
     Eigen::VectorXd q = randomConfiguration(*group, rng), solution;
@@ -138,7 +146,7 @@ TEST(IKSolver, SeedThatSolvesIsReturned)
 TEST(IKSolver, NearbySeedConvergesToTheNearbySolution)
 {
     auto group = primitiveArmGroup();
-    IKSolver ik(group);
+    IKSolver ik(group, deterministicOptions());
     ompl::RNG rng(28);
     KinematicsData data(group->model());
     Eigen::VectorXd solution;
@@ -232,4 +240,21 @@ TEST(IKSolver, RejectsBadInput)
     IKSolver ik2(group);
     ik2.setOptions(bad);
     EXPECT_THROW(ik2.solve(Pose::Identity(), Eigen::Vector3d::Zero(), rng, data, solution), Exception);
+}
+
+TEST(IKSolver, SameRngSeedSameSolution)
+{
+    auto group = mobileArmGroup();
+    IKSolver ik(group, deterministicOptions());
+    KinematicsData data(group->model());
+    ompl::RNG rng(32);
+    const Eigen::VectorXd q = randomConfiguration(*group, rng);
+    forwardKinematics(*group, q, data);
+    const Pose target = gripperPose(*group, data);
+    const Eigen::VectorXd seedConf = Eigen::VectorXd::Zero(9);  // far: restarts are needed in general
+    Eigen::VectorXd a, b;
+    ompl::RNG r1(33), r2(33);
+    ASSERT_TRUE(ik.solve(target, seedConf, r1, data, a));
+    ASSERT_TRUE(ik.solve(target, seedConf, r2, data, b));
+    EXPECT_EQ(a, b);
 }

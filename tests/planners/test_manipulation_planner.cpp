@@ -40,6 +40,21 @@ namespace
         return {st, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()};
     }
 
+    std::string describe(const ob::SpaceInformationPtr &si, const og::PathGeometric &p)
+    {
+        std::string out;
+        const auto *space = si->getStateSpace()->as<ManipulationStateSpace>();
+        for (std::size_t i = 0; i < p.getStateCount(); ++i)
+        {
+            if (!si->isValid(p.getState(i)))
+                out += "state " + std::to_string(i) + " invalid\n";
+            if (i > 0 && !si->checkMotion(p.getState(i - 1), p.getState(i)))
+                out += "motion " + std::to_string(i - 1) + "->" + std::to_string(i) + " invalid, mode " +
+                       std::to_string(int(space->classify(p.getState(i - 1), p.getState(i)))) + "\n";
+        }
+        return out;
+    }
+
     /** Every check a solution must pass: the independent validator, PathGeometric::check(), and the same after
         OMPL's PathSimplifier and PathGeometric::interpolate(). */
     void expectValidSolution(ManipulationSetup &setup)
@@ -67,7 +82,7 @@ namespace
         og::PathSimplifier simplifier(si);
         simplifier.reduceVertices(simplified);
         simplifier.shortcutPath(simplified);
-        EXPECT_TRUE(simplified.check());
+        EXPECT_TRUE(simplified.check()) << describe(si, simplified);
         EXPECT_LE(simplified.length(), path.length() + 1e-9);
         simplified.interpolate();
         EXPECT_TRUE(simplified.check());
@@ -85,7 +100,7 @@ class PlannerTest : public ::testing::Test
 protected:
     void SetUp() override
     {
-        ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+        ompl::msg::setLogLevel(std::getenv("OMPL_MANIP_VERBOSE") ? ompl::msg::LOG_INFO : ompl::msg::LOG_WARN);
     }
 };
 
@@ -286,6 +301,14 @@ TEST_F(PlannerTest, DISABLED_Statistics)
             setup.applyParameters();
             const RunResult r = solve(setup, problem->timeLimit);
             times.push_back(r.seconds);
+            if (std::getenv("OMPL_MANIP_VERBOSE"))
+            {
+                const ManipulationStatistics st = setup.planner()->statistics();
+                std::printf("  seed %d: %s %.3f s, %u nodes, %u components, %u manip paths, %u regrasps, cgcp %.2f "
+                            "transit %.2f transfer %.2f\n",
+                            seed, r.status.asString().c_str(), r.seconds, st.nodes, st.components,
+                            st.manipulationPaths, st.regrasps, st.timeCGCP, st.timeTransit, st.timeTransfer);
+            }
             if (r.status == ob::PlannerStatus::EXACT_SOLUTION)
             {
                 const bool valid = validatePath(*problem, setup.manipulationPath()).valid;

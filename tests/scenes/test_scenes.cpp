@@ -5,12 +5,15 @@
 #include <gtest/gtest.h>
 #include <cmath>
 #include <memory>
+#include <sstream>
 #include <string>
 #include <vector>
 #include <ompl/util/RandomNumbers.h>
 #include "ompl_manip/collision/CollisionWorld.h"
 #include "ompl_manip/kinematics/IKSolver.h"
 #include "ompl_manip/kinematics/Kinematics.h"
+#include "ompl_manip/path/ManipulationPath.h"
+#include "ompl_manip/path/PathValidator.h"
 #include "ompl_manip/problem/ManipulationProblem.h"
 #include "test_util.h"
 
@@ -169,6 +172,155 @@ namespace
             EXPECT_TRUE(probe.freeAtRest(s->robot, s->object, &report))
                 << pb.name << (s == &pb.start ? " start" : " goal") << ": " << report.bodyA << " touches " << report.bodyB;
         }
+    }
+
+    /** Builds a manipulation path by hand, segment by segment, with straight joint-space motions and Cartesian
+        lines of the gripper followed by IK (each step seeded by the previous configuration). Used to show that a
+        problem is solvable: the independent validator (validatePath) must accept the result. */
+    class PathBuilder
+    {
+    public:
+        explicit PathBuilder(SceneProbe &probe) : pb_(*probe.problem), q_(pb_.start.robot)
+        {
+            beginTransit(pb_.start.object);
+            IKOptions options;
+            options.maxRestarts = 0;  // stay on the seed's branch
+            options.maxIterations = 300;
+            options.maxTime = 1.0;
+            ik_ = std::make_unique<IKSolver>(pb_.group, options);
+        }
+
+        /** Starts a transit with the object at rest at \e p (the current configuration is the first waypoint). */
+        void beginTransit(const Placement &p)
+        {
+            PathSegment s;
+            s.kind = PathSegment::Kind::Transit;
+            s.placement = p;
+            s.waypoints.push_back(q_);
+            path.segments.push_back(s);
+        }
+
+        /** Starts a transfer holding the object with grasp \e g. */
+        void beginTransfer(const Grasp &g)
+        {
+            PathSegment s;
+            s.kind = PathSegment::Kind::Transfer;
+            s.grasp = g;
+            s.waypoints.push_back(q_);
+            path.segments.push_back(s);
+        }
+
+        /** Straight joint-space motion to \e q. */
+        void jointTo(const Eigen::VectorXd &q)
+        {
+            q_ = q;
+            path.segments.back().waypoints.push_back(q_);
+        }
+
+        Pose gripper()
+        {
+            KinematicsData kd(pb_.group->model());
+            forwardKinematics(*pb_.group, q_, kd);
+            return gripperPose(*pb_.group, kd);
+        }
+
+        /** Moves the gripper along the straight line (translation, and slerp of the rotation) to \e target in
+            \e steps IK steps. Returns false (and records why) if an IK step fails or jumps. */
+        bool lineTo(const Pose &target, int steps, double maxJump = 0.35)
+        {
+            const Pose from = gripper();
+            const Eigen::Quaterniond qa(from.linear()), qb(target.linear());
+            KinematicsData kd(pb_.group->model());
+            ompl::RNG rng(1);
+            for (int i = 1; i <= steps; ++i)
+            {
+                const double t = static_cast<double>(i) / steps;
+                Pose p = Pose::Identity();
+                p.linear() = qa.slerp(t, qb).toRotationMatrix();
+                p.translation() = (1 - t) * from.translation() + t * target.translation();
+                Eigen::VectorXd q;
+                if (!ik_->solve(p, q_, rng, kd, q))
+                {
+                    failure = "IK failed at step " + std::to_string(i) + " towards " + toString(target);
+                    return false;
+                }
+                if ((q - q_).norm() > maxJump)
+                {
+                    std::ostringstream os;
+                    os << "IK jumped by " << (q - q_).norm() << " at step " << i << " towards " << toString(target)
+                       << " from q = " << q_.transpose() << " to " << q.transpose();
+                    failure = os.str();
+                    return false;
+                }
+                jointTo(q);
+            }
+            return true;
+        }
+
+        /** Straight joint-space motion to an IK solution for \e target found from \e seed. */
+        bool jointToPose(const Pose &target, const Eigen::VectorXd &seed)
+        {
+            IKOptions options;
+            options.maxTime = 1.0;
+            const IKSolver ik(pb_.group, options);
+            KinematicsData kd(pb_.group->model());
+            ompl::RNG rng(3);
+            Eigen::VectorXd q;
+            if (!ik.solve(target, seed, rng, kd, q))
+            {
+                failure = "no IK solution for " + toString(target);
+                return false;
+            }
+            jointTo(q);
+            return true;
+        }
+
+        /** Gripper pose for grasp \e g of the object at placement \e p, shifted by \e offset in the world. */
+        Pose graspPose(const Placement &p, const Grasp &g, const Eigen::Vector3d &offset = Eigen::Vector3d::Zero()) const
+        {
+            Pose t = pb_.objectPose(p) * pb_.gripperInObject(g);
+            t.translation() += offset;
+            return t;
+        }
+
+        const Eigen::VectorXd &q() const
+        {
+            return q_;
+        }
+
+        /** Ends at the goal configuration (a transit at the goal placement must be the current segment). */
+        PathValidationReport finish()
+        {
+            jointTo(pb_.goal.robot);
+            return validatePath(pb_, path);
+        }
+
+        ManipulationPath path;
+        std::string failure;
+
+    private:
+        const ManipulationProblem &pb_;
+        Eigen::VectorXd q_;
+        std::unique_ptr<IKSolver> ik_;
+    };
+
+    Grasp grasp(int graspClass, std::initializer_list<double> params)
+    {
+        Grasp g;
+        g.graspClass = graspClass;
+        g.params.resize(static_cast<Eigen::Index>(params.size()));
+        Eigen::Index i = 0;
+        for (double v : params)
+            g.params[i++] = v;
+        return g;
+    }
+
+    std::string errors(const PathValidationReport &r)
+    {
+        std::string s;
+        for (std::size_t i = 0; i < r.errors.size() && i < 8; ++i)
+            s += "\n  " + r.errors[i];
+        return s;
     }
 }  // namespace
 
@@ -411,4 +563,144 @@ TEST(UR5Scene, BoxCanBeRegraspedLyingOnItsSide)
     Grasp g;
     EXPECT_TRUE(probe.someGraspAt(p, 20, q, g, graspIndex(pb, "a_px"))) << "end a not reachable on the side";
     EXPECT_TRUE(probe.someGraspAt(p, 20, q, g, graspIndex(pb, "b_px"))) << "end b not reachable on the side";
+}
+
+TEST(RoBrScene, HandMadeSolutionIsValid)
+{
+    // Set down under the arch, raise the empty hook over the lintel, regrasp by ring b: the validator accepts it.
+    SceneProbe probe("robr");
+    const ManipulationProblem &pb = *probe.problem;
+    const int a = graspIndex(pb, "ring_a"), b = graspIndex(pb, "ring_b");
+    const Placement under = placement(pb.start.object.region, 0.0, 0.0, 0.0);
+    const double low = 0.252 + 0.365 + 0.10 - 3.0;  // hook on a ring of the load at rest: -2.283
+    PathBuilder pbld(probe);
+    Eigen::Vector4d q(pb.start.robot);
+    pbld.jointTo(Eigen::Vector4d(-2.95, 0, -1.0, 0));
+    pbld.jointTo(Eigen::Vector4d(-2.95, 0, low, 0));
+    pbld.beginTransfer(grasp(a, {0.0}));
+    pbld.jointTo(Eigen::Vector4d(-2.95, 0, low + 0.05, 0));
+    pbld.jointTo(Eigen::Vector4d(-0.45, 0, low + 0.05, 0));
+    pbld.jointTo(Eigen::Vector4d(-0.45, 0, low, 0));
+    pbld.beginTransit(under);
+    pbld.jointTo(Eigen::Vector4d(-0.45, 0, -1.0, 0));
+    pbld.jointTo(Eigen::Vector4d(0.45, 0, -1.0, 0));
+    pbld.jointTo(Eigen::Vector4d(0.45, 0, low, 0));
+    pbld.beginTransfer(grasp(b, {0.0}));
+    pbld.jointTo(Eigen::Vector4d(0.45, 0, low + 0.05, 0));
+    pbld.jointTo(Eigen::Vector4d(2.95, 0, low + 0.05, 0));
+    pbld.jointTo(Eigen::Vector4d(2.95, 0, low, 0));
+    pbld.beginTransit(pb.goal.object);
+    pbld.jointTo(Eigen::Vector4d(2.95, 0, -1.0, 0));
+    const PathValidationReport report = pbld.finish();
+    EXPECT_TRUE(report.valid) << errors(report);
+    EXPECT_EQ(pbld.path.numRegrasps(), 1u);
+}
+
+TEST(CageScene, HandMadeSolutionIsValid)
+{
+    // Five pushes through the slot (the bar sliding 0.08 m in the jaws each time), a regrasp of the end that came
+    // out, a pull out of the cage, the carry to the goal and the return home: the validator accepts it.
+    SceneProbe probe("cage");
+    const ManipulationProblem &pb = *probe.problem;
+    const double theta = pb.start.object.theta;
+    const Eigen::Vector3d up(0, 0, 1);
+    PathBuilder b(probe);
+    double c = pb.start.object.y;
+    Grasp g = grasp(0, {0.215 - c, 0.0});
+    Placement p = pb.start.object;
+    Eigen::VectorXd seed(6);
+    seed << 0.33, 1.0, 1.6, 0.0, 0.5, 1.5;
+    ASSERT_TRUE(b.jointToPose(b.graspPose(p, g, 0.33 * up), seed)) << b.failure;
+    ASSERT_TRUE(b.lineTo(b.graspPose(p, g), 30)) << b.failure;
+    for (int k = 0; k < 5; ++k)
+    {
+        b.beginTransfer(g);
+        ASSERT_TRUE(b.lineTo(b.graspPose(p, g, 0.01 * up), 3)) << b.failure;
+        c -= 0.08;
+        p = placement(p.region, 0.6, c, theta);
+        ASSERT_TRUE(b.lineTo(b.graspPose(p, g, 0.01 * up), 10)) << b.failure;
+        ASSERT_TRUE(b.lineTo(b.graspPose(p, g), 3)) << b.failure;
+        b.beginTransit(p);
+        if (k < 4)
+        {
+            g = grasp(0, {0.215 - c, 0.0});
+            ASSERT_TRUE(b.lineTo(b.graspPose(p, g), 10)) << b.failure;  // fingers slide open along the bar
+        }
+    }
+    // Out of the slot, over the roof, down in front of the cage onto the end that came out.
+    ASSERT_TRUE(b.lineTo(b.graspPose(p, g, 0.33 * up), 30)) << b.failure;
+    g = grasp(0, {-0.2 - c, 0.0});
+    ASSERT_TRUE(b.lineTo(b.graspPose(p, g, 0.33 * up), 30)) << b.failure;
+    ASSERT_TRUE(b.lineTo(b.graspPose(p, g), 30)) << b.failure;
+    b.beginTransfer(g);
+    ASSERT_TRUE(b.lineTo(b.graspPose(p, g, 0.01 * up), 3)) << b.failure;
+    p = placement(p.region, 0.6, -0.40, theta);  // fully out: the bar's back end at y = -0.10
+    ASSERT_TRUE(b.lineTo(b.graspPose(p, g, 0.01 * up), 30)) << b.failure;
+    ASSERT_TRUE(b.lineTo(b.graspPose(p, g, 0.45 * up), 30)) << b.failure;
+    ASSERT_TRUE(b.lineTo(b.graspPose(pb.goal.object, g, 0.45 * up), 60)) << b.failure;
+    ASSERT_TRUE(b.lineTo(b.graspPose(pb.goal.object, g), 30)) << b.failure;
+    b.beginTransit(pb.goal.object);
+    ASSERT_TRUE(b.lineTo(b.graspPose(pb.goal.object, g, 0.3 * up), 20)) << b.failure;
+    const PathValidationReport report = b.finish();
+    EXPECT_TRUE(report.valid) << errors(report);
+    EXPECT_EQ(b.path.numRegrasps(), 5u);
+}
+
+TEST(CageScene, LiftingTheGraspedBarThroughTheRoofIsRejected)
+{
+    // The same start as the hand-made solution, but the bar is lifted straight up from the slot: the validator
+    // reports the bar hitting the cage's roof.
+    SceneProbe probe("cage");
+    const ManipulationProblem &pb = *probe.problem;
+    const Eigen::Vector3d up(0, 0, 1);
+    PathBuilder b(probe);
+    const Placement p = pb.start.object;
+    const Grasp g = grasp(0, {0.215 - p.y, 0.0});
+    Eigen::VectorXd seed(6);
+    seed << 0.33, 1.0, 1.6, 0.0, 0.5, 1.5;
+    ASSERT_TRUE(b.jointToPose(b.graspPose(p, g, 0.33 * up), seed)) << b.failure;
+    ASSERT_TRUE(b.lineTo(b.graspPose(p, g), 30)) << b.failure;
+    b.beginTransfer(g);
+    ASSERT_TRUE(b.lineTo(b.graspPose(p, g, 0.25 * up), 25)) << b.failure;
+    const PathValidationReport report = validatePath(pb, b.path);
+    EXPECT_FALSE(report.valid);
+    bool roof = false;
+    for (const std::string &e : report.errors)
+        roof = roof || (e.find("collision") != std::string::npos && e.find("'bar'") != std::string::npos &&
+                        e.find("'cage'") != std::string::npos);
+    EXPECT_TRUE(roof) << errors(report);
+}
+
+TEST(UR5Scene, HandMadeSolutionIsValid)
+{
+    // Pick at end a, lay the box on its side, regrasp at end b from the other side, stand it on end a.
+    OMPL_MANIP_REQUIRE_SHARED_DATA();
+    SceneProbe probe("ur5");
+    const ManipulationProblem &pb = *probe.problem;
+    const Eigen::Vector3d up(0, 0, 1), y(0, 1, 0);
+    const Placement side = placement(regionIndex(pb, "table_side"), 0.0, 0.0, 0.0);
+    const Grasp ga = grasp(graspIndex(pb, "a_nx"), {0.0}), gb = grasp(graspIndex(pb, "b_nx"), {0.0});
+    PathBuilder b(probe);
+    ASSERT_TRUE(b.jointToPose(b.graspPose(pb.start.object, ga, 0.1 * up), pb.start.robot)) << b.failure;
+    ASSERT_TRUE(b.lineTo(b.graspPose(pb.start.object, ga), 20)) << b.failure;
+    b.beginTransfer(ga);
+    ASSERT_TRUE(b.lineTo(b.graspPose(pb.start.object, ga, 0.12 * up), 12)) << b.failure;
+    ASSERT_TRUE(b.lineTo(b.graspPose(side, ga, 0.12 * up), 40)) << b.failure;
+    ASSERT_TRUE(b.lineTo(b.graspPose(side, ga), 15)) << b.failure;
+    b.beginTransit(side);
+    // End a faces -y when lying: back off along -y, go over the box to the +y side, approach end b along -y.
+    ASSERT_TRUE(b.lineTo(b.graspPose(side, ga, -0.1 * y), 10)) << b.failure;
+    ASSERT_TRUE(b.lineTo(b.graspPose(side, ga, -0.1 * y + 0.15 * up), 15)) << b.failure;
+    ASSERT_TRUE(b.jointToPose(b.graspPose(side, gb, 0.1 * y + 0.15 * up), b.q())) << b.failure;
+    ASSERT_TRUE(b.lineTo(b.graspPose(side, gb, 0.1 * y), 15)) << b.failure;
+    ASSERT_TRUE(b.lineTo(b.graspPose(side, gb), 10)) << b.failure;
+    b.beginTransfer(gb);
+    ASSERT_TRUE(b.lineTo(b.graspPose(side, gb, 0.12 * up), 12)) << b.failure;
+    ASSERT_TRUE(b.lineTo(b.graspPose(pb.goal.object, gb, 0.12 * up), 80, 0.6)) << b.failure;
+    ASSERT_TRUE(b.lineTo(b.graspPose(pb.goal.object, gb), 15)) << b.failure;
+    b.beginTransit(pb.goal.object);
+    ASSERT_TRUE(b.lineTo(b.graspPose(pb.goal.object, gb, 0.1 * up), 10)) << b.failure;
+    const PathValidationReport report = b.finish();
+    EXPECT_TRUE(report.valid) << errors(report);
+    EXPECT_EQ(b.path.numRegrasps(), 1u);
 }

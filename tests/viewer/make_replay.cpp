@@ -28,6 +28,7 @@ int main(int argc, char **argv)
         auto space = std::make_shared<ob::RealVectorStateSpace>(dim);
         space->setBounds(-10, 10);
         auto si = std::make_shared<ob::SpaceInformation>(space);
+        si->setStateValidityChecker([](const ob::State *) { return true; });
         si->setup();
         ob::PlannerData graph(si);
         std::vector<ob::State *> states;

@@ -1,0 +1,65 @@
+# SPDX-License-Identifier: BSD-3-Clause
+# Tests of the ompl_manip command-line tool (docs/cli.md): exit codes and messages, run on the built executable.
+if(NOT TARGET ompl_manip_cli)
+  return()
+endif()
+
+set(_cli $<TARGET_FILE:ompl_manip_cli>)
+set(_run bash ${CMAKE_CURRENT_LIST_DIR}/run_cli.sh)
+set(_res ${CMAKE_CURRENT_LIST_DIR}/../resources)
+set(_gantry ${_res}/problems/validator_gantry.yaml)
+
+# ompl_manip_cli_test(name CODE c REGEX r... ARGS a...): runs `ompl_manip a...`, expects exit code c and each regex
+# r (grep -E) to match a line of stdout+stderr ("!r": no line may match).
+function(ompl_manip_cli_test name)
+  cmake_parse_arguments(T "" "CODE" "REGEX;ARGS" ${ARGN})
+  add_test(NAME cli.${name} COMMAND ${_run} ${T_CODE} ${T_REGEX} -- ${_cli} ${T_ARGS})
+  set_tests_properties(cli.${name} PROPERTIES TIMEOUT 120)
+endfunction()
+
+ompl_manip_cli_test(help CODE 0 REGEX "Exit codes:" "4  plan: invalid start or goal" ARGS --help)
+ompl_manip_cli_test(no_subcommand CODE 2 REGEX "A subcommand is required" ARGS)
+ompl_manip_cli_test(info CODE 0 REGEX "^robot: validator_gantry" "^group: 4 joints" "^grasp classes: 1" "slide: translate x in \\[-0.06, 0.06\\]"
+  "^start: robot \\[0, 0, 0.3, 0\\], object region 'table' x=-0.3 y=0 theta=0" ARGS info ${_gantry})
+# Bad input: exit 2, the message names the file and the key; never a crash.
+ompl_manip_cli_test(bad_path_file_names_file_and_key CODE 2
+  REGEX "^error: .*validator_gantry_bad_region\\.path\\.json: segments\\[2\\]\\.placement\\.region: expected a placement region of problem 'validator_gantry' \\(table\\), got 'shelf'"
+  ARGS validate ${_gantry} ${_res}/paths/validator_gantry_bad_region.path.json)
+ompl_manip_cli_test(missing_path_file CODE 2 REGEX "^error: .*no_such_path\\.json: cannot open the file"
+  ARGS validate ${_gantry} ${CMAKE_CURRENT_BINARY_DIR}/no_such_path.json)
+ompl_manip_cli_test(missing_problem_file CODE 2 REGEX "^error: .*no_such_problem\\.yaml"
+  ARGS info ${CMAKE_CURRENT_BINARY_DIR}/no_such_problem.yaml)
+ompl_manip_cli_test(bad_option_value CODE 2 REGEX "--resolution"
+  ARGS validate ${_gantry} ${_res}/paths/validator_gantry.path.json --resolution -1)
+# Validation: exit 0 for a valid path, 3 with each error for a corrupted one.
+ompl_manip_cli_test(validate_valid CODE 0 REGEX "^segments: 3 \\(transits 2, transfers 1\\), regrasps 0" "^result: valid" "!^error"
+  ARGS validate ${_gantry} ${_res}/paths/validator_gantry.path.json)
+ompl_manip_cli_test(validate_corrupted CODE 3
+  REGEX "^error: segments\\[2\\] motion waypoints\\[2\\] -> waypoints\\[3\\]: collision between 'tool' and 'pillar'"
+        "^result: INVALID \\(1 error\\)"
+  ARGS validate ${_gantry} ${_res}/paths/validator_gantry_collision.path.json)
+# At a resolution coarser than the colliding motion only its (collision-free) ends are checked.
+ompl_manip_cli_test(validate_resolution CODE 0 REGEX "^result: valid"
+  ARGS validate ${_gantry} ${_res}/paths/validator_gantry_collision.path.json --resolution 0.5)
+
+# Planning (tests/resources/problems/ by helper "problem"). pick_place: solved, and the written path passes the
+# independent validator; the HTML replay and the graph are written too.
+set(_problems ${_res}/problems)
+add_test(NAME cli.plan_pick_place_validates
+  COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/plan_and_validate.sh ${_cli} ${_problems}/pick_place.yaml
+          ${CMAKE_CURRENT_BINARY_DIR}/cli_plan_pick_place --seed 2 --time 10
+          --html pick_place.html --graph pick_place.graphml)
+set_tests_properties(cli.plan_pick_place_validates PROPERTIES TIMEOUT 120 PASS_REGULAR_EXPRESSION "PASS")
+ompl_manip_cli_test(plan_infeasible_not_solved CODE 1 REGEX "^status: " "^not solved: no path written"
+  ARGS plan ${_problems}/infeasible.yaml --time 1 --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/cli_infeasible.path.json)
+ompl_manip_cli_test(plan_invalid_start CODE 4 REGEX "^status: Invalid start"
+  ARGS plan ${_problems}/validator_gantry_start_collision.yaml --time 1 --quiet
+       --out ${CMAKE_CURRENT_BINARY_DIR}/cli_start_collision.path.json)
+ompl_manip_cli_test(plan_unknown_parameter CODE 2 REGEX "^error: .*unknown planner parameter 'no_such_param'"
+  ARGS plan ${_problems}/pick_place.yaml --param no_such_param=1 --quiet)
+ompl_manip_cli_test(plan_bad_param_syntax CODE 2 REGEX "^error: command line: --param: expected name=value, got 'oops'"
+  ARGS plan ${_problems}/pick_place.yaml --param oops --quiet)
+ompl_manip_cli_test(plan_bad_graph_extension CODE 2 REGEX "^error: command line: --graph: expected a file ending in"
+  ARGS plan ${_problems}/pick_place.yaml --graph out.txt --quiet)
+ompl_manip_cli_test(plan_unknown_subplanner CODE 2 REGEX "^error: .*unknown planner 'NoSuchPlanner'"
+  ARGS plan ${_problems}/pick_place.yaml --planner NoSuchPlanner --quiet)

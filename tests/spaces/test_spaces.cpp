@@ -1,0 +1,272 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The top-level mode-aware space, its checkers, and the CG∩CP constraint spaces, on the pick_place test problem.
+#include <gtest/gtest.h>
+#include <cmath>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/util/RandomNumbers.h>
+#include "ompl_manip/problem/ManipulationProblem.h"
+#include "ompl_manip/spaces/CGCPSpace.h"
+#include "ompl_manip/spaces/ManipulationStateSpace.h"
+#include "test_util.h"
+
+namespace ob = ompl::base;
+using namespace ompl_manip;
+
+namespace
+{
+    ManipulationContext::ConstPtr context(const std::string &name = "pick_place")
+    {
+        static std::map<std::string, ManipulationContext::ConstPtr> cache;
+        auto &c = cache[name];
+        if (!c)
+            c = std::make_shared<ManipulationContext>(
+                loadProblem(ompl_manip_test::resource("problems/" + name + ".yaml")));
+        return c;
+    }
+
+    Eigen::VectorXd randomAmbient(ompl::RNG &rng, const ManipulationContext &c, const CGCPSpace &sp)
+    {
+        Placement p = c.samplePlacement(rng, sp.region());
+        Grasp g = c.sampleGrasp(rng, sp.graspClass());
+        return sp.pack(c.sampleConfiguration(rng), g, p);
+    }
+
+    /** A valid CG∩CP configuration found by IK (random placements, grasps and seeds). */
+    bool sampleNode(ompl::RNG &rng, const ManipulationContext &c, const CGCPSpace &sp, Eigen::VectorXd &x)
+    {
+        for (int attempt = 0; attempt < 200; ++attempt)
+        {
+            const Placement p = c.samplePlacement(rng, sp.region());
+            const Grasp g = c.sampleGrasp(rng, sp.graspClass());
+            Eigen::VectorXd q;
+            if (!c.ik().solve(c.graspTarget(p, g), c.sampleConfiguration(rng), rng, c.data().kinematics, q))
+                continue;
+            x = sp.pack(q, g, p);
+            if (sp.constraint()->projectJoints(x) && sp.isValid(x))
+                return true;
+        }
+        return false;
+    }
+}  // namespace
+
+TEST(InverseRightJacobianSO3, MatchesFiniteDifferencesOfLog)
+{
+    ompl::RNG rng(3);
+    for (int k = 0; k < 20; ++k)
+    {
+        const Eigen::Vector3d phi(rng.uniformReal(-1.5, 1.5), rng.uniformReal(-1.5, 1.5), rng.uniformReal(-1.5, 1.5));
+        const Eigen::Matrix3d R = expSO3(phi);
+        const Eigen::Matrix3d Jinv = inverseRightJacobianSO3(logSO3(R));
+        const double h = 1e-6;
+        for (int c = 0; c < 3; ++c)
+        {
+            const Eigen::Vector3d d = Eigen::Vector3d::Unit(c) * h;
+            const Eigen::Vector3d fd = (logSO3(R * expSO3(d)) - logSO3(R * expSO3(-d))) / (2 * h);
+            EXPECT_LT((fd - Jinv.col(c)).norm(), 1e-6) << "phi " << phi.transpose() << " column " << c;
+        }
+    }
+    // near the identity it tends to I + 0.5 [phi]x
+    EXPECT_LT((inverseRightJacobianSO3(Eigen::Vector3d::Zero()) - Eigen::Matrix3d::Identity()).norm(), 1e-12);
+}
+
+TEST(CGCPConstraint, JacobianMatchesCentralDifferences)
+{
+    auto c = context();
+    CGCPSpace sp(c, 0, 0);
+    const auto &con = *sp.constraint();
+    ASSERT_EQ(con.getAmbientDimension(), c->dimension() + c->problem().grasps[0].dimension() + 3);
+    ASSERT_EQ(con.getCoDimension(), 6u);
+    ompl::RNG rng(7);
+    const unsigned int n = con.getAmbientDimension();
+    for (int k = 0; k < 25; ++k)
+    {
+        const Eigen::VectorXd x = randomAmbient(rng, *c, sp);  // off the manifold in general
+        Eigen::MatrixXd J(6, n), fd(6, n);
+        con.jacobian(x, J);
+        Eigen::VectorXd fp(6), fm(6);
+        const double h = 1e-6;
+        for (unsigned int d = 0; d < n; ++d)
+        {
+            Eigen::VectorXd xp = x, xm = x;
+            xp[d] += h;
+            xm[d] -= h;
+            con.function(xp, fp);
+            con.function(xm, fm);
+            fd.col(d) = (fp - fm) / (2 * h);
+        }
+        EXPECT_LT((J - fd).cwiseAbs().maxCoeff(), 1e-6) << "at x = " << x.transpose() << "\nJ =\n"
+                                                        << J << "\nfd =\n"
+                                                        << fd;
+    }
+}
+
+TEST(CGCPSpace, ProjectionLandsOnTheManifold)
+{
+    auto c = context();
+    CGCPSpace sp(c, 0, 0);
+    ompl::RNG rng(11);
+    int landed = 0;
+    for (int k = 0; k < 10; ++k)
+    {
+        Eigen::VectorXd x;
+        ASSERT_TRUE(sampleNode(rng, *c, sp, x));
+        // perturb every coordinate, then project back with all coordinates free
+        for (int d = 0; d < x.size(); ++d)
+            x[d] += rng.uniformReal(-0.03, 0.03);
+        if (!sp.project(x))
+            continue;
+        ++landed;
+        Eigen::VectorXd q;
+        Grasp g;
+        Placement p;
+        sp.unpack(x, q, g, p);
+        // independent check by forward kinematics: gripper pose = object pose * grasp
+        double t, a;
+        poseDistance(c->gripperPose(q), c->graspTarget(p, g), t, a);
+        EXPECT_LT(t, 1e-7);
+        EXPECT_LT(a, 1e-7);
+        EXPECT_LT(sp.constraint()->distance(x), 1e-7);
+    }
+    EXPECT_GE(landed, 8);
+}
+
+TEST(CGCPSpace, GeodesicStatesAreValidAndOnTheManifold)
+{
+    auto c = context();
+    CGCPSpace sp(c, 0, 0);
+    sp.setDelta(0.05);
+    ompl::RNG rng(5);
+    Eigen::VectorXd a;
+    ASSERT_TRUE(sampleNode(rng, *c, sp, a));
+    // b: the same node moved along the manifold (placement shifted, then projected with the joints free)
+    Eigen::VectorXd b = a;
+    b[b.size() - 3] += 0.04;
+    b[b.size() - 1] += 0.1;
+    ASSERT_TRUE(sp.constraint()->projectJoints(b));
+    ASSERT_TRUE(sp.isValid(b));
+    std::vector<Eigen::VectorXd> path;
+    ASSERT_TRUE(sp.connect(a, b, &path));
+    ASSERT_GE(path.size(), 2u);
+    EXPECT_EQ(path.front(), a);
+    EXPECT_EQ(path.back(), b);
+    for (const Eigen::VectorXd &x : path)
+    {
+        EXPECT_TRUE(sp.isValid(x));
+        EXPECT_LT(sp.constraint()->distance(x), 1e-6);
+    }
+    for (std::size_t i = 1; i < path.size(); ++i)
+        EXPECT_LT((path[i] - path[i - 1]).norm(), 0.05 * 2.0 + 1e-9);
+}
+
+class ModeTest : public ::testing::Test
+{
+protected:
+    void SetUp() override
+    {
+        ctx = context();
+        si = createManipulationSpaceInformation(ctx);
+        space = si->getStateSpace()->as<ManipulationStateSpace>();
+        sp = std::make_unique<CGCPSpace>(ctx, 0, 0);
+        ompl::RNG rng(13);
+        Eigen::VectorXd x;
+        ASSERT_TRUE(sampleNode(rng, *ctx, *sp, x));
+        sp->unpack(x, qGrasp, grasp, placement);
+    }
+    ManipulationContext::ConstPtr ctx;
+    ob::SpaceInformationPtr si;
+    const ManipulationStateSpace *space{nullptr};
+    std::unique_ptr<CGCPSpace> sp;
+    Eigen::VectorXd qGrasp;
+    Grasp grasp;
+    Placement placement;
+};
+
+TEST_F(ModeTest, TransitKeepsTheObject)
+{
+    ob::ScopedState<> a(si), b(si), m(si);
+    const ManipulationProblem &pb = ctx->problem();
+    space->setAtRest(a.get(), pb.start.robot, pb.start.object);
+    space->setAtRest(b.get(), pb.goal.robot, pb.start.object);
+    EXPECT_EQ(space->classify(a.get(), b.get()), ManipulationStateSpace::Motion::Transit);
+    space->interpolate(a.get(), b.get(), 0.3, m.get());
+    double t, ang;
+    poseDistance(space->objectPose(m.get()), pb.objectPose(pb.start.object), t, ang);
+    EXPECT_LT(t, 1e-12);
+    EXPECT_LT(ang, 1e-7);
+    const Eigen::VectorXd expected = pb.start.robot + 0.3 * (pb.goal.robot - pb.start.robot);
+    EXPECT_LT((space->joints(m.get()) - expected).norm(), 1e-12);
+    EXPECT_TRUE(si->isValid(a.get()));
+}
+
+TEST_F(ModeTest, TransferKeepsTheGrasp)
+{
+    ob::ScopedState<> a(si), b(si), m(si);
+    Eigen::VectorXd q2 = qGrasp;
+    q2[0] += 0.2;  // shoulder turns: the held object follows
+    q2[2] -= 0.02;
+    space->setAttached(a.get(), qGrasp, grasp);
+    space->setAttached(b.get(), q2, grasp);
+    EXPECT_EQ(space->classify(a.get(), b.get()), ManipulationStateSpace::Motion::Transfer);
+    space->interpolate(a.get(), b.get(), 0.5, m.get());
+    const Eigen::VectorXd qm = space->joints(m.get());
+    EXPECT_LT((qm - 0.5 * (qGrasp + q2)).norm(), 1e-12);
+    // independent: object = FK(q) * inverse(gripperInObject(g))
+    const Pose expected = ctx->gripperPose(qm) * ctx->problem().gripperInObject(grasp).inverse();
+    double t, ang;
+    poseDistance(space->objectPose(m.get()), expected, t, ang);
+    EXPECT_LT(t, 1e-9);
+    EXPECT_LT(ang, 1e-7);
+    // the held state is valid (attached at a grasp of the class), and the motion too
+    EXPECT_TRUE(si->isValid(a.get()));
+    EXPECT_TRUE(si->isValid(b.get()));
+    EXPECT_TRUE(si->checkMotion(a.get(), b.get()));
+}
+
+TEST_F(ModeTest, MixedMotionIsRejected)
+{
+    ob::ScopedState<> a(si), b(si);
+    Placement p2 = placement;
+    p2.x += 0.1;
+    // object jumps from one placement to another while the robot moves: neither transit nor transfer
+    space->setAtRest(a.get(), qGrasp, placement);
+    space->setAtRest(b.get(), ctx->problem().start.robot, p2);
+    EXPECT_EQ(space->classify(a.get(), b.get()), ManipulationStateSpace::Motion::Other);
+    EXPECT_TRUE(si->isValid(a.get()));
+    EXPECT_FALSE(si->checkMotion(a.get(), b.get()));
+    std::pair<ob::State *, double> last(si->allocState(), -1.0);
+    EXPECT_FALSE(si->checkMotion(a.get(), b.get(), last));
+    EXPECT_EQ(last.second, 0.0);
+    si->freeState(last.first);
+}
+
+TEST_F(ModeTest, FloatingObjectIsInvalid)
+{
+    ob::ScopedState<> a(si);
+    space->setAtRest(a.get(), ctx->problem().start.robot, ctx->problem().start.object);
+    Pose lifted = space->objectPose(a.get());
+    lifted.translation().z() += 0.2;  // neither resting on a region nor held by the gripper
+    space->setObjectPose(a.get(), lifted);
+    EXPECT_FALSE(si->isValid(a.get()));
+    // a robot configuration outside its limits is invalid
+    ob::ScopedState<> b(si);
+    Eigen::VectorXd q = ctx->problem().start.robot;
+    q[2] = 0.5;  // wrist_slide limit is 0.30
+    space->setAtRest(b.get(), q, ctx->problem().start.object);
+    EXPECT_FALSE(si->isValid(b.get()));
+}
+
+TEST_F(ModeTest, TransitCollisionFoundByMotionValidator)
+{
+    ob::ScopedState<> a(si), b(si);
+    const ManipulationProblem &pb = ctx->problem();
+    Eigen::VectorXd low = pb.start.robot;
+    low[2] = 0.30;  // gripper through the table
+    space->setAtRest(a.get(), pb.start.robot, pb.start.object);
+    space->setAtRest(b.get(), low, pb.start.object);
+    std::pair<ob::State *, double> last(si->allocState(), -1.0);
+    EXPECT_FALSE(si->checkMotion(a.get(), b.get(), last));
+    EXPECT_GT(last.second, 0.0);
+    EXPECT_LT(last.second, 1.0);
+    EXPECT_TRUE(si->isValid(last.first));
+    si->freeState(last.first);
+}
