@@ -1,7 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The ompl_manip command-line tool: plan, validate, info (docs/cli.md).
-#include <CLI/CLI.hpp>
+#include <ompl/base/PlannerData.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
 #include <unistd.h>
+
+#include <CLI/CLI.hpp>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -14,9 +18,7 @@
 #include <sstream>
 #include <string>
 #include <vector>
-#include <ompl/base/PlannerData.h>
-#include <ompl/util/Console.h>
-#include <ompl/util/RandomNumbers.h>
+
 #include "ompl_manip/io/GraphExport.h"
 #include "ompl_manip/io/HtmlReplay.h"
 #include "ompl_manip/path/ManipulationPath.h"
@@ -74,19 +76,19 @@ namespace
             case Shape::Type::Cylinder:
                 return "cylinder r=" + fmt(shape.radius) + " m, length " + fmt(shape.length) + " m";
             case Shape::Type::Mesh:
-                return std::string("mesh ") + (shape.mesh ? "'" + shape.mesh->source + "' (" +
-                                                                std::to_string(shape.mesh->triangles.size()) +
-                                                                " triangles)" :
-                                                            "(none)");
+                return std::string("mesh ") + (shape.mesh
+                                                   ? "'" + shape.mesh->source + "' (" +
+                                                         std::to_string(shape.mesh->triangles.size()) + " triangles)"
+                                                   : "(none)");
         }
         return shape.typeName();
     }
 
     std::string placementText(const ManipulationProblem &problem, const Placement &p)
     {
-        const std::string region = p.region >= 0 && static_cast<std::size_t>(p.region) < problem.placements.size() ?
-                                       problem.placements[static_cast<std::size_t>(p.region)].name :
-                                       "#" + std::to_string(p.region);
+        const std::string region = p.region >= 0 && static_cast<std::size_t>(p.region) < problem.placements.size()
+                                       ? problem.placements[static_cast<std::size_t>(p.region)].name
+                                       : "#" + std::to_string(p.region);
         return "region '" + region + "' x=" + fmt(p.x) + " y=" + fmt(p.y) + " theta=" + fmt(p.theta);
     }
 
@@ -114,8 +116,8 @@ namespace
         {
             const auto ii = static_cast<Eigen::Index>(i);
             out << "  " << names[i] << ": "
-                << (g.bounded(i) ? "[" + fmt(g.lowerBounds()[ii]) + ", " + fmt(g.upperBounds()[ii]) + "]" :
-                                   std::string("unbounded"))
+                << (g.bounded(i) ? "[" + fmt(g.lowerBounds()[ii]) + ", " + fmt(g.upperBounds()[ii]) + "]"
+                                 : std::string("unbounded"))
                 << "\n";
         }
         out << "gripper: frame = tip link * " << toString(g.tipOffset()) << "; links touching a grasped object:";
@@ -225,8 +227,8 @@ namespace
     /** ompl_manip plan PROBLEM.yaml ... */
     int runPlan(const PlanOptions &opt)
     {
-        ompl::msg::setLogLevel(opt.verbose ? ompl::msg::LOG_INFO :
-                                             (opt.quiet ? ompl::msg::LOG_ERROR : ompl::msg::LOG_WARN));
+        ompl::msg::setLogLevel(opt.verbose ? ompl::msg::LOG_INFO
+                                           : (opt.quiet ? ompl::msg::LOG_ERROR : ompl::msg::LOG_WARN));
         // Check every option before the (possibly long) planning run.
         std::map<std::string, std::string> overrides;
         for (const auto &kv : opt.params)
@@ -254,9 +256,8 @@ namespace
         const double seconds = opt.time > 0.0 ? opt.time : problem->timeLimit;
         if (!(seconds > 0.0) || !std::isfinite(seconds))
             throw InputError("command line", "--time", "expected a positive time in seconds, got " + fmt(seconds));
-        const std::string outFile = !opt.out.empty() ?
-                                        opt.out :
-                                        std::filesystem::path(opt.problemFile).stem().string() + ".path.json";
+        const std::string outFile =
+            !opt.out.empty() ? opt.out : std::filesystem::path(opt.problemFile).stem().string() + ".path.json";
 
         // Seed OMPL before anything creates an RNG (ManipulationSetup's planner does): seeding later does not
         // reproduce the run. ManipulationSetup::solve() seeds again with the same value (seed 0 -> 1 as there).
@@ -278,8 +279,8 @@ namespace
         setup.applyParameters(overrides);
 
         if (!opt.quiet)
-            std::cerr << "planning " << problem->name << " for at most " << fmt(seconds) << " s (seed "
-                      << problem->seed << ")\n";
+            std::cerr << "planning " << problem->name << " for at most " << fmt(seconds) << " s (seed " << problem->seed
+                      << ")\n";
         const auto planner = setup.planner();
         const auto t0 = std::chrono::steady_clock::now();
         auto future = std::async(std::launch::async, [&setup, seconds]() { return setup.solve(seconds); });
@@ -352,8 +353,9 @@ namespace
 
 int main(int argc, char **argv)
 {
-    CLI::App app{"ompl_manip: manipulation planning under continuous grasps and placements (Sahbani, Cortes, Simeon, "
-                 "IROS 2002) on OMPL"};
+    CLI::App app{
+        "ompl_manip: manipulation planning under continuous grasps and placements (Sahbani, Cortes, Simeon, "
+        "IROS 2002) on OMPL"};
     app.require_subcommand(1);
     app.footer(EXIT_CODES_HELP);
 
@@ -361,13 +363,15 @@ int main(int argc, char **argv)
     CLI::App *planCmd = app.add_subcommand("plan", "plan a manipulation problem and write the path as JSON");
     planCmd->add_option("problem", plan.problemFile, "problem file (YAML, docs/problem-format.md)")->required();
     planCmd->add_option("--time", plan.time, "time limit in seconds (default: the problem's planner.time_limit)");
-    planCmd->add_option("--seed", plan.seed, "random seed (default: the problem's planner.seed)")
+    planCmd->add_option("--seed", plan.seed, "random seed (default: the problem's planner.seed; 0 means 1)")
         ->check(CLI::NonNegativeNumber);
     planCmd->add_option("--planner", plan.planner,
                         "OMPL planner of the transit and transfer sub-queries (e.g. RRTConnect, PRM, LazyPRM, BiTRRT)");
-    planCmd->add_option("--param", plan.params, "planner parameter name=value (repeatable; overrides the problem's)");
-    planCmd->add_option("--out", plan.out, "path file to write (default: <problem stem>.path.json in the current "
-                                           "directory)");
+    planCmd->add_option("--param", plan.params, "planner parameter name=value (repeatable; overrides the problem's)")
+        ->allow_extra_args(false);  // one value per --param, so a later positional is not swallowed
+    planCmd->add_option("--out", plan.out,
+                        "path file to write (default: <problem stem>.path.json in the current "
+                        "directory)");
     planCmd->add_option("--html", plan.html, "also write a self-contained HTML replay of the path");
     planCmd->add_option("--graph", plan.graph, "also write the manipulation graph (.graphml, .dot/.gv or .png)");
     planCmd->add_flag("--quiet,-q", plan.quiet, "no progress on stderr, only OMPL errors");
@@ -385,12 +389,13 @@ int main(int argc, char **argv)
                      "largest joint-space step between collision-checked states (rad/m)")
         ->capture_default_str()
         ->check(CLI::PositiveNumber);
-    validateCmd->add_option("--joint-tolerance", vOptions.jointTolerance,
-                            "tolerance on joint values for continuity, start and goal (rad/m)")
+    validateCmd
+        ->add_option("--joint-tolerance", vOptions.jointTolerance,
+                     "tolerance on joint values for continuity, start and goal (rad/m)")
         ->capture_default_str()
         ->check(CLI::NonNegativeNumber);
-    validateCmd->add_option("--pose-tolerance", vOptions.poseTolerance,
-                            "tolerance on object and gripper poses (m and rad)")
+    validateCmd
+        ->add_option("--pose-tolerance", vOptions.poseTolerance, "tolerance on object and gripper poses (m and rad)")
         ->capture_default_str()
         ->check(CLI::NonNegativeNumber);
     validateCmd->footer(EXIT_CODES_HELP);

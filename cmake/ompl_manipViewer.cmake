@@ -53,6 +53,6 @@ add_custom_command(
   DEPENDS ${_bundle} ${OMPL_MANIP_VIEWER_SOURCE_DIR}/src/replay.html ${OMPL_MANIP_VIEWER_SOURCE_DIR}/tools/embed.mjs
   COMMENT "embedding the viewer into ${_assets_cpp}"
   VERBATIM)
+# ompl_manip_io is the only target holding these rules (a second target would run `npm ci` concurrently):
+# whatever links it finds the npm install done, e.g. tests/viewer/ runs playwright-core from it.
 target_sources(ompl_manip_io PRIVATE ${_assets_cpp})
-# The npm install is also what tests/viewer/ runs playwright-core from.
-add_custom_target(ompl_manip_viewer_node_modules DEPENDS ${_stamp})

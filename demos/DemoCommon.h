@@ -13,6 +13,7 @@
 #include <string>
 #include <ompl/base/PlannerData.h>
 #include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
 #include "ompl_manip/path/ManipulationPath.h"
 #include "ompl_manip/path/PathValidator.h"
 #include "ompl_manip/planners/ManipulationPlanner.h"
@@ -127,6 +128,9 @@ namespace ompl_manip
                 }
                 printProblem(*problem);
 
+                // Seed before anything creates an ompl::RNG (ManipulationSetup's constructor does): RNGs created
+                // before the seed is set are not reproducible. ManipulationSetup::solve() seeds again (same seed).
+                ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(problem->seed == 0 ? 1 : problem->seed));
                 ManipulationSetup setup(problem);
                 setup.applyParameters(overrides);
                 const ompl::base::PlannerStatus status = setup.solve(timeLimit);

@@ -4,17 +4,19 @@
 // a 9-DOF mobile arm and a 4-DOF gantry (tests/resources/urdf).
 //   bench_kinematics [--benchmark_filter=IK]
 #include <benchmark/benchmark.h>
+#include <ompl/util/RandomNumbers.h>
+
 #include <algorithm>
 #include <chrono>
-#include <ctime>
-#include <numeric>
 #include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <functional>
 #include <map>
+#include <numeric>
 #include <string>
 #include <vector>
-#include <ompl/util/RandomNumbers.h>
+
 #include "ompl_manip/kinematics/IKSolver.h"
 #include "ompl_manip/kinematics/Kinematics.h"
 #include "ompl_manip/model/PlanningGroup.h"
@@ -140,7 +142,8 @@ namespace
         std::sort(cpu.begin(), cpu.end());
         state.counters["median_us"] = times[times.size() / 2];
         state.counters["p95_us"] = times[std::min(times.size() - 1, times.size() * 95 / 100)];
-        state.counters["mean_us"] = std::accumulate(times.begin(), times.end(), 0.0) / static_cast<double>(times.size());
+        state.counters["mean_us"] =
+            std::accumulate(times.begin(), times.end(), 0.0) / static_cast<double>(times.size());
         state.counters["median_cpu_us"] = cpu[cpu.size() / 2];
         state.counters["mean_cpu_us"] = std::accumulate(cpu.begin(), cpu.end(), 0.0) / static_cast<double>(cpu.size());
         state.counters["solves"] = static_cast<double>(times.size());
@@ -169,7 +172,7 @@ namespace
         ompl::RNG rng(5);
         Eigen::VectorXd solution;
         std::vector<double> times, cpu;
-        std::size_t i = 0, successes = 0;
+        std::size_t i = 0, successes = 0, timeouts = 0;
         for (auto _ : state)
         {
             const std::size_t k = i++ % n;
@@ -179,8 +182,11 @@ namespace
             times.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
             cpu.push_back(threadCpuMicros() - c0);
             successes += ok ? 1 : 0;
+            // failures that used the whole wall-clock budget (on a loaded machine: preempted, not unsolvable)
+            timeouts += (!ok && times.back() >= 1e6 * ik.options().maxTime) ? 1 : 0;
         }
         state.counters["success_rate"] = static_cast<double>(successes) / static_cast<double>(times.size());
+        state.counters["timeouts"] = static_cast<double>(timeouts);
         setTimeCounters(state, times, cpu);
     }
 

@@ -295,7 +295,10 @@ namespace ompl_manip
                 g.moving = movingLink[l];
                 g.bodyName = link.name;
                 g.label = cg.label.empty() ? "link " + quote(link.name) + " collision " + std::to_string(c) : cg.label;
-                g.fcl = factory.make(cg.shape, options_.robotMeshesAsConvexHulls, g.label);
+                // Gripper meshes stay exact: the hull of open fingers would fill the space where the object sits
+                // when it is grasped or released (an at-rest object between the fingers is checked against them).
+                const bool hull = options_.robotMeshesAsConvexHulls && !group_->isGripperLink(static_cast<int>(l));
+                g.fcl = factory.make(cg.shape, hull, g.label);
                 (g.moving ? w.movingRobot : w.staticRobot).push_back(static_cast<std::uint32_t>(w.geoms.size()));
                 w.geoms.push_back(std::move(g));
             }

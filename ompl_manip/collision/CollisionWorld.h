@@ -53,8 +53,10 @@ namespace ompl_manip
     /** \brief How geometry is turned into FCL objects. */
     struct CollisionOptions
     {
-        /** \brief Check robot-link meshes as their convex hulls (qhull) instead of triangle BVHs. Object and scene
-            meshes are always checked as given (BVH). The README states which is checked. */
+        /** \brief Check robot-link meshes as their convex hulls (qhull) instead of triangle BVHs. Meshes of the
+            group's gripper links, of the object and of the scene are always checked as given (BVH): a hull of open
+            fingers would fill the space where a grasped or released object sits. The README states which is
+            checked. */
         bool robotMeshesAsConvexHulls{true};
     };
 

@@ -359,7 +359,7 @@ namespace ompl_manip
                 // A transit between two transfers is a release + regrasp.
                 const bool regrasp = transfersSoFar > 0 && transfersSoFar < numTransfers;
                 j["regrasp"] = regrasp;
-                label = std::string(regrasp ? "regrasp: " : "") + "transit, object on '" + r.name + "' at (" +
+                label = "object on '" + r.name + "' at (" +
                         fmt(seg.placement.x) + ", " + fmt(seg.placement.y) + ", " + fmt(seg.placement.theta) + ")";
             }
             else
@@ -369,7 +369,7 @@ namespace ompl_manip
                 const GraspClass &gc = problem.grasps[static_cast<std::size_t>(seg.grasp.graspClass)];
                 j["grasp"] = {{"class", gc.name}, {"params", vectorJson(seg.grasp.params)}};
                 j["regrasp"] = false;
-                label = "transfer, grasp '" + gc.name + "'";
+                label = "grasp '" + gc.name + "'";
                 if (seg.grasp.params.size() > 0)
                 {
                     label += " (";

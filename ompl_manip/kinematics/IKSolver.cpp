@@ -1,11 +1,13 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "ompl_manip/kinematics/IKSolver.h"
+
 #include <Eigen/Cholesky>
 #include <chrono>
 #include <cmath>
 #include <limits>
 #include <sstream>
 #include <utility>
+
 #include "ompl_manip/util/Exception.h"
 
 namespace ompl_manip
@@ -34,7 +36,7 @@ namespace ompl_manip
             return a;
         }
 
-        /** \brief Largest factor by which the damping may grow before an attempt is declared stuck. */
+        /** \brief Damping beyond which an attempt is declared stuck (no step decreases the error); smallest damping. */
         constexpr double maxDamping = 1e8;
         constexpr double minDamping = 1e-12;
         /** \brief Stagnation test: the squared error must drop by stallRatio every stallWindow iterations. */
@@ -174,6 +176,7 @@ namespace ompl_manip
         Eigen::VectorXd dq(n), qNew(n), Jte(n);
         Eigen::Matrix<double, 6, 6> A;
         Eigen::MatrixXd B(n, n);
+        Eigen::LLT<Eigen::MatrixXd> lltSmall(n);
         Eigen::Matrix<double, 6, 1> e, eNew;
 
         forwardKinematics(group, q, data);
@@ -186,14 +189,14 @@ namespace ompl_manip
         double windowStart = err;
         for (unsigned int it = 0; it < options_.maxIterations; ++it)
         {
+            if (e.head<3>().squaredNorm() <= posTol2 && e.tail<3>().squaredNorm() <= oriTol2)
+                return true;
             if (it > 0 && it % stallWindow == 0)
             {
                 if (err > stallRatio * windowStart)
                     break;
                 windowStart = err;
             }
-            if (e.head<3>().squaredNorm() <= posTol2 && e.tail<3>().squaredNorm() <= oriTol2)
-                return true;
             if (now() > deadline)
                 return false;
             if (!haveJacobian)
@@ -218,9 +221,9 @@ namespace ompl_manip
                 B.noalias() = J.transpose() * J;
                 B.diagonal().array() += lambda;
                 Jte.noalias() = J.transpose() * e;
-                Eigen::LLT<Eigen::MatrixXd> llt(B);
-                if (llt.info() == Eigen::Success)
-                    dq = llt.solve(Jte);
+                lltSmall.compute(B);
+                if (lltSmall.info() == Eigen::Success)
+                    dq = lltSmall.solve(Jte);
                 else
                     dq = B.ldlt().solve(Jte);
             }

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "ompl_manip/kinematics/Kinematics.h"
+
 #include <cassert>
 #include <string>
+
 #include "ompl_manip/util/Exception.h"
 
 namespace ompl_manip
@@ -73,11 +75,11 @@ namespace ompl_manip
     }  // namespace
 
     KinematicsData::KinematicsData(const RobotModel &model)
-      : q(Eigen::VectorXd::Zero(static_cast<Eigen::Index>(model.numVariables())))
-      , linkPoses(model.links().size(), Pose::Identity())
-      , jointFrames(model.joints().size(), Pose::Identity())
-      , jointValues(model.joints().size(), 0.0)
-      , scratch(Eigen::VectorXd::Zero(static_cast<Eigen::Index>(model.numVariables())))
+        : q(Eigen::VectorXd::Zero(static_cast<Eigen::Index>(model.numVariables())))
+        , linkPoses(model.links().size(), Pose::Identity())
+        , jointFrames(model.joints().size(), Pose::Identity())
+        , jointValues(model.joints().size(), 0.0)
+        , scratch(Eigen::VectorXd::Zero(static_cast<Eigen::Index>(model.numVariables())))
     {
     }
 

@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "ompl_manip/model/BodyLoader.h"
+
 #include <deque>
 #include <filesystem>
 #include <map>
+
 #include "ompl_manip/model/UrdfReader.h"
 #include "ompl_manip/util/Exception.h"
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 #include <string>
+
 #include "ompl_manip/model/Geometry.h"
 #include "ompl_manip/model/ResourceResolver.h"
 

@@ -1,15 +1,18 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "ompl_manip/model/MeshLoader.h"
-#include <assimp/Importer.hpp>
+
 #include <assimp/config.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+
+#include <assimp/Importer.hpp>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <map>
 #include <mutex>
+
 #include "ompl_manip/util/Exception.h"
 
 namespace
@@ -64,8 +67,9 @@ namespace
 ompl_manip::TriangleMeshPtr ompl_manip::loadMesh(const std::string &path, const Eigen::Vector3d &scale)
 {
     if (!scale.allFinite() || scale.x() == 0.0 || scale.y() == 0.0 || scale.z() == 0.0)
-        throw InputError(path, "", "invalid mesh scale (" + std::to_string(scale.x()) + ", " + std::to_string(scale.y()) +
-                                       ", " + std::to_string(scale.z()) + "): expected finite non-zero factors");
+        throw InputError(path, "",
+                         "invalid mesh scale (" + std::to_string(scale.x()) + ", " + std::to_string(scale.y()) + ", " +
+                             std::to_string(scale.z()) + "): expected finite non-zero factors");
     std::error_code ec;
     const std::string abs = std::filesystem::absolute(path, ec).lexically_normal().string();
     const std::string key = cacheKey(ec ? path : abs, scale);
@@ -81,12 +85,12 @@ ompl_manip::TriangleMeshPtr ompl_manip::loadMesh(const std::string &path, const 
     Assimp::Importer importer;
     // Only positions matter for collision: dropping normals etc. lets JoinIdenticalVertices merge shared corners.
     importer.SetPropertyInteger(AI_CONFIG_PP_RVC_FLAGS, aiComponent_NORMALS | aiComponent_TANGENTS_AND_BITANGENTS |
-                                                           aiComponent_COLORS | aiComponent_TEXCOORDS |
-                                                           aiComponent_BONEWEIGHTS | aiComponent_ANIMATIONS |
-                                                           aiComponent_TEXTURES | aiComponent_LIGHTS |
-                                                           aiComponent_CAMERAS | aiComponent_MATERIALS);
-    const aiScene *scene = importer.ReadFile(
-        path, aiProcess_RemoveComponent | aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);
+                                                            aiComponent_COLORS | aiComponent_TEXCOORDS |
+                                                            aiComponent_BONEWEIGHTS | aiComponent_ANIMATIONS |
+                                                            aiComponent_TEXTURES | aiComponent_LIGHTS |
+                                                            aiComponent_CAMERAS | aiComponent_MATERIALS);
+    const aiScene *scene =
+        importer.ReadFile(path, aiProcess_RemoveComponent | aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);
     if (scene == nullptr || scene->mRootNode == nullptr)
         throw InputError(path, "", std::string("assimp could not read the mesh: ") + importer.GetErrorString());
 

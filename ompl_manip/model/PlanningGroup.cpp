@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "ompl_manip/model/PlanningGroup.h"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+
 #include "ompl_manip/util/Exception.h"
 
 namespace
@@ -27,7 +29,7 @@ ompl_manip::PlanningGroup::PlanningGroup(RobotModel::ConstPtr model, const std::
                                          const std::string &tipLink, const std::vector<std::string> &extraJoints,
                                          Eigen::VectorXd fixedConfiguration, const Pose &rootPose,
                                          const Pose &tipOffset, const std::vector<std::string> &gripperLinks)
-  : model_(std::move(model)), rootPose_(rootPose), tipOffset_(tipOffset)
+    : model_(std::move(model)), rootPose_(rootPose), tipOffset_(tipOffset)
 {
     if (!model_)
         throw Exception("PlanningGroup: no robot model");
@@ -40,7 +42,8 @@ ompl_manip::PlanningGroup::PlanningGroup(RobotModel::ConstPtr model, const std::
     if (!rootPose_.matrix().allFinite() || !tipOffset_.matrix().allFinite())
         throw Exception(who + ": planning group root pose or tip offset is not finite");
 
-    auto addVariable = [&](int joint, const std::string &from) {
+    auto addVariable = [&](int joint, const std::string &from)
+    {
         const int v = m.joints()[joint].variable;
         if (v < 0)
             return false;

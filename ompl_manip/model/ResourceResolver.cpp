@@ -1,7 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "ompl_manip/model/ResourceResolver.h"
+
 #include <tinyxml2.h>
+
 #include <filesystem>
+
 #include "ompl_manip/util/Exception.h"
 
 namespace fs = std::filesystem;
@@ -41,7 +44,8 @@ namespace
     }
 }  // namespace
 
-ompl_manip::ResourceResolver::ResourceResolver(std::vector<std::string> searchPaths) : searchPaths_(std::move(searchPaths))
+ompl_manip::ResourceResolver::ResourceResolver(std::vector<std::string> searchPaths)
+    : searchPaths_(std::move(searchPaths))
 {
 }
 
@@ -59,7 +63,8 @@ std::string ompl_manip::ResourceResolver::resolve(const std::string &uri, const 
 {
     const fs::path referringDir = fs::path(referringFile).parent_path();
     std::vector<fs::path> tried;
-    auto attempt = [&](const fs::path &p) {
+    auto attempt = [&](const fs::path &p)
+    {
         tried.push_back(p);
         return fileExists(p);
     };
@@ -110,7 +115,8 @@ std::string ompl_manip::ResourceResolver::resolve(const std::string &uri, const 
     }
     else if (uri.find("://") != std::string::npos)
     {
-        throw InputError(referringFile, "", "unsupported URI scheme in '" + uri + "' (expected package://, file:// or a path)");
+        throw InputError(referringFile, "",
+                         "unsupported URI scheme in '" + uri + "' (expected package://, file:// or a path)");
     }
     else
     {
@@ -132,5 +138,6 @@ std::string ompl_manip::ResourceResolver::resolve(const std::string &uri, const 
     std::string where;
     for (const auto &t : tried)
         where += (where.empty() ? "" : ", ") + t.string();
-    throw InputError(referringFile, "", "cannot find resource '" + uri + "' (tried: " + (where.empty() ? "nothing" : where) + ")");
+    throw InputError(referringFile, "",
+                     "cannot find resource '" + uri + "' (tried: " + (where.empty() ? "nothing" : where) + ")");
 }

@@ -1,12 +1,15 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "ompl_manip/model/RobotModel.h"
+
 #include <tinyxml2.h>
+
 #include <cmath>
 #include <deque>
 #include <filesystem>
 #include <functional>
 #include <map>
 #include <sstream>
+
 #include "ompl_manip/model/UrdfReader.h"
 #include "ompl_manip/util/Exception.h"
 
@@ -128,16 +131,17 @@ namespace
                 int last = -1;
                 const bool multi = ji->type == "planar" || ji->type == "floating";
                 if (multi && ji->hasMimic)
-                    throw InputError(src, key + " <mimic>", "a " + ji->type + " joint cannot be a mimic joint", ji->line);
+                    throw InputError(src, key + " <mimic>", "a " + ji->type + " joint cannot be a mimic joint",
+                                     ji->line);
                 if (ji->type == "fixed")
                 {
                     last = addJoint(ji->name, ji->name, Joint::Type::Fixed, parentLink, ji->origin, ji->axis);
                 }
                 else if (ji->type == "revolute" || ji->type == "prismatic" || ji->type == "continuous")
                 {
-                    const Joint::Type t = ji->type == "revolute"    ? Joint::Type::Revolute :
-                                          ji->type == "prismatic"   ? Joint::Type::Prismatic :
-                                                                      Joint::Type::Continuous;
+                    const Joint::Type t = ji->type == "revolute"    ? Joint::Type::Revolute
+                                          : ji->type == "prismatic" ? Joint::Type::Prismatic
+                                                                    : Joint::Type::Continuous;
                     last = addJoint(ji->name, ji->name, t, parentLink, ji->origin, ji->axis);
                     if (ji->hasMimic)
                     {
@@ -178,8 +182,9 @@ namespace
                     {
                         const bool translation = k < 3;
                         const std::string n = ji->name + "/" + names[k];
-                        const int j = addJoint(n, ji->name, translation ? Joint::Type::Prismatic : Joint::Type::Continuous, l,
-                                               k == 0 ? ji->origin : ompl_manip::Pose::Identity(), axes[k]);
+                        const int j =
+                            addJoint(n, ji->name, translation ? Joint::Type::Prismatic : Joint::Type::Continuous, l,
+                                     k == 0 ? ji->origin : ompl_manip::Pose::Identity(), axes[k]);
                         addVariable(j, translation ? -10.0 : -M_PI, translation ? 10.0 : M_PI, false);
                         if (k < 5)
                             l = addLink(n, j, true);
@@ -220,7 +225,8 @@ namespace
                     mult *= cur->mimicMultiplier;
                     auto t = single.find(cur->mimicJoint);
                     if (t == single.end())
-                        throw InputError(src, key, "mimics '" + cur->mimicJoint + "', which is not a 1-DOF joint of the robot",
+                        throw InputError(src, key,
+                                         "mimics '" + cur->mimicJoint + "', which is not a 1-DOF joint of the robot",
                                          cur->line);
                     const Joint &target = joints[t->second];
                     if (target.type == Joint::Type::Fixed)
@@ -262,8 +268,8 @@ namespace
                 idx[k] = model.findLink(name);
                 if (idx[k] < 0)
                     throw InputError(srdfPath, std::string("disable_collisions ") + attrs[k],
-                                     std::string("unknown link '") + name + "' (robot '" + model.name() + "' has: " +
-                                         listNames(model.links()) + ")",
+                                     std::string("unknown link '") + name + "' (robot '" + model.name() +
+                                         "' has: " + listNames(model.links()) + ")",
                                      d->GetLineNum());
             }
             if (idx[0] != idx[1])
@@ -274,11 +280,11 @@ namespace
 
 ompl_manip::RobotModel::RobotModel(std::string name, std::vector<Link> links, std::vector<Joint> joints,
                                    std::vector<Variable> variables, std::string sourceFile)
-  : name_(std::move(name))
-  , links_(std::move(links))
-  , joints_(std::move(joints))
-  , variables_(std::move(variables))
-  , sourceFile_(std::move(sourceFile))
+    : name_(std::move(name))
+    , links_(std::move(links))
+    , joints_(std::move(joints))
+    , variables_(std::move(variables))
+    , sourceFile_(std::move(sourceFile))
 {
     const std::string who = "robot '" + name_ + "': ";
     const int nl = static_cast<int>(links_.size());

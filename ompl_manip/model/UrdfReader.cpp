@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "ompl_manip/model/UrdfReader.h"
+
 #include <console_bridge/console.h>
 #include <tinyxml2.h>
 #include <urdf_parser/urdf_parser.h>
+
 #include <charconv>
 #include <cmath>
 #include <filesystem>
@@ -10,6 +12,7 @@
 #include <map>
 #include <mutex>
 #include <sstream>
+
 #include "ompl_manip/model/MeshLoader.h"
 #include "ompl_manip/util/Exception.h"
 
@@ -64,7 +67,8 @@ namespace
         for (double x : v)
         {
             if (!std::isfinite(x))
-                throw InputError(src, k, "expected " + expected + ", got '" + text + "' (NaN or infinite)", el->GetLineNum());
+                throw InputError(src, k, "expected " + expected + ", got '" + text + "' (NaN or infinite)",
+                                 el->GetLineNum());
             if (positive && !(x > 0.0))
                 throw InputError(src, k, std::string("expected positive values, got '") + text + "'", el->GetLineNum());
         }
@@ -100,9 +104,10 @@ namespace
         ompl_manip::detail::parseXml(doc, xml, src);
         const XMLElement *robot = doc.RootElement();
         if (robot == nullptr || std::string(robot->Name()) != "robot")
-            throw InputError(src, "", std::string("expected root element <robot>, got <") +
-                                          (robot != nullptr ? robot->Name() : "") + ">",
-                             robot != nullptr ? robot->GetLineNum() : 0);
+            throw InputError(
+                src, "",
+                std::string("expected root element <robot>, got <") + (robot != nullptr ? robot->Name() : "") + ">",
+                robot != nullptr ? robot->GetLineNum() : 0);
         DomInfo info;
         for (const XMLElement *link = robot->FirstChildElement("link"); link != nullptr;
              link = link->NextSiblingElement("link"))
@@ -181,7 +186,8 @@ namespace
         return info;
     }
 
-    /** \brief Collects urdfdom's console_bridge messages while it parses (the handler is global: one parse at a time). */
+    /** \brief Collects urdfdom's console_bridge messages while it parses (the handler is global: one parse at a time).
+     */
     class CaptureHandler : public console_bridge::OutputHandler
     {
     public:

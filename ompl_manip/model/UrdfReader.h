@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 #include <string>
 #include <vector>
+
 #include "ompl_manip/model/Geometry.h"
 #include "ompl_manip/model/ResourceResolver.h"
 #include "ompl_manip/util/Pose.h"
@@ -57,7 +58,8 @@ namespace ompl_manip
         /** \brief Reads a whole text file; throws InputError naming it when it cannot be read. */
         std::string readTextFile(const std::string &path, const std::string &what);
 
-        /** \brief Parses XML \e text into \e doc; throws InputError(file, "", "malformed XML: ...", line) if not well formed. */
+        /** \brief Parses XML \e text into \e doc; throws InputError(file, "", "malformed XML: ...", line) if not well
+         * formed. */
         void parseXml(tinyxml2::XMLDocument &doc, const std::string &text, const std::string &file);
 
         /** \brief Parses and validates URDF text (tinyxml2 for well-formedness and values with line numbers, then

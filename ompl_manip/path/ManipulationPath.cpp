@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "ompl_manip/path/ManipulationPath.h"
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -7,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
+
 #include "ompl_manip/kinematics/Kinematics.h"
 #include "ompl_manip/util/Exception.h"
 
@@ -262,8 +264,8 @@ namespace ompl_manip
                                     " grasp classes)");
                 const GraspClass &gc = problem.grasps[static_cast<std::size_t>(g.graspClass)];
                 if (static_cast<std::size_t>(g.params.size()) != gc.dimension())
-                    throw Exception(where + ": grasp has " + std::to_string(g.params.size()) +
-                                    " parameters, class '" + gc.name + "' has " + std::to_string(gc.dimension()));
+                    throw Exception(where + ": grasp has " + std::to_string(g.params.size()) + " parameters, class '" +
+                                    gc.name + "' has " + std::to_string(gc.dimension()));
                 if (!g.params.allFinite())
                     throw Exception(where + ": grasp parameters are not finite");
                 j["kind"] = "transfer";
@@ -303,7 +305,8 @@ namespace ompl_manip
 
     unsigned int ManipulationPath::numTransfers() const
     {
-        return static_cast<unsigned int>(std::count_if(segments.begin(), segments.end(), [](const PathSegment &s)
+        return static_cast<unsigned int>(std::count_if(segments.begin(), segments.end(),
+                                                       [](const PathSegment &s)
                                                        { return s.kind == PathSegment::Kind::Transfer; }));
     }
 
@@ -403,7 +406,8 @@ namespace ompl_manip
         catch (const Json::parse_error &e)
         {
             const std::size_t byte = std::min<std::size_t>(e.byte, text.size());
-            const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(byte > 0 ? byte - 1 : 0), '\n'));
+            const int line = 1 + static_cast<int>(std::count(
+                                     text.begin(), text.begin() + static_cast<long>(byte > 0 ? byte - 1 : 0), '\n'));
             std::string what = e.what();
             const auto pos = what.find("] ");
             if (pos != std::string::npos)
@@ -427,8 +431,8 @@ namespace ompl_manip
             r.fail("format", std::string("expected \"") + FORMAT_NAME + "\", got \"" + format + "\"");
         const long version = r.integer(root["version"], "version");
         if (version != FORMAT_VERSION)
-            r.fail("version", "expected " + std::to_string(FORMAT_VERSION) + " (the only version this reader knows), got " +
-                                  std::to_string(version));
+            r.fail("version", "expected " + std::to_string(FORMAT_VERSION) +
+                                  " (the only version this reader knows), got " + std::to_string(version));
 
         const Json &jp = root["problem"];
         r.object(jp, "problem", {"name", "file"});
@@ -448,8 +452,8 @@ namespace ompl_manip
         for (std::size_t i = 0; i < jr["joints"].size(); ++i)
             fileNames.push_back(r.string(jr["joints"][i], index("robot.joints", i)));
         if (fileNames != names)
-            r.fail("robot.joints", "expected the group joints [" + joinNames(names) + "], got [" +
-                                       joinNames(fileNames) + "]");
+            r.fail("robot.joints",
+                   "expected the group joints [" + joinNames(names) + "], got [" + joinNames(fileNames) + "]");
         const std::size_t n = names.size();
 
         ManipulationPath path;
@@ -548,8 +552,8 @@ namespace ompl_manip
         {
             const long got = r.integer(jsum[key], member("summary", key));
             if (got < 0 || static_cast<std::size_t>(got) != expected)
-                r.fail(member("summary", key), "expected " + std::to_string(expected) + " (counted in segments), got " +
-                                                   std::to_string(got));
+                r.fail(member("summary", key),
+                       "expected " + std::to_string(expected) + " (counted in segments), got " + std::to_string(got));
         };
         expectCount("segments", path.segments.size());
         expectCount("transits", path.segments.size() - path.numTransfers());

@@ -2,10 +2,12 @@
 // The independent validator: uses only the problem (models, kinematics, collision world, grasp classes, placement
 // regions) and the path. Nothing here may call planner code or use planner tolerances.
 #include "ompl_manip/path/PathValidator.h"
+
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
+
 #include "ompl_manip/collision/CollisionWorld.h"
 #include "ompl_manip/kinematics/Kinematics.h"
 #include "ompl_manip/util/Exception.h"
@@ -49,12 +51,12 @@ namespace ompl_manip
         public:
             Validator(const ManipulationProblem &problem, const ManipulationPath &path,
                       const PathValidatorOptions &options)
-              : problem_(problem)
-              , path_(path)
-              , options_(options)
-              , group_(*problem.group)
-              , names_(group_.variableNames())
-              , data_(*problem.collision)
+                : problem_(problem)
+                , path_(path)
+                , options_(options)
+                , group_(*problem.group)
+                , names_(group_.variableNames())
+                , data_(*problem.collision)
             {
             }
 
@@ -111,8 +113,8 @@ namespace ompl_manip
 
             std::string placementText(const Placement &p) const
             {
-                return "region '" + problem_.placements[static_cast<std::size_t>(p.region)].name + "' (x, y, theta) = (" +
-                       num(p.x) + ", " + num(p.y) + ", " + num(p.theta) + ")";
+                return "region '" + problem_.placements[static_cast<std::size_t>(p.region)].name +
+                       "' (x, y, theta) = (" + num(p.x) + ", " + num(p.y) + ", " + num(p.theta) + ")";
             }
 
             std::string graspText(const Grasp &g) const
@@ -167,8 +169,8 @@ namespace ompl_manip
                     const GraspClass &gc = problem_.grasps[static_cast<std::size_t>(g.graspClass)];
                     if (static_cast<std::size_t>(g.params.size()) != gc.dimension())
                     {
-                        error(seg(s) + ".grasp: " + std::to_string(g.params.size()) + " parameters, class '" +
-                              gc.name + "' has " + std::to_string(gc.dimension()));
+                        error(seg(s) + ".grasp: " + std::to_string(g.params.size()) + " parameters, class '" + gc.name +
+                              "' has " + std::to_string(gc.dimension()));
                         return false;
                     }
                     if (!g.params.allFinite())
@@ -256,7 +258,8 @@ namespace ompl_manip
                           names_[static_cast<std::size_t>(j)] + "' = " + num(q[j]) + ", expected " +
                           num(state.robot[j]) + " (difference " + num(d) + " > tolerance " +
                           num(options_.jointTolerance) + ")");
-                if (state.object.region < 0 || static_cast<std::size_t>(state.object.region) >= problem_.placements.size())
+                if (state.object.region < 0 ||
+                    static_cast<std::size_t>(state.object.region) >= problem_.placements.size())
                 {
                     error("problem " + what + ".object: region index " + std::to_string(state.object.region) +
                           " does not exist");
@@ -291,13 +294,12 @@ namespace ompl_manip
                 Eigen::Index j = 0;
                 const double d = maxJointDifference(qa, qb, j);
                 if (d > options_.jointTolerance)
-                    error("gap between " + seg(s) + " and " + seg(s + 1) + ": " + wp(s, last) + " and " +
-                          wp(s + 1, 0) + " differ by " + num(d) + " at joint '" + names_[static_cast<std::size_t>(j)] +
-                          "' (" + num(qa[j]) + " vs " + num(qb[j]) + "; tolerance " + num(options_.jointTolerance) +
-                          ")");
+                    error("gap between " + seg(s) + " and " + seg(s + 1) + ": " + wp(s, last) + " and " + wp(s + 1, 0) +
+                          " differ by " + num(d) + " at joint '" + names_[static_cast<std::size_t>(j)] + "' (" +
+                          num(qa[j]) + " vs " + num(qb[j]) + "; tolerance " + num(options_.jointTolerance) + ")");
 
-                const std::string between = seg(s) + " (" + kindName(a.kind) + ") -> " + seg(s + 1) + " (" +
-                                            kindName(b.kind) + ")";
+                const std::string between =
+                    seg(s) + " (" + kindName(a.kind) + ") -> " + seg(s + 1) + " (" + kindName(b.kind) + ")";
                 if (a.kind == PathSegment::Kind::Transit && b.kind == PathSegment::Kind::Transit)
                 {
                     const Pose pa = problem_.objectPose(a.placement), pb = problem_.objectPose(b.placement);
@@ -310,8 +312,8 @@ namespace ompl_manip
                 {
                     const Pose ga = problem_.gripperInObject(a.grasp), gb = problem_.gripperInObject(b.grasp);
                     if (!posesEqual(gb, ga))
-                        error(between + ": the grasp changes without a release: grasp " + graspText(b.grasp) +
-                              " vs " + graspText(a.grasp) + ", gripper in object " + poseDiff(gb, ga));
+                        error(between + ": the grasp changes without a release: grasp " + graspText(b.grasp) + " vs " +
+                              graspText(a.grasp) + ", gripper in object " + poseDiff(gb, ga));
                 }
                 else
                 {
@@ -323,8 +325,7 @@ namespace ompl_manip
                         problem_.objectPose(transit.placement) * problem_.gripperInObject(transfer.grasp);
                     const char *action = a.kind == PathSegment::Kind::Transit ? "grasp" : "release";
                     // The transfer's own boundary waypoint first; the transit's too when they differ (gap).
-                    std::pair<std::string, const Eigen::VectorXd *> ends[2] = {{wp(s + 1, 0), &qb},
-                                                                               {wp(s, last), &qa}};
+                    std::pair<std::string, const Eigen::VectorXd *> ends[2] = {{wp(s + 1, 0), &qb}, {wp(s, last), &qa}};
                     if (a.kind == PathSegment::Kind::Transfer)
                         std::swap(ends[0], ends[1]);
                     for (int e = 0; e < (d > options_.jointTolerance ? 2 : 1); ++e)
@@ -343,10 +344,9 @@ namespace ompl_manip
             void checkCollisions(std::size_t s)
             {
                 const PathSegment &sg = path_.segments[s];
-                const ObjectState object =
-                    sg.kind == PathSegment::Kind::Transit ?
-                        ObjectState::atRest(problem_.objectPose(sg.placement)) :
-                        ObjectState::attached(problem_.gripperInObject(sg.grasp).inverse());
+                const ObjectState object = sg.kind == PathSegment::Kind::Transit
+                                               ? ObjectState::atRest(problem_.objectPose(sg.placement))
+                                               : ObjectState::attached(problem_.gripperInObject(sg.grasp).inverse());
                 const std::string mode = sg.kind == PathSegment::Kind::Transit ? "object at rest" : "object attached";
                 CollisionReport cr;
                 if (problem_.collision->inCollision(data_, sg.waypoints[0], object, &cr))
@@ -390,8 +390,9 @@ namespace ompl_manip
                                       const PathValidatorOptions &options)
     {
         if (!problem.group || !problem.collision)
-            throw Exception("validatePath: the problem is not finalized (no planning group or collision world; call "
-                            "ManipulationProblem::finalize())");
+            throw Exception(
+                "validatePath: the problem is not finalized (no planning group or collision world; call "
+                "ManipulationProblem::finalize())");
         if (!(options.resolution > 0.0) || !std::isfinite(options.resolution))
             throw Exception("validatePath: resolution must be a positive number, got " + num(options.resolution));
         if (!(options.jointTolerance >= 0.0) || !(options.poseTolerance >= 0.0))

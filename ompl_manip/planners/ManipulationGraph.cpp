@@ -129,6 +129,20 @@ namespace ompl_manip
         return true;
     }
 
+    void ManipulationGraph::disableEdge(int e)
+    {
+        edges_[e].disabled = true;
+        for (std::size_t i = 0; i < nodes_.size(); ++i)
+        {
+            parent_[i] = static_cast<int>(i);
+            size_[i] = 1;
+        }
+        numComponents_ = nodes_.size();
+        for (const ManipulationEdge &E : edges_)
+            if (!E.disabled)
+                merge(E.a, E.b);
+    }
+
     std::size_t ManipulationGraph::countEdges(ManipulationEdgeKind kind) const
     {
         return static_cast<std::size_t>(

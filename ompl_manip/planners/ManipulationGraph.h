@@ -98,6 +98,10 @@ namespace ompl_manip
             from == to). Returns false when unreachable. */
         bool shortestPath(int from, int to, std::vector<int> &edgePath) const;
 
+        /** \brief Disables edge \e e (shortestPath() ignores it) and recomputes the components from the enabled
+            edges. */
+        void disableEdge(int e);
+
         /** \brief Number of edges of each kind. */
         std::size_t countEdges(ManipulationEdgeKind kind) const;
 

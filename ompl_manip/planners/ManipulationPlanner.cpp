@@ -131,6 +131,7 @@ namespace ompl_manip
         double geodesicStep{0.05};
         bool useVisibility{true};
         bool expandInCGCP{true};
+        bool removeUnneededRegrasps{true};
         unsigned int linkCandidates{8};
         unsigned int transferCandidates{3};
         unsigned int queryNodes{4};
@@ -612,14 +613,8 @@ namespace ompl_manip
             placement moves) and transit (placement fixed, grasp moves) pieces: greedily carries the object with the
             current grasp along the edge's placements as far as valid, then regrasps at the last placement; falls back
             to one transit + one transfer per geodesic step. Returns false if a step cannot be made valid. */
-        bool refineCGCP(const CGCPSpace &sp, const std::vector<Eigen::VectorXd> &X, std::vector<PathSegment> &out)
+        bool refineCGCP(const CGCPSpace &sp, std::vector<Eigen::VectorXd> X, std::vector<PathSegment> &out)
         {
-            const std::size_t m = X.size() - 1;
-            std::vector<Eigen::VectorXd> q(X.size());
-            std::vector<Grasp> g(X.size());
-            std::vector<Placement> p(X.size());
-            for (std::size_t i = 0; i < X.size(); ++i)
-                sp.unpack(X[i], q[i], g[i], p[i]);
             const CollisionWorld &cw = ctx->collision();
             const double res = ctx->resolution();
             const int nq = static_cast<int>(ctx->dimension());
@@ -631,20 +626,48 @@ namespace ompl_manip
                 qq = x.head(nq);
                 return true;
             };
+            struct Sample
+            {
+                Eigen::VectorXd q;
+                Grasp g;
+                Placement p;
+            };
+            auto at = [&](std::size_t k) {
+                Sample s;
+                sp.unpack(X[k], s.q, s.g, s.p);
+                return s;
+            };
+            unsigned int insertions = 0;
             std::size_t i = 0;
-            while (i < m)
+            while (i + 1 < X.size())
             {
                 if (stop())
                     return false;
-                const ObjectState held = ctx->attached(g[i]);
-                std::vector<Eigen::VectorXd> W{q[i]};
+                const Sample si = at(i);
+                const ObjectState held = ctx->attached(si.g);
+                // carry the object with the grasp of X[i] along the placements of X[i+1], X[i+2], ...
+                std::vector<Eigen::VectorXd> W{si.q};
                 std::size_t j = i;
-                while (j < m)
+                while (j + 1 < X.size())
                 {
+                    const Sample sn = at(j + 1);
                     Eigen::VectorXd qn;
-                    if (!fixJoints(q[j + 1], g[i], p[j + 1], qn) || !ctx->validAttached(qn, g[i]) ||
-                        !cw.motionValid(ctx->data(), W.back(), qn, held, res))
+                    if (!fixJoints(sn.q, si.g, sn.p, qn))
+                    {
+                        OMPL_DEBUG("refine: transfer stops at %zu/%zu: no joint solution", j + 1, X.size());
                         break;
+                    }
+                    if (!ctx->validAttached(qn, si.g))
+                    {
+                        OMPL_DEBUG("refine: transfer stops at %zu/%zu: invalid held state (bounds %d)", j + 1,
+                                   X.size(), int(ctx->withinBounds(qn)));
+                        break;
+                    }
+                    if (!cw.motionValid(ctx->data(), W.back(), qn, held, res))
+                    {
+                        OMPL_DEBUG("refine: transfer stops at %zu/%zu: motion in collision", j + 1, X.size());
+                        break;
+                    }
                     W.push_back(qn);
                     ++j;
                 }
@@ -653,16 +676,17 @@ namespace ompl_manip
                 {
                     // release at p_k and move to the geodesic's grasp there: for the longest transfer a transit
                     // sub-query (straight line, then the transit planner), for shorter ones the straight line only
+                    const Sample sk = at(k);
                     std::vector<Eigen::VectorXd> release;
-                    const bool ok = k == j ? transitPath(W[k - i], q[k], p[k], release) :
-                                             cw.motionValid(ctx->data(), W[k - i], q[k], ctx->atRest(p[k]), res);
+                    const bool ok = k == j ? transitPath(W[k - i], sk.q, sk.p, release) :
+                                             cw.motionValid(ctx->data(), W[k - i], sk.q, ctx->atRest(sk.p), res);
                     if (ok)
                     {
                         if (release.empty())
-                            release = {W[k - i], q[k]};
+                            release = {W[k - i], sk.q};
                         out.push_back(
-                            transferSegment(g[i], std::vector<Eigen::VectorXd>(W.begin(), W.begin() + (k - i) + 1)));
-                        out.push_back(transitSegment(p[k], std::move(release)));
+                            transferSegment(si.g, std::vector<Eigen::VectorXd>(W.begin(), W.begin() + (k - i) + 1)));
+                        out.push_back(transitSegment(sk.p, std::move(release)));
                         i = k;
                         done = true;
                     }
@@ -670,24 +694,35 @@ namespace ompl_manip
                 if (done)
                     continue;
                 // one step: transit at p_i to grasp g_{i+1}, then transfer to X[i+1]; or the other order
+                const Sample sn = at(i + 1);
                 Eigen::VectorXd qv;
-                if (fixJoints(q[i + 1], g[i + 1], p[i], qv) && ctx->validAtRest(qv, p[i]) &&
-                    cw.motionValid(ctx->data(), q[i], qv, ctx->atRest(p[i]), res) &&
-                    cw.motionValid(ctx->data(), qv, q[i + 1], ctx->attached(g[i + 1]), res))
+                if (fixJoints(sn.q, sn.g, si.p, qv) && ctx->validAtRest(qv, si.p) &&
+                    cw.motionValid(ctx->data(), si.q, qv, ctx->atRest(si.p), res) &&
+                    cw.motionValid(ctx->data(), qv, sn.q, ctx->attached(sn.g), res))
                 {
-                    out.push_back(transitSegment(p[i], {q[i], qv}));
-                    out.push_back(transferSegment(g[i + 1], {qv, q[i + 1]}));
+                    out.push_back(transitSegment(si.p, {si.q, qv}));
+                    out.push_back(transferSegment(sn.g, {qv, sn.q}));
+                    ++i;
                 }
-                else if (fixJoints(q[i + 1], g[i], p[i + 1], qv) && ctx->validAttached(qv, g[i]) &&
-                         cw.motionValid(ctx->data(), q[i], qv, held, res) &&
-                         cw.motionValid(ctx->data(), qv, q[i + 1], ctx->atRest(p[i + 1]), res))
+                else if (fixJoints(sn.q, si.g, sn.p, qv) && ctx->validAttached(qv, si.g) &&
+                         cw.motionValid(ctx->data(), si.q, qv, held, res) &&
+                         cw.motionValid(ctx->data(), qv, sn.q, ctx->atRest(sn.p), res))
                 {
-                    out.push_back(transferSegment(g[i], {q[i], qv}));
-                    out.push_back(transitSegment(p[i + 1], {qv, q[i + 1]}));
+                    out.push_back(transferSegment(si.g, {si.q, qv}));
+                    out.push_back(transitSegment(sn.p, {qv, sn.q}));
+                    ++i;
                 }
                 else
-                    return false;
-                ++i;
+                {
+                    // subdivide the geodesic step (midpoint projected onto CG∩CP) and try again
+                    Eigen::VectorXd xm = 0.5 * (X[i] + X[i + 1]);
+                    if ((X[i + 1] - X[i]).norm() < 1e-4 || ++insertions > 500 || !sp.project(xm) || !sp.isValid(xm))
+                    {
+                        OMPL_DEBUG("refine: step %zu/%zu cannot be made valid", i, X.size());
+                        return false;
+                    }
+                    X.insert(X.begin() + static_cast<long>(i) + 1, xm);
+                }
             }
             return true;
         }
@@ -748,6 +783,58 @@ namespace ompl_manip
             }
         }
 
+        /** "Unnecessary regrasps removed": for each transfer A (grasp g_A), tries (furthest first, at most
+            4 candidates) to carry the object with g_A directly to the placement of a later release transit T and
+            to move from there to T's end: transfer(g_A) + transit replace every segment from A to T. */
+        void removeRegrasps(std::vector<PathSegment> &segs)
+        {
+            for (std::size_t a = 0; a < segs.size(); ++a)
+            {
+                if (segs[a].kind != PathSegment::Kind::Transfer)
+                    continue;
+                unsigned int tries = 0;
+                for (std::size_t t = segs.size() - 1; t > a + 1 && tries < 4; --t)
+                {
+                    if (stop())
+                        return;
+                    if (segs[t].kind != PathSegment::Kind::Transit || segs[t - 1].kind != PathSegment::Kind::Transfer)
+                        continue;
+                    ++tries;
+                    const Grasp gA = segs[a].grasp;
+                    const Placement pt = segs[t].placement;
+                    ManipulationNode v;
+                    std::vector<Eigen::VectorXd> carry, release;
+                    if (!nodeAt(pt, gA, segs[t].waypoints.front(), v) ||
+                        !transferPath(segs[a].waypoints.front(), v.q, gA, carry) ||
+                        !transitPath(v.q, segs[t].waypoints.back(), pt, release))
+                        continue;
+                    std::vector<PathSegment> out(segs.begin(), segs.begin() + static_cast<long>(a));
+                    out.push_back(transferSegment(gA, std::move(carry)));
+                    out.push_back(transitSegment(pt, std::move(release)));
+                    out.insert(out.end(), segs.begin() + static_cast<long>(t) + 1, segs.end());
+                    segs = std::move(out);
+                    break;
+                }
+            }
+            mergeSegments(segs);
+        }
+
+        /** Every waypoint within bounds and every motion collision-free in the segment's mode. */
+        bool verifySegment(const PathSegment &s) const
+        {
+            const ObjectState obj =
+                s.kind == PathSegment::Kind::Transit ? ctx->atRest(s.placement) : ctx->attached(s.grasp);
+            for (std::size_t i = 0; i < s.waypoints.size(); ++i)
+            {
+                if (!ctx->withinBounds(s.waypoints[i]))
+                    return false;
+                if (i > 0 && !ctx->collision().motionValid(ctx->data(), s.waypoints[i - 1], s.waypoints[i], obj,
+                                                           ctx->resolution()))
+                    return false;
+            }
+            return true;
+        }
+
         /** Builds the manipulation path along \e edges from \e from; false (and \e badEdge set) when a CG∩CP edge
             cannot be refined. */
         bool buildSolution(int from, const std::vector<int> &edges, ManipulationPath &path, int &badEdge)
@@ -766,7 +853,7 @@ namespace ompl_manip
                     std::vector<Eigen::VectorXd> X = E.cgcp;
                     if (!forward)
                         std::reverse(X.begin(), X.end());
-                    if (!refineCGCP(*sp, X, segs))
+                    if (!refineCGCP(*sp, std::move(X), segs))
                     {
                         badEdge = e;
                         return false;
@@ -780,15 +867,30 @@ namespace ompl_manip
                 cur = next;
             }
             mergeSegments(segs);
-            // shortcut each segment inside its own mode
-            for (PathSegment &s : segs)
+            if (removeUnneededRegrasps)
+                removeRegrasps(segs);
+            // shortcut each segment inside its own mode; every motion is re-checked (safety net: a segment whose
+            // shortcut version fails keeps its original waypoints, and an invalid original fails the query)
+            for (std::size_t k = 0; k < segs.size(); ++k)
             {
+                PathSegment &s = segs[k];
+                if (!verifySegment(s))
+                {
+                    OMPL_WARN("ManipulationPlanner: segment %zu of the route fails its re-check; route rejected", k);
+                    return false;
+                }
                 if (stop())
-                    break;
+                    continue;
+                std::vector<Eigen::VectorXd> original = s.waypoints;
                 if (s.kind == PathSegment::Kind::Transit)
                     transit->simplify(s.waypoints, ctx->atRest(s.placement), simplifyTime);
                 else
                     transfer->simplify(s.waypoints, ctx->attached(s.grasp), simplifyTime);
+                if (!verifySegment(s))
+                {
+                    OMPL_DEBUG("ManipulationPlanner: shortcut of segment %zu fails its re-check; kept original", k);
+                    s.waypoints = std::move(original);
+                }
             }
             path.segments = std::move(segs);
             return true;
@@ -817,7 +919,10 @@ namespace ompl_manip
                     return true;
                 if (bad < 0)
                     return false;
-                graph.edge(bad).disabled = true;
+                graph.disableEdge(bad);
+                updateProgress();
+                if (!graph.connected(startNode, goalNode))
+                    return false;
             }
             return false;
         }
@@ -910,6 +1015,9 @@ namespace ompl_manip
         I.transfer->setTimeLimit(0.25);
         I.transit->setSimplifyTime(0.02);
         I.transfer->setSimplifyTime(0.02);
+        // a fifth of the independent validator's default step (PathValidatorOptions::resolution = 0.005), so that
+        // the validator's samples, which fall between ours, rarely find grazing contacts we stepped over
+        I.ctx->setResolution(0.001);
         I.rng = std::make_unique<ompl::RNG>();
         I.graph.reset(static_cast<int>(I.problem->grasps.size()), static_cast<int>(I.problem->placements.size()));
 
@@ -972,6 +1080,8 @@ namespace ompl_manip
                            [p] { return p->useVisibility; }, "0,1");
         declare<bool>(params(), "expand_in_cgcp", [p](bool v) { p->expandInCGCP = v; },
                            [p] { return p->expandInCGCP; }, "0,1");
+        declare<bool>(params(), "remove_regrasps", [p](bool v) { p->removeUnneededRegrasps = v; },
+                      [p] { return p->removeUnneededRegrasps; }, "0,1");
         declare<unsigned int>(params(), "link_candidates",
                                    [p](unsigned int v) { p->linkCandidates = std::max(1u, v); },
                                    [p] { return p->linkCandidates; }, "1:1000");

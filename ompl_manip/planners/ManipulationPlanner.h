@@ -40,7 +40,7 @@ namespace ompl_manip
         ABORT (MAX_NTRY expansion tries failed in a row: the graph is exhausted), EXACT_SOLUTION.
         Parameters (params()): max_ntry, max_nodes, in_gnp_bias, regrasp_ratio, existing_node_ratio, ik_retries,
         subquery_time, simplify_time, transit_planner, transfer_planner (+ "transit_planner." / "transfer_planner."
-        parameters of the selected planners), resolution, geodesic_step, use_visibility, expand_in_cgcp,
+        parameters of the selected planners), resolution, geodesic_step, use_visibility, expand_in_cgcp, remove_regrasps,
         link_candidates, transfer_candidates, query_nodes. */
     class ManipulationPlanner : public ompl::base::Planner
     {

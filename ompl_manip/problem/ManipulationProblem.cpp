@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "ompl_manip/problem/ManipulationProblem.h"
+
 #include <cassert>
 #include <cmath>
 #include <sstream>
+
 #include "ompl_manip/util/Exception.h"
 
 namespace ompl_manip
@@ -49,7 +51,8 @@ namespace ompl_manip
         bool properRotation(const Pose &p)
         {
             const Eigen::Matrix3d R = p.linear();
-            return (R.transpose() * R - Eigen::Matrix3d::Identity()).norm() < 1e-6 && std::abs(R.determinant() - 1.0) < 1e-6;
+            return (R.transpose() * R - Eigen::Matrix3d::Identity()).norm() < 1e-6 &&
+                   std::abs(R.determinant() - 1.0) < 1e-6;
         }
 
         void checkInterval(const std::string &file, const std::string &key, double lo, double hi)
@@ -77,9 +80,9 @@ namespace ompl_manip
                 std::string names;
                 for (const auto &v : pb.group->variableNames())
                     names += (names.empty() ? "" : ", ") + v;
-                throw InputError(file, what + ".robot",
-                                 "expected " + std::to_string(n) + " values (" + names + "), got " +
-                                     std::to_string(s.robot.size()));
+                throw InputError(
+                    file, what + ".robot",
+                    "expected " + std::to_string(n) + " values (" + names + "), got " + std::to_string(s.robot.size()));
             }
             for (std::size_t i = 0; i < n; ++i)
             {
@@ -256,8 +259,9 @@ namespace ompl_manip
         if (!group)
             throw InputError(file, "robot.group", "no planning group");
         if (group->modelPtr().get() != robot.get())
-            throw InputError(file, "robot.group", "the planning group belongs to robot '" + group->model().name() +
-                                                      "', not to '" + robot->name() + "'");
+            throw InputError(
+                file, "robot.group",
+                "the planning group belongs to robot '" + group->model().name() + "', not to '" + robot->name() + "'");
         if (!object)
             throw InputError(file, "object", "no object");
         if (object->geometries.empty())
@@ -269,7 +273,8 @@ namespace ompl_manip
         if (placements.empty())
             throw InputError(file, "placements", "expected at least one placement region");
         if (!std::isfinite(timeLimit) || timeLimit <= 0.0)
-            throw InputError(file, "planner.time_limit", "expected a positive number of seconds, got " + num(timeLimit));
+            throw InputError(file, "planner.time_limit",
+                             "expected a positive number of seconds, got " + num(timeLimit));
 
         for (std::size_t i = 0; i < grasps.size(); ++i)
         {
@@ -301,7 +306,8 @@ namespace ompl_manip
             checkInterval(file, key + ".y", r.yMin, r.yMax);
             checkInterval(file, key + ".theta", r.thetaMin, r.thetaMax);
             if (!std::isfinite(r.clearance) || r.clearance < 0.0)
-                throw InputError(file, key + ".clearance", "expected a finite number >= 0 (m), got " + num(r.clearance));
+                throw InputError(file, key + ".clearance",
+                                 "expected a finite number >= 0 (m), got " + num(r.clearance));
         }
         checkState(*this, "start", start);
         checkState(*this, "goal", goal);

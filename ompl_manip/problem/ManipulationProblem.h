@@ -70,7 +70,10 @@ namespace ompl_manip
             in world coordinates (6 x 3). */
         Eigen::Matrix<double, 6, 3> jacobian(double x, double y, double theta) const;
         bool contains(double x, double y, double theta, double tolerance = 1e-9) const;
-        /** \brief If \e worldPose is a pose of this region (up to tolerances), writes its (x, y, theta). */
+        /** \brief If \e worldPose is a pose of this region (up to tolerances), writes its (x, y, theta) and returns
+            true: on the plane at \e clearance above the support, rotated about the support's z axis only, (x, y) in
+            the rectangle and theta taken modulo 2 pi into [thetaMin, thetaMax]. Otherwise returns false and leaves
+            x, y, theta unchanged. */
         bool project(const Pose &worldPose, double &x, double &y, double &theta, double tolerance = 1e-6) const;
     };
 

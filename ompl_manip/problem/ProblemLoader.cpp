@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // loadProblem(): the YAML problem format of docs/problem-format.md, read with yaml-cpp.
 #include <yaml-cpp/yaml.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -9,6 +10,7 @@
 #include <set>
 #include <sstream>
 #include <tuple>
+
 #include "ompl_manip/model/BodyLoader.h"
 #include "ompl_manip/model/MeshLoader.h"
 #include "ompl_manip/model/ResourceResolver.h"
@@ -398,7 +400,8 @@ namespace ompl_manip
 
             const YAML::Node g = require(n, key, "group");
             checkMap(g, "robot.group", {"base_link", "tip_link", "extra_joints", "fixed"});
-            auto linkName = [&](const YAML::Node &ln, const std::string &k) {
+            auto linkName = [&](const YAML::Node &ln, const std::string &k)
+            {
                 const std::string name = getString(ln, k);
                 if (model->findLink(name) < 0)
                 {
@@ -406,12 +409,14 @@ namespace ompl_manip
                     for (const auto &l : model->links())
                         if (!l.isVirtual)
                             names.push_back(l.name);
-                    fail(k, "robot '" + model->name() + "' has no link '" + name + "' (links: " + joinNames(names) + ")",
+                    fail(k,
+                         "robot '" + model->name() + "' has no link '" + name + "' (links: " + joinNames(names) + ")",
                          ln);
                 }
                 return name;
             };
-            auto jointNames = [&]() {
+            auto jointNames = [&]()
+            {
                 std::vector<std::string> names;
                 for (const auto &j : model->joints())
                     if (names.empty() || names.back() != j.urdfName)
@@ -429,7 +434,8 @@ namespace ompl_manip
                     const std::string k = index("robot.group.extra_joints", i);
                     const std::string name = getString(ej[i], k);
                     if (model->jointsOfUrdfJoint(name).empty())
-                        fail(k, "robot '" + model->name() + "' has no joint '" + name + "' (joints: " + jointNames() + ")",
+                        fail(k,
+                             "robot '" + model->name() + "' has no joint '" + name + "' (joints: " + jointNames() + ")",
                              ej[i]);
                     extra.push_back(name);
                 }
@@ -447,14 +453,16 @@ namespace ompl_manip
                     record(k, it->second);
                     const int j = model->findJoint(name);
                     if (j < 0)
-                        fail(k, "robot '" + model->name() + "' has no joint '" + name + "' (joints: " + jointNames() + ")",
+                        fail(k,
+                             "robot '" + model->name() + "' has no joint '" + name + "' (joints: " + jointNames() + ")",
                              it->first);
                     const Joint &joint = model->joints()[static_cast<std::size_t>(j)];
                     if (joint.variable < 0)
                         fail(k, "joint '" + name + "' has no degree of freedom of its own (fixed or mimic joint)",
                              it->first);
                     if (model->jointsOfUrdfJoint(joint.urdfName).size() > 1 && joint.name != name)
-                        fail(k, "joint '" + name + "' has several degrees of freedom; fix its parts by name", it->first);
+                        fail(k, "joint '" + name + "' has several degrees of freedom; fix its parts by name",
+                             it->first);
                     const double v = getDouble(it->second, k);
                     const Variable &var = model->variables()[static_cast<std::size_t>(joint.variable)];
                     if (var.bounded && (v < var.lower - 1e-9 || v > var.upper + 1e-9))
@@ -694,8 +702,8 @@ namespace ompl_manip
                     s.object.region = static_cast<int>(i);
             }
             if (s.object.region < 0)
-                fail(child(ok, "region"), "unknown placement region '" + region + "' (regions: " + joinNames(names) + ")",
-                     regionNode);
+                fail(child(ok, "region"),
+                     "unknown placement region '" + region + "' (regions: " + joinNames(names) + ")", regionNode);
             s.object.x = getDouble(require(on, ok, "x"), child(ok, "x"));
             s.object.y = getDouble(require(on, ok, "y"), child(ok, "y"));
             s.object.theta = getDouble(require(on, ok, "theta"), child(ok, "theta"));
@@ -820,7 +828,8 @@ namespace ompl_manip
         catch (const YAML::Exception &e)
         {
             // Every access is checked before it is made; this is a safety net, not a path the tests know of.
-            throw InputError(yamlPath, "", "unexpected YAML structure: " + e.msg, e.mark.is_null() ? 0 : e.mark.line + 1);
+            throw InputError(yamlPath, "", "unexpected YAML structure: " + e.msg,
+                             e.mark.is_null() ? 0 : e.mark.line + 1);
         }
     }
 }  // namespace ompl_manip

@@ -56,39 +56,39 @@ scene:
       - box: [1.5, 1.5, 0.04]          # top at z = 0.5
         origin: {xyz: [0, 0, 0.48]}
       - box: [0.04, 0.04, 0.46]
-        origin: {xyz: [-0.7, -0.7, 0.23]}
+        origin: {xyz: [-0.55, -0.55, 0.23]}
       - box: [0.04, 0.04, 0.46]
-        origin: {xyz: [-0.7, 0.7, 0.23]}
+        origin: {xyz: [-0.55, 0.55, 0.23]}
       - box: [0.04, 0.04, 0.46]
-        origin: {xyz: [0.7, -0.7, 0.23]}
+        origin: {xyz: [0.55, -0.55, 0.23]}
       - box: [0.04, 0.04, 0.46]
-        origin: {xyz: [0.7, 0.7, 0.23]}
+        origin: {xyz: [0.55, 0.55, 0.23]}
   - name: table_center
     pose: {xyz: [0.0, 0.9, 0]}
     shapes:
       - box: [1.5, 1.5, 0.04]          # top at z = 0.5
         origin: {xyz: [0, 0, 0.48]}
       - box: [0.04, 0.04, 0.46]
-        origin: {xyz: [-0.7, -0.7, 0.23]}
+        origin: {xyz: [-0.55, -0.55, 0.23]}
       - box: [0.04, 0.04, 0.46]
-        origin: {xyz: [-0.7, 0.7, 0.23]}
+        origin: {xyz: [-0.55, 0.55, 0.23]}
       - box: [0.04, 0.04, 0.46]
-        origin: {xyz: [0.7, -0.7, 0.23]}
+        origin: {xyz: [0.55, -0.55, 0.23]}
       - box: [0.04, 0.04, 0.46]
-        origin: {xyz: [0.7, 0.7, 0.23]}
+        origin: {xyz: [0.55, 0.55, 0.23]}
   - name: table_b
     pose: {xyz: [2.3, 0.9, 0]}
     shapes:
       - box: [1.5, 1.5, 0.04]          # top at z = 0.5
         origin: {xyz: [0, 0, 0.48]}
       - box: [0.04, 0.04, 0.46]
-        origin: {xyz: [-0.7, -0.7, 0.23]}
+        origin: {xyz: [-0.55, -0.55, 0.23]}
       - box: [0.04, 0.04, 0.46]
-        origin: {xyz: [-0.7, 0.7, 0.23]}
+        origin: {xyz: [-0.55, 0.55, 0.23]}
       - box: [0.04, 0.04, 0.46]
-        origin: {xyz: [0.7, -0.7, 0.23]}
+        origin: {xyz: [0.55, -0.55, 0.23]}
       - box: [0.04, 0.04, 0.46]
-        origin: {xyz: [0.7, 0.7, 0.23]}
+        origin: {xyz: [0.55, 0.55, 0.23]}
 
 grasps:
   - name: south                      # bar y = -0.68 (along x)

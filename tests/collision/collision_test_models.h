@@ -102,8 +102,9 @@ namespace ompl_manip_collision_test
     };
 
     /** \brief A free-flying "mover" link carrying \e shape: prismatic x, y, z then revolute about z
-        (configuration (x, y, z, yaw)). The root has no geometry. */
-    inline PlanningGroup::ConstPtr moverGroup(const Shape &shape)
+        (configuration (x, y, z, yaw)). The root has no geometry. The gripper is the mover itself when
+        \e moverIsGripper, else the geometry-less link "pz" (so that mover meshes may become convex hulls). */
+    inline PlanningGroup::ConstPtr moverGroup(const Shape &shape, bool moverIsGripper = false)
     {
         Builder b("world");
         b.joint("x", Joint::Type::Prismatic, "world", "px", Pose::Identity(), Eigen::Vector3d::UnitX(), {}, -5, 5);
@@ -111,7 +112,9 @@ namespace ompl_manip_collision_test
         b.joint("z", Joint::Type::Prismatic, "py", "pz", Pose::Identity(), Eigen::Vector3d::UnitZ(), {}, -5, 5);
         b.joint("yaw", Joint::Type::Revolute, "pz", "mover", Pose::Identity(), Eigen::Vector3d::UnitZ(),
                 {geometry(shape, Pose::Identity(), "mover")});
-        return std::make_shared<PlanningGroup>(b.build("mover_robot"), "world", "mover");
+        return std::make_shared<PlanningGroup>(b.build("mover_robot"), "world", "mover", std::vector<std::string>{},
+                                               Eigen::VectorXd(), Pose::Identity(), Pose::Identity(),
+                                               std::vector<std::string>{moverIsGripper ? "mover" : "pz"});
     }
 
     inline ScenePtr sceneOf(const std::vector<std::pair<std::string, CollisionGeometry>> &bodies)

@@ -170,6 +170,26 @@ TEST(CollisionShapes, ConvexHullFillsConcavityBvhDoesNot)
     EXPECT_EQ(h.triangles.size(), 12u);
 }
 
+TEST(CollisionShapes, GripperMeshesStayExact)
+{
+    // An object at rest inside the cup: the cup as the gripper keeps its exact (BVH) shape, open towards the
+    // object; as an ordinary link it becomes its hull and the object collides.
+    auto object = std::make_shared<RigidBody>();
+    object->name = "cube";
+    object->geometries.push_back(geometry(Shape::box({0.1, 0.1, 0.1})));
+    const ObjectState inside = ObjectState::atRest(translation(0.5, 0, 0.15));
+    const Eigen::Vector4d q(0.5, 0, 0, 0);
+    for (bool gripper : {true, false})
+    {
+        CollisionWorld world(moverGroup(Shape::fromMesh(cupMesh()), gripper), object, nullptr);
+        CollisionData data(world);
+        CollisionReport r;
+        EXPECT_EQ(world.inCollision(data, q, inside, &r), !gripper) << (gripper ? "gripper" : "link");
+        // Touching a wall collides either way.
+        EXPECT_TRUE(world.inCollision(data, q, ObjectState::atRest(translation(0.59, 0, 0.15))));
+    }
+}
+
 TEST(CollisionShapes, ConvexHullOrientationAndDegenerateInput)
 {
     // Random points in a ball: every hull triangle is counter-clockwise seen from outside (normal points away

@@ -285,3 +285,91 @@ TEST(HtmlReplay, GraphNodesAtGripperOrObjectPositions)
     d = json::parse(replayDataJson(pb, f.path, options));
     EXPECT_EQ(d["graph"]["nodes"][0]["position"], json::array({1, 2, 3}));
 }
+
+TEST(HtmlReplay, RobotMeshesDrawnAsTheirHullsSharedMeshesOnce)
+{
+    // A dented tetrahedron: 5 vertices, the 5th inside; its convex hull is the plain tetrahedron.
+    auto mesh = std::make_shared<TriangleMesh>();
+    mesh->vertices = {{0, 0, 0}, {0.1, 0, 0}, {0, 0.1, 0}, {0, 0, 0.1}, {0.02, 0.02, 0.02}};
+    mesh->triangles = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 4}, {2, 3, 4}, {3, 1, 4}};
+    mesh->source = "dented_tetra";
+    CollisionGeometry g;
+    g.shape = Shape::fromMesh(mesh);
+    g.label = "link 'arm' collision 0";
+    std::vector<Link> links(2);
+    links[0].name = "base";
+    links[0].childJoints = {0};
+    links[1].name = "arm";
+    links[1].parentJoint = 0;
+    links[1].collisions = {g, g};  // two geometries sharing one mesh
+    Joint j;
+    j.name = j.urdfName = "j";
+    j.type = Joint::Type::Revolute;
+    j.parentLink = 0;
+    j.childLink = 1;
+    j.variable = 0;
+    Variable v;
+    v.name = "j";
+    v.joint = 0;
+    v.lower = -1;
+    v.upper = 1;
+    auto robot = std::make_shared<const RobotModel>("meshbot", links, std::vector<Joint>{j}, std::vector<Variable>{v});
+
+    ManipulationProblem pb;
+    pb.name = "meshes";
+    pb.robot = robot;
+    pb.group = std::make_shared<const PlanningGroup>(robot, "base", "arm");
+    auto object = std::make_shared<RigidBody>();
+    object->name = "obj";
+    object->geometries = {g};
+    pb.object = object;
+    auto scene = std::make_shared<Scene>();
+    scene->bodies.resize(1);
+    scene->bodies[0].body.name = "rock";
+    scene->bodies[0].body.geometries = {g};
+    pb.scene = scene;
+    pb.placements.resize(1);
+    pb.placements[0].name = "floor";
+    ManipulationPath path;
+    PathSegment s;
+    s.placement.region = 0;
+    s.waypoints = {Eigen::VectorXd::Constant(1, 0.0), Eigen::VectorXd::Constant(1, 0.5)};
+    path.segments.push_back(s);
+
+    pb.collisionOptions.robotMeshesAsConvexHulls = true;
+    json d = json::parse(replayDataJson(pb, path));
+    ASSERT_EQ(d["meshes"].size(), 2u) << "robot hull once, object/scene mesh once";
+    EXPECT_EQ(d["bodies"][0]["geometries"][0]["mesh"], 0);
+    EXPECT_EQ(d["bodies"][0]["geometries"][1]["mesh"], 0);
+    EXPECT_EQ(d["bodies"][1]["geometries"][0]["mesh"], 1);
+    EXPECT_EQ(d["bodies"][2]["geometries"][0]["mesh"], 1);
+    const json &hull = d["meshes"][0];
+    EXPECT_TRUE(hull["convexHull"].get<bool>());
+    ASSERT_EQ(hull["vertices"].size(), 12u) << "the interior vertex is not on the hull";
+    ASSERT_EQ(hull["triangles"].size(), 12u);
+    // Every hull triangle faces outwards: its normal points away from the hull's centroid.
+    std::vector<Eigen::Vector3d> hv;
+    for (std::size_t k = 0; k < 4; ++k)
+        hv.emplace_back(hull["vertices"][3 * k], hull["vertices"][3 * k + 1], hull["vertices"][3 * k + 2]);
+    const Eigen::Vector3d centroid = (hv[0] + hv[1] + hv[2] + hv[3]) / 4;
+    for (std::size_t t = 0; t < 4; ++t)
+    {
+        const Eigen::Vector3d &a = hv[hull["triangles"][3 * t].get<int>()], &b = hv[hull["triangles"][3 * t + 1].get<int>()],
+                              &c = hv[hull["triangles"][3 * t + 2].get<int>()];
+        EXPECT_GT((b - a).cross(c - a).dot((a + b + c) / 3 - centroid), 0.0) << "triangle " << t;
+    }
+    EXPECT_FALSE(d["meshes"][1]["convexHull"].get<bool>());
+    EXPECT_EQ(d["meshes"][1]["vertices"].size(), 15u);
+    EXPECT_EQ(d["meshes"][1]["triangles"].size(), 18u);
+    EXPECT_TRUE(d["robotMeshesAsConvexHulls"].get<bool>());
+
+    pb.collisionOptions.robotMeshesAsConvexHulls = false;
+    d = json::parse(replayDataJson(pb, path));
+    ASSERT_EQ(d["meshes"].size(), 1u) << "one mesh shared by robot, object and scene";
+    EXPECT_FALSE(d["meshes"][0]["convexHull"].get<bool>());
+    EXPECT_EQ(d["bodies"][0]["geometries"][1]["mesh"], 0);
+    // One transit, two waypoints 0.5 rad apart: 1 + ceil(0.5 / 0.02) frames, the arm rotating about z.
+    ASSERT_EQ(d["frameCount"], 26);
+    const Pose last = poseOf(d["framePoses"][25], 0);
+    EXPECT_NEAR(Eigen::AngleAxisd(last.rotation()).angle(), 0.5, 1e-5);
+}

@@ -2,13 +2,15 @@
 // Small robot models built by hand (RobotModel's public constructor) and loaders for the URDF ones, shared by the
 // kinematics tests; plus finite-difference helpers.
 #pragma once
+#include <ompl/util/RandomNumbers.h>
+
 #include <Eigen/Core>
 #include <cmath>
 #include <memory>
 #include <string>
 #include <utility>
 #include <vector>
-#include <ompl/util/RandomNumbers.h>
+
 #include "ompl_manip/kinematics/Kinematics.h"
 #include "ompl_manip/model/PlanningGroup.h"
 #include "ompl_manip/model/RobotModel.h"
@@ -38,8 +40,8 @@ namespace ompl_manip_test
             and prismatic joints get a variable unless \e mimicOf names a joint (then they mimic its variable). */
         int addJoint(const std::string &name, ompl_manip::Joint::Type type, const std::string &parent,
                      const std::string &child, const ompl_manip::Pose &origin,
-                     const Eigen::Vector3d &axis = Eigen::Vector3d::UnitZ(), double lower = -M_PI,
-                     double upper = M_PI, int mimicOfJoint = -1, double multiplier = 1.0, double offset = 0.0)
+                     const Eigen::Vector3d &axis = Eigen::Vector3d::UnitZ(), double lower = -M_PI, double upper = M_PI,
+                     int mimicOfJoint = -1, double multiplier = 1.0, double offset = 0.0)
         {
             const int c = addLink(child);
             const int p = linkIndex(parent);
@@ -108,8 +110,9 @@ namespace ompl_manip_test
         ModelBuilder b("base");
         b.addJoint("slide", T::Prismatic, "base", "carriage", xyzRpy(0.1, -0.2, 0.3, 0.2, -0.1, 0.4),
                    Eigen::Vector3d(1.0, 1.0, 0.5), -0.5, 0.8);
-        const int shoulder = b.addJoint("shoulder", T::Revolute, "carriage", "upper", xyzRpy(0.0, 0.05, 0.2, 0.3, 0.0, 0.0),
-                                        Eigen::Vector3d(0.0, 1.0, 0.0), -2.0, 2.0);
+        const int shoulder =
+            b.addJoint("shoulder", T::Revolute, "carriage", "upper", xyzRpy(0.0, 0.05, 0.2, 0.3, 0.0, 0.0),
+                       Eigen::Vector3d(0.0, 1.0, 0.0), -2.0, 2.0);
         b.addJoint("spin", T::Continuous, "upper", "fore", xyzRpy(0.4, 0.0, 0.0, 0.0, 0.5, -0.2),
                    Eigen::Vector3d(0.0, 0.6, 0.8));
         b.addJoint("elbow_mimic", T::Revolute, "fore", "wrist", xyzRpy(0.3, 0.02, -0.05, 0.0, 0.0, 0.7),

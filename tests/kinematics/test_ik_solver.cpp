@@ -2,9 +2,13 @@
 // IK round trips (random configuration -> pose -> IK from a random seed) on 4, 6, 7 and 9 DOF groups; every returned
 // solution is re-checked by forward kinematics and against the limits. Fixed seeds.
 #include <gtest/gtest.h>
+
 #include <chrono>
+#include <fstream>
 #include <iostream>
 #include <limits>
+#include <sstream>
+
 #include "kinematics/kinematics_test_models.h"
 #include "ompl_manip/kinematics/IKSolver.h"
 #include "ompl_manip/util/Exception.h"
@@ -216,8 +220,9 @@ TEST(IKSolver, RejectsBadInput)
     }
     catch (const Exception &e)
     {
-        EXPECT_STREQ(e.what(), "IKSolver::solve: seed has 5 values, the group of robot 'hand_built_chain' has 3 "
-                               "variables");
+        EXPECT_STREQ(e.what(),
+                     "IKSolver::solve: seed has 5 values, the group of robot 'hand_built_chain' has 3 "
+                     "variables");
     }
     Eigen::Vector3d nanSeed(0, std::numeric_limits<double>::quiet_NaN(), 0);
     EXPECT_THROW(ik.solve(Pose::Identity(), nanSeed, rng, data, solution), Exception);
@@ -232,8 +237,9 @@ TEST(IKSolver, RejectsBadInput)
     }
     catch (const Exception &e)
     {
-        EXPECT_STREQ(e.what(), "IKOptions: maxTime must be > 0 s, got 0; positionTolerance must be finite and > 0 m, "
-                               "got -1");
+        EXPECT_STREQ(e.what(),
+                     "IKOptions: maxTime must be > 0 s, got 0; positionTolerance must be finite and > 0 m, "
+                     "got -1");
     }
     EXPECT_THROW(IKSolver(nullptr), Exception);
     // setOptions does not check; solve does.
@@ -257,4 +263,26 @@ TEST(IKSolver, SameRngSeedSameSolution)
     ASSERT_TRUE(ik.solve(target, seedConf, r1, data, a));
     ASSERT_TRUE(ik.solve(target, seedConf, r2, data, b));
     EXPECT_EQ(a, b);
+}
+
+TEST(IKSolver, PlanarBaseJointRoundTrips)
+{
+    // The mobile arm with its x, y, yaw chain replaced by one URDF planar joint (expanded by the model into
+    // prismatic x, prismatic y, revolute yaw; unbounded).
+    std::ifstream in(resource("urdf/mobile_arm_9dof.urdf"));
+    std::stringstream buffer;
+    buffer << in.rdbuf();
+    std::string xml = buffer.str();
+    const std::size_t a = xml.find("  <joint name=\"base_x\""), b = xml.find("  <link name=\"mobile_base\">");
+    ASSERT_NE(a, std::string::npos);
+    ASSERT_NE(b, std::string::npos);
+    xml.replace(
+        a, b - a,
+        "  <joint name=\"base\" type=\"planar\">\n    <parent link=\"world\"/>\n    <child link=\"mobile_base\"/>\n"
+        "    <origin xyz=\"0 0 0\" rpy=\"0 0 0\"/>\n    <axis xyz=\"0 0 1\"/>\n  </joint>\n");
+    auto model = RobotModel::loadUrdfString(xml, "mobile_arm_planar.urdf", resource("urdf"));
+    auto group = std::make_shared<const PlanningGroup>(model, "world", "tool");
+    ASSERT_EQ(group->dimension(), 9u);
+    const int n = 100, ok = roundTrips(group, n, 34);
+    EXPECT_GE(ok, 98) << ok << " / " << n;
 }

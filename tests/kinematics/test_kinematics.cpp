@@ -2,18 +2,23 @@
 // Forward kinematics and Jacobians: closed forms, an independent composition, UR5 DH parameters, finite differences,
 // and no heap allocation per call.
 #include <gtest/gtest.h>
+
 #include <atomic>
 #include <cstdlib>
 #include <fstream>
-#include <sstream>
 #include <iostream>
+#include <sstream>
+
 #include "kinematics/kinematics_test_models.h"
 #include "ompl_manip/kinematics/Kinematics.h"
 
 using namespace ompl_manip;
 using namespace ompl_manip_test;
 
-// ---- counting heap allocations (glibc: malloc is interposable; operator new and Eigen both go through it)
+// ---- counting heap allocations (glibc: malloc is interposable; operator new and Eigen both go through it).
+// Not with sanitizers, which replace malloc themselves.
+#if defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
+#define OMPL_MANIP_COUNT_MALLOC 1
 namespace
 {
     std::atomic<long> mallocCount{0};
@@ -24,6 +29,7 @@ extern "C" void *malloc(std::size_t size)
     mallocCount.fetch_add(1, std::memory_order_relaxed);
     return __libc_malloc(size);
 }
+#endif
 
 namespace
 {
@@ -198,8 +204,7 @@ TEST(Jacobian, Ur5AgainstFiniteDifferences)
     OMPL_MANIP_REQUIRE_SHARED_DATA();
     auto group = ur5Group();
     ASSERT_EQ(group->dimension(), 6u);
-    checkJacobianAgainstFiniteDifferences(*group, group->tipLink(), xyzRpy(0.0, 0.0, 0.15, 0.0, 0.0, 0.0), 25, 7,
-                                          1e-7);
+    checkJacobianAgainstFiniteDifferences(*group, group->tipLink(), xyzRpy(0.0, 0.0, 0.15, 0.0, 0.0, 0.0), 25, 7, 1e-7);
 }
 
 TEST(Jacobian, IiwaAgainstFiniteDifferences)
@@ -288,9 +293,8 @@ TEST(ForwardKinematics, Ur5MatchesDenavitHartenberg)
         return count;
     };
     EXPECT_GT(replaceAll("1.570796325", "1.5707963267948966"), 0);
-    auto exactModel = RobotModel::loadUrdfString(xml, "ur5_gripper_exact_pi.urdf",
-                                                 sharedData() + "/robots/ur5/robots/ur_description/urdf",
-                                                 sharedResolver());
+    auto exactModel = RobotModel::loadUrdfString(
+        xml, "ur5_gripper_exact_pi.urdf", sharedData() + "/robots/ur5/robots/ur_description/urdf", sharedResolver());
     double exactPosition, exactAngle;
     compareUr5WithDh(PlanningGroup(exactModel, "base_link", "tool0"), exactPosition, exactAngle);
     std::cout << "UR5 URDF with full-precision pi vs DH: max position error " << exactPosition
@@ -301,6 +305,9 @@ TEST(ForwardKinematics, Ur5MatchesDenavitHartenberg)
 
 TEST(ForwardKinematics, NoHeapAllocationPerCall)
 {
+#ifndef OMPL_MANIP_COUNT_MALLOC
+    GTEST_SKIP() << "malloc counting needs glibc without sanitizers";
+#else
     auto group = mobileArmGroup();
     KinematicsData data(group->model());
     Eigen::MatrixXd J(6, group->dimension());
@@ -325,4 +332,5 @@ TEST(ForwardKinematics, NoHeapAllocationPerCall)
     KinematicsData other(group->model());
     EXPECT_GT(mallocCount.load(), b2);
     EXPECT_EQ(other.linkPoses.size(), data.linkPoses.size());
+#endif
 }

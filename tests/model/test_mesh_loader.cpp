@@ -2,15 +2,19 @@
 // Mesh loading (binary STL, binary STL whose header starts with "solid", ASCII STL, OBJ, COLLADA with units and
 // up axis, scale), resource resolution, and rigid bodies from URDF.
 #include <gtest/gtest.h>
+#include <unistd.h>
+
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <set>
-#include <unistd.h>
+#include <thread>
+
 #include "ompl_manip/model/BodyLoader.h"
 #include "ompl_manip/model/MeshLoader.h"
 #include "ompl_manip/model/ResourceResolver.h"
+#include "ompl_manip/model/RobotModel.h"
 #include "ompl_manip/util/Exception.h"
 #include "test_util.h"
 
@@ -227,8 +231,9 @@ TEST(ResourceResolver, PackagesFilesAndRelativePaths)
                         0),
               0u)
         << msg;
-    EXPECT_EQ(errorOf([&] { r.resolve("http://example.org/a.stl", referring); }),
-              referring + ": unsupported URI scheme in 'http://example.org/a.stl' (expected package://, file:// or a path)");
+    EXPECT_EQ(
+        errorOf([&] { r.resolve("http://example.org/a.stl", referring); }),
+        referring + ": unsupported URI scheme in 'http://example.org/a.stl' (expected package://, file:// or a path)");
     fs::remove_all(d);
 }
 
@@ -275,6 +280,38 @@ TEST(BodyLoader, OnlyFixedJointsAndSomeGeometry)
 </robot>)";
     EXPECT_EQ(errorOf([&] { loadRigidBodyUrdfString(moving, "door.urdf", ""); }),
               "door.urdf:3: joint 'hinge': a rigid body may only have fixed joints, got a revolute joint");
-    EXPECT_EQ(errorOf([&] { loadRigidBodyUrdfString(R"(<robot name="ghost"><link name="a"/></robot>)", "ghost.urdf", ""); }),
-              "ghost.urdf: body 'ghost' has no <collision> geometry");
+    EXPECT_EQ(
+        errorOf([&] { loadRigidBodyUrdfString(R"(<robot name="ghost"><link name="a"/></robot>)", "ghost.urdf", ""); }),
+        "ghost.urdf: body 'ghost' has no <collision> geometry");
+}
+
+TEST(BodyLoader, ConcurrentLoadsShareCachedMeshes)
+{
+    // Loaders run from several threads (urdfdom's logger is swapped under a lock, the mesh cache is locked).
+    const fs::path d = tempDir();
+    writeBinaryStl(d / "part.stl", "solid but binary");
+    const std::string urdf = (d / "part.urdf").string();
+    writeFile(urdf, R"(<robot name="part"><link name="p"><collision><geometry><mesh filename="part.stl"/></geometry>
+      </collision></link></robot>)");
+    std::vector<RigidBody> bodies(4);
+    std::vector<RobotModel::ConstPtr> robots(4);
+    std::vector<std::thread> threads;
+    for (std::size_t i = 0; i < 4; ++i)
+        threads.emplace_back(
+            [&, i]
+            {
+                bodies[i] = loadRigidBodyUrdf(urdf);
+                robots[i] = RobotModel::loadUrdfFile(resource("urdf/pr2_like.urdf"));
+            });
+    for (auto &t : threads)
+        t.join();
+    for (std::size_t i = 0; i < 4; ++i)
+    {
+        ASSERT_EQ(bodies[i].geometries.size(), 1u);
+        EXPECT_EQ(bodies[i].geometries[0].shape.mesh.get(), bodies[0].geometries[0].shape.mesh.get());
+        ASSERT_TRUE(robots[i]);
+        EXPECT_EQ(robots[i]->numVariables(), 8u);
+    }
+    expectTetra(*bodies[0].geometries[0].shape.mesh, Eigen::Vector3d::Ones());
+    fs::remove_all(d);
 }

@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Bad URDF/SRDF input: each error names the file (and line, key) and says what is wrong.
 #include <gtest/gtest.h>
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
-#include <unistd.h>
+
 #include "ompl_manip/model/RobotModel.h"
 #include "ompl_manip/util/Exception.h"
 #include "test_util.h"
@@ -17,8 +19,8 @@ namespace
     fs::path tempDir()
     {
         const auto *info = ::testing::UnitTest::GetInstance()->current_test_info();
-        fs::path d = fs::temp_directory_path() /
-                     ("ompl_manip_model_" + std::to_string(::getpid()) + "_" + info->name());
+        fs::path d =
+            fs::temp_directory_path() / ("ompl_manip_model_" + std::to_string(::getpid()) + "_" + info->name());
         fs::remove_all(d);
         fs::create_directories(d);
         return d;
@@ -56,16 +58,17 @@ namespace
     std::string robotWith(const std::string &joint, const std::string &linkExtra = "")
     {
         return "<robot name=\"r\">\n"
-               "<link name=\"a\">" + linkExtra + "</link>" + (joint.empty() ? "" : "<link name=\"b\"/>") + "\n" + joint +
-               "\n</robot>\n";
+               "<link name=\"a\">" +
+               linkExtra + "</link>" + (joint.empty() ? "" : "<link name=\"b\"/>") + "\n" + joint + "\n</robot>\n";
     }
 }  // namespace
 
 TEST(ModelErrors, MalformedXmlGivesFileAndLine)
 {
     const fs::path d = tempDir();
-    const std::string path = writeFile(d / "broken.urdf", "<?xml version=\"1.0\"?>\n<robot name=\"r\">\n"
-                                                          "  <link name=\"a\">\n  </lnk>\n</robot>\n");
+    const std::string path = writeFile(d / "broken.urdf",
+                                       "<?xml version=\"1.0\"?>\n<robot name=\"r\">\n"
+                                       "  <link name=\"a\">\n  </lnk>\n</robot>\n");
     try
     {
         RobotModel::loadUrdfFile(path);
@@ -75,7 +78,8 @@ TEST(ModelErrors, MalformedXmlGivesFileAndLine)
     {
         EXPECT_EQ(e.file(), path);
         EXPECT_EQ(e.line(), 3);  // tinyxml2 reports the line of the element left open
-        EXPECT_STREQ(e.what(), (path + ":3: malformed XML: XML_ERROR_MISMATCHED_ELEMENT (XMLElement name=link)").c_str());
+        EXPECT_STREQ(e.what(),
+                     (path + ":3: malformed XML: XML_ERROR_MISMATCHED_ELEMENT (XMLElement name=link)").c_str());
     }
     const std::string missing = (d / "none.urdf").string();
     EXPECT_EQ(loadString("").what, "bad.urdf: malformed XML: the document is empty");
@@ -126,10 +130,11 @@ TEST(ModelErrors, UnreadableMeshNamesBoth)
 TEST(ModelErrors, UnknownSrdfLinkNamesFileAndLink)
 {
     const fs::path d = tempDir();
-    const std::string srdf = writeFile(d / "r.srdf", "<robot name=\"pr2_like\">\n"
-                                                     "  <disable_collisions link1=\"base_link\" link2=\"torso_link\"/>\n"
-                                                     "  <disable_collisions link1=\"base_link\" link2=\"l_hand\"/>\n"
-                                                     "</robot>\n");
+    const std::string srdf = writeFile(d / "r.srdf",
+                                       "<robot name=\"pr2_like\">\n"
+                                       "  <disable_collisions link1=\"base_link\" link2=\"torso_link\"/>\n"
+                                       "  <disable_collisions link1=\"base_link\" link2=\"l_hand\"/>\n"
+                                       "</robot>\n");
     try
     {
         RobotModel::loadUrdfFile(resource("urdf/pr2_like.urdf"), ResourceResolver(), srdf);
@@ -148,7 +153,8 @@ TEST(ModelErrors, UnknownSrdfLinkNamesFileAndLink)
     EXPECT_EQ(c.what, noAttr + ":1: disable_collisions link2: missing attribute");
     const Caught m = loadString(robotWith(""), (d / "missing.srdf").string());
     EXPECT_EQ(m.what, (d / "missing.srdf").string() + ": SRDF file does not exist or is not a regular file");
-    const std::string broken = writeFile(d / "b.srdf", "<robot>\n<disable_collisions link1=\"a\" link2=\"b\">\n</robot>");
+    const std::string broken =
+        writeFile(d / "b.srdf", "<robot>\n<disable_collisions link1=\"a\" link2=\"b\">\n</robot>");
     EXPECT_EQ(loadString(robotWith(""), broken).what,
               broken + ":2: malformed XML: XML_ERROR_MISMATCHED_ELEMENT (XMLElement name=disable_collisions)");
     fs::remove_all(d);
@@ -156,44 +162,54 @@ TEST(ModelErrors, UnknownSrdfLinkNamesFileAndLink)
 
 TEST(ModelErrors, NonFiniteValuesNameJointOrLink)
 {
-    const std::string j = "<joint name=\"j1\" type=\"revolute\"><parent link=\"a\"/><child link=\"b\"/>"
-                          "<origin xyz=\"nan 0 0\"/><limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint>";
+    const std::string j =
+        "<joint name=\"j1\" type=\"revolute\"><parent link=\"a\"/><child link=\"b\"/>"
+        "<origin xyz=\"nan 0 0\"/><limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint>";
     EXPECT_EQ(loadString(robotWith(j)).what,
               "bad.urdf:3: joint 'j1' <origin> xyz: expected 3 finite numbers, got 'nan 0 0' (NaN or infinite)");
-    const std::string k = "<joint name=\"j1\" type=\"revolute\"><parent link=\"a\"/><child link=\"b\"/>"
-                          "<limit lower=\"-inf\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint>";
+    const std::string k =
+        "<joint name=\"j1\" type=\"revolute\"><parent link=\"a\"/><child link=\"b\"/>"
+        "<limit lower=\"-inf\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint>";
     EXPECT_EQ(loadString(robotWith(k)).what,
               "bad.urdf:3: joint 'j1' <limit> lower: expected a finite number, got '-inf' (NaN or infinite)");
-    const std::string rpy = "<joint name=\"j1\" type=\"fixed\"><parent link=\"a\"/><child link=\"b\"/>"
-                            "<origin rpy=\"0 0\"/></joint>";
-    EXPECT_EQ(loadString(robotWith(rpy)).what, "bad.urdf:3: joint 'j1' <origin> rpy: expected 3 finite numbers, got '0 0'");
-    EXPECT_EQ(loadString(robotWith("", "<collision><origin xyz=\"0 0 x\"/><geometry><sphere radius=\"1\"/></geometry>"
-                                       "</collision>"))
+    const std::string rpy =
+        "<joint name=\"j1\" type=\"fixed\"><parent link=\"a\"/><child link=\"b\"/>"
+        "<origin rpy=\"0 0\"/></joint>";
+    EXPECT_EQ(loadString(robotWith(rpy)).what,
+              "bad.urdf:3: joint 'j1' <origin> rpy: expected 3 finite numbers, got '0 0'");
+    EXPECT_EQ(loadString(robotWith("",
+                                   "<collision><origin xyz=\"0 0 x\"/><geometry><sphere radius=\"1\"/></geometry>"
+                                   "</collision>"))
                   .what,
               "bad.urdf:2: link 'a' <collision> 0 <origin> xyz: expected 3 finite numbers, got '0 0 x'");
     EXPECT_EQ(loadString(robotWith("", "<collision><geometry><box size=\"1 -1 1\"/></geometry></collision>")).what,
               "bad.urdf:2: link 'a' <collision> 0 <box> size: expected positive values, got '1 -1 1'");
-    EXPECT_EQ(loadString(robotWith("", "<collision><geometry><mesh filename=\"m.stl\" scale=\"1 0 1\"/></geometry>"
-                                       "</collision>"))
+    EXPECT_EQ(loadString(robotWith("",
+                                   "<collision><geometry><mesh filename=\"m.stl\" scale=\"1 0 1\"/></geometry>"
+                                   "</collision>"))
                   .what,
               "bad.urdf:2: link 'a' <collision> 0 <mesh> scale: expected non-zero factors, got '1 0 1'");
 }
 
 TEST(ModelErrors, InvalidLimitsAndAxes)
 {
-    const std::string j = "<joint name=\"elbow\" type=\"revolute\"><parent link=\"a\"/><child link=\"b\"/>"
-                          "<limit lower=\"1\" upper=\"-1\" effort=\"1\" velocity=\"1\"/></joint>";
+    const std::string j =
+        "<joint name=\"elbow\" type=\"revolute\"><parent link=\"a\"/><child link=\"b\"/>"
+        "<limit lower=\"1\" upper=\"-1\" effort=\"1\" velocity=\"1\"/></joint>";
     EXPECT_EQ(loadString(robotWith(j)).what,
               "bad.urdf:3: joint 'elbow' <limit>: expected lower <= upper, got lower=1 > upper=-1");
-    const std::string a = "<joint name=\"slide\" type=\"prismatic\"><parent link=\"a\"/><child link=\"b\"/>"
-                          "<axis xyz=\"0 0 0\"/><limit lower=\"0\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint>";
-    EXPECT_EQ(loadString(robotWith(a)).what, "bad.urdf:3: joint 'slide' <axis> xyz: expected a non-zero axis, got '0 0 0'");
+    const std::string a =
+        "<joint name=\"slide\" type=\"prismatic\"><parent link=\"a\"/><child link=\"b\"/>"
+        "<axis xyz=\"0 0 0\"/><limit lower=\"0\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint>";
+    EXPECT_EQ(loadString(robotWith(a)).what,
+              "bad.urdf:3: joint 'slide' <axis> xyz: expected a non-zero axis, got '0 0 0'");
 }
 
 TEST(ModelErrors, UrdfdomRejectionsCarryItsReason)
 {
     // a revolute joint without <limit>
-    const Caught c = loadString(robotWith("<joint name=\"j\" type=\"revolute\"><parent link=\"a\"/><child link=\"b\"/></joint>"));
+    const Caught c =
+        loadString(robotWith("<joint name=\"j\" type=\"revolute\"><parent link=\"a\"/><child link=\"b\"/></joint>"));
     EXPECT_EQ(c.file, "bad.urdf");
     EXPECT_EQ(c.message.rfind("urdfdom could not parse the URDF: ", 0), 0u) << c.what;
     EXPECT_NE(c.message.find("limit"), std::string::npos) << c.what;
@@ -202,16 +218,18 @@ TEST(ModelErrors, UrdfdomRejectionsCarryItsReason)
     EXPECT_EQ(r.message.rfind("urdfdom could not parse the URDF: ", 0), 0u) << r.what;
     EXPECT_NE(r.message.find("root"), std::string::npos) << r.what;
     // joint to an unknown link
-    const Caught u = loadString(robotWith("<joint name=\"j\" type=\"fixed\"><parent link=\"a\"/><child link=\"zz\"/></joint>"));
+    const Caught u =
+        loadString(robotWith("<joint name=\"j\" type=\"fixed\"><parent link=\"a\"/><child link=\"zz\"/></joint>"));
     EXPECT_NE(u.message.find("zz"), std::string::npos) << u.what;
 }
 
 TEST(ModelErrors, BadMimicJoints)
 {
-    const std::string xml = "<robot name=\"r\">\n<link name=\"a\"/><link name=\"b\"/>\n"
-                            "<joint name=\"j\" type=\"revolute\"><parent link=\"a\"/><child link=\"b\"/>"
-                            "<limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/><mimic joint=\"ghost\"/></joint>\n"
-                            "</robot>";
+    const std::string xml =
+        "<robot name=\"r\">\n<link name=\"a\"/><link name=\"b\"/>\n"
+        "<joint name=\"j\" type=\"revolute\"><parent link=\"a\"/><child link=\"b\"/>"
+        "<limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/><mimic joint=\"ghost\"/></joint>\n"
+        "</robot>";
     EXPECT_EQ(loadString(xml).what,
               "bad.urdf:3: joint 'j' <mimic>: mimics 'ghost', which is not a 1-DOF joint of the robot");
     const std::string fixedTarget =

@@ -2,8 +2,10 @@
 // PlanningGroup: chains, extra joints, fixed values, gripper links, full/group conversions and the messages of
 // checkConfiguration and of bad group definitions.
 #include <gtest/gtest.h>
+
 #include <cmath>
 #include <limits>
+
 #include "ompl_manip/model/PlanningGroup.h"
 #include "ompl_manip/util/Exception.h"
 #include "test_util.h"
@@ -42,7 +44,8 @@ TEST(PlanningGroup, OneArmOfATwoArmRobotOtherArmFixed)
     fixed << 0.2, 0.1, -0.5, 3.0, 0.02, -1.0, -1.5, 0.7;
     PlanningGroup g(m, "torso_link", "l_gripper_palm_link", {}, fixed);
     ASSERT_EQ(g.dimension(), 3u);
-    EXPECT_EQ(g.variableNames(), (std::vector<std::string>{"l_shoulder_pan_joint", "l_elbow_joint", "l_wrist_roll_joint"}));
+    EXPECT_EQ(g.variableNames(),
+              (std::vector<std::string>{"l_shoulder_pan_joint", "l_elbow_joint", "l_wrist_roll_joint"}));
     EXPECT_EQ(g.variables(), (std::vector<int>{1, 2, 3}));
     EXPECT_EQ(g.lowerBounds()[0], -0.7);
     EXPECT_EQ(g.upperBounds()[0], 2.2);
@@ -83,18 +86,20 @@ TEST(PlanningGroup, ExtraJointsComeFirstAndDefaultsFillTheRest)
     const Pose offset(Eigen::Translation3d(0.1, 0, 0));
     PlanningGroup g(m, "torso_link", "r_gripper_palm_link", {"torso_lift_joint"}, {}, root, offset,
                     {"r_gripper_palm_link", "r_forearm_link"});
-    EXPECT_EQ(g.variableNames(),
-              (std::vector<std::string>{"torso_lift_joint", "r_shoulder_pan_joint", "r_elbow_joint", "r_wrist_roll_joint"}));
+    EXPECT_EQ(g.variableNames(), (std::vector<std::string>{"torso_lift_joint", "r_shoulder_pan_joint", "r_elbow_joint",
+                                                           "r_wrist_roll_joint"}));
     EXPECT_EQ(g.fixedConfiguration(), m->defaultConfiguration());
     EXPECT_TRUE(g.rootPose().isApprox(root));
     EXPECT_TRUE(g.tipOffset().isApprox(offset));
-    EXPECT_EQ(g.gripperLinks(), (std::vector<int>{m->linkIndex("r_gripper_palm_link"), m->linkIndex("r_forearm_link")}));
+    EXPECT_EQ(g.gripperLinks(),
+              (std::vector<int>{m->linkIndex("r_gripper_palm_link"), m->linkIndex("r_forearm_link")}));
     EXPECT_TRUE(g.isGripperLink(m->linkIndex("r_forearm_link")));
 
     // Whole-body chain from the root covers the prismatic torso too
     PlanningGroup body(m, "base_link", "l_gripper_l_finger_link");
-    EXPECT_EQ(body.variableNames(), (std::vector<std::string>{"torso_lift_joint", "l_shoulder_pan_joint", "l_elbow_joint",
-                                                              "l_wrist_roll_joint", "l_gripper_l_finger_joint"}));
+    EXPECT_EQ(body.variableNames(),
+              (std::vector<std::string>{"torso_lift_joint", "l_shoulder_pan_joint", "l_elbow_joint",
+                                        "l_wrist_roll_joint", "l_gripper_l_finger_joint"}));
 }
 
 TEST(PlanningGroup, PlanarBaseAsExtraJoint)
@@ -130,14 +135,16 @@ TEST(PlanningGroup, CheckConfigurationMessages)
     EXPECT_EQ(messageOf([&] { g.checkConfiguration(Eigen::Vector3d(0, 0.5, 0), "goal.robot"); }),
               "goal.robot[1] (l_elbow_joint) = 0.5 is outside [-2.1, 0]");
     EXPECT_EQ(messageOf([&] { g.checkConfiguration(Eigen::Vector3d(2.3, 0, 0), "goal.robot", 0.2); }), "");
-    EXPECT_EQ(messageOf([&] {
-                  g.checkConfiguration(Eigen::Vector3d(0, std::numeric_limits<double>::quiet_NaN(), 0), "start.robot");
-              }),
-              "start.robot[1] (l_elbow_joint) is NaN");
-    EXPECT_EQ(messageOf([&] {
-                  g.checkConfiguration(Eigen::Vector3d(0, 0, std::numeric_limits<double>::infinity()), "start.robot");
-              }),
-              "start.robot[2] (l_wrist_roll_joint) = inf is not finite");
+    EXPECT_EQ(
+        messageOf(
+            [&]
+            { g.checkConfiguration(Eigen::Vector3d(0, std::numeric_limits<double>::quiet_NaN(), 0), "start.robot"); }),
+        "start.robot[1] (l_elbow_joint) is NaN");
+    EXPECT_EQ(
+        messageOf(
+            [&]
+            { g.checkConfiguration(Eigen::Vector3d(0, 0, std::numeric_limits<double>::infinity()), "start.robot"); }),
+        "start.robot[2] (l_wrist_roll_joint) = inf is not finite");
 }
 
 TEST(PlanningGroup, Ur5MessagesAsDocumented)
@@ -145,7 +152,8 @@ TEST(PlanningGroup, Ur5MessagesAsDocumented)
     OMPL_MANIP_REQUIRE_SHARED_DATA();
     ResourceResolver resolver;
     resolver.addPackage("example-robot-data", sharedData() + "/robots/ur5");
-    auto m = RobotModel::loadUrdfFile(sharedData() + "/robots/ur5/robots/ur_description/urdf/ur5_gripper.urdf", resolver);
+    auto m =
+        RobotModel::loadUrdfFile(sharedData() + "/robots/ur5/robots/ur_description/urdf/ur5_gripper.urdf", resolver);
     PlanningGroup g(m, "base_link", "tool0");
     ASSERT_EQ(g.dimension(), 6u);
     EXPECT_EQ(g.gripperLinks(), std::vector<int>{m->linkIndex("tool0")});
@@ -168,8 +176,9 @@ TEST(PlanningGroup, BadDefinitionsAreRejectedWithNames)
               "robot 'pr2_like': base link 'l_shoulder_link' is not an ancestor of tip link 'r_forearm_link'");
     EXPECT_EQ(messageOf([&] { PlanningGroup g(m, "l_forearm_link", "torso_link"); }),
               "robot 'pr2_like': base link 'l_forearm_link' is not an ancestor of tip link 'torso_link'");
-    EXPECT_EQ(messageOf([&] { PlanningGroup g(m, "torso_link", "l_gripper_palm_link", {"l_wrist_pitch"}); }).substr(0, 60),
-              "robot 'pr2_like' has no joint 'l_wrist_pitch' (joints: torso");
+    EXPECT_EQ(
+        messageOf([&] { PlanningGroup g(m, "torso_link", "l_gripper_palm_link", {"l_wrist_pitch"}); }).substr(0, 60),
+        "robot 'pr2_like' has no joint 'l_wrist_pitch' (joints: torso");
     EXPECT_EQ(messageOf([&] { PlanningGroup g(m, "torso_link", "l_gripper_palm_link", {"l_mount_joint"}); }),
               "robot 'pr2_like': extra joint 'l_mount_joint' has no variable (it is fixed or a mimic joint)");
     EXPECT_EQ(messageOf([&] { PlanningGroup g(m, "l_mount", "l_mount"); }),
@@ -185,8 +194,11 @@ TEST(PlanningGroup, BadDefinitionsAreRejectedWithNames)
     fixed[5] = 0.0;
     fixed[1] = 5.0;  // a group variable: its fixed value does not matter
     EXPECT_NO_THROW(PlanningGroup(m, "torso_link", "l_gripper_palm_link", {}, fixed));
-    EXPECT_EQ(messageOf([&] { PlanningGroup g(m, "torso_link", "l_gripper_palm_link", {}, {}, Pose::Identity(),
-                                              Pose::Identity(), {"nope"}); })
+    EXPECT_EQ(messageOf(
+                  [&] {
+                      PlanningGroup g(m, "torso_link", "l_gripper_palm_link", {}, {}, Pose::Identity(),
+                                      Pose::Identity(), {"nope"});
+                  })
                   .substr(0, 37),
               "robot 'pr2_like' has no link 'nope' (");
     EXPECT_EQ(messageOf([&] { PlanningGroup g(nullptr, "a", "b"); }), "PlanningGroup: no robot model");

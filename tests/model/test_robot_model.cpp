@@ -2,7 +2,9 @@
 // RobotModel loading: the shared UR5 and KUKA iiwa, joint expansion (planar, floating, mimic, prismatic,
 // continuous), a PR2-like two-arm robot, adjacency and SRDF pairs, and the parts constructor's checks.
 #include <gtest/gtest.h>
+
 #include <cmath>
+
 #include "ompl_manip/model/RobotModel.h"
 #include "ompl_manip/util/Exception.h"
 #include "test_util.h"
@@ -177,7 +179,8 @@ TEST(RobotModel, PlanarJointWithAnotherNormalUsesAnInPlaneBasis)
     auto m = RobotModel::loadUrdfString(xml, "wall.urdf", "");
     const auto parts = m->jointsOfUrdfJoint("p");
     ASSERT_EQ(parts.size(), 3u);
-    const Eigen::Vector3d u = m->joints()[parts[0]].axis, v = m->joints()[parts[1]].axis, n = m->joints()[parts[2]].axis;
+    const Eigen::Vector3d u = m->joints()[parts[0]].axis, v = m->joints()[parts[1]].axis,
+                          n = m->joints()[parts[2]].axis;
     EXPECT_TRUE(n.isApprox(Eigen::Vector3d::UnitX()));
     EXPECT_NEAR(u.dot(n), 0.0, 1e-12);
     EXPECT_NEAR(v.dot(n), 0.0, 1e-12);
@@ -211,11 +214,12 @@ TEST(RobotModel, FloatingJointExpandsIntoSixElementaryJoints)
 
 TEST(RobotModel, Pr2LikeTwoArmsContinuousPrismaticAndMimic)
 {
-    auto m = RobotModel::loadUrdfFile(resource("urdf/pr2_like.urdf"), ResourceResolver(), resource("urdf/pr2_like.srdf"));
+    auto m =
+        RobotModel::loadUrdfFile(resource("urdf/pr2_like.urdf"), ResourceResolver(), resource("urdf/pr2_like.srdf"));
     EXPECT_EQ(m->links().size(), 12u);
     EXPECT_EQ(m->joints().size(), 11u);
     expectConsistentTree(*m);
-    const std::vector<std::string> names{"torso_lift_joint",  "l_shoulder_pan_joint", "l_elbow_joint",
+    const std::vector<std::string> names{"torso_lift_joint",   "l_shoulder_pan_joint",     "l_elbow_joint",
                                          "l_wrist_roll_joint", "l_gripper_l_finger_joint", "r_shoulder_pan_joint",
                                          "r_elbow_joint",      "r_wrist_roll_joint"};
     ASSERT_EQ(m->numVariables(), names.size());
@@ -254,7 +258,8 @@ TEST(RobotModel, Pr2LikeTwoArmsContinuousPrismaticAndMimic)
     EXPECT_TRUE(m->selfCollisionEnabled(m->linkIndex("base_link"), m->linkIndex("l_forearm_link")));
     // fingers are siblings below the palm, both adjacent to the palm, not to each other
     EXPECT_FALSE(m->selfCollisionEnabled(m->linkIndex("l_gripper_palm_link"), m->linkIndex("l_gripper_l_finger_link")));
-    EXPECT_TRUE(m->selfCollisionEnabled(m->linkIndex("l_gripper_l_finger_link"), m->linkIndex("l_gripper_r_finger_link")));
+    EXPECT_TRUE(
+        m->selfCollisionEnabled(m->linkIndex("l_gripper_l_finger_link"), m->linkIndex("l_gripper_r_finger_link")));
 
     EXPECT_TRUE(m->isDescendant(m->linkIndex("l_gripper_r_finger_link"), torsoL));
     EXPECT_TRUE(m->isDescendant(torsoL, torsoL));
@@ -327,7 +332,8 @@ TEST(RobotModel, NamedLookupsListWhatExists)
     }
     catch (const Exception &e)
     {
-        EXPECT_STREQ(e.what(), "robot 'mobile_planar' has no link 'nope' (links: world, base_joint/x, base_joint/y, base, arm)");
+        EXPECT_STREQ(e.what(),
+                     "robot 'mobile_planar' has no link 'nope' (links: world, base_joint/x, base_joint/y, base, arm)");
     }
     try
     {
@@ -336,15 +342,17 @@ TEST(RobotModel, NamedLookupsListWhatExists)
     }
     catch (const Exception &e)
     {
-        EXPECT_STREQ(e.what(), "robot 'mobile_planar' has no joint 'nope' (joints: base_joint/x, base_joint/y, "
-                               "base_joint/theta, arm_joint)");
+        EXPECT_STREQ(e.what(),
+                     "robot 'mobile_planar' has no joint 'nope' (joints: base_joint/x, base_joint/y, "
+                     "base_joint/theta, arm_joint)");
     }
     EXPECT_TRUE(m->jointsOfUrdfJoint("nope").empty());
 }
 
 TEST(RobotModel, PartsConstructorValidates)
 {
-    auto make = [](const Eigen::Vector3d &axis, double lower, double upper) {
+    auto make = [](const Eigen::Vector3d &axis, double lower, double upper)
+    {
         std::vector<Link> links(2);
         links[0].name = "a";
         links[0].childJoints = {0};

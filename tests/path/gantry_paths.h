@@ -7,6 +7,7 @@
 #pragma once
 #include <cmath>
 #include <string>
+
 #include "ompl_manip/path/ManipulationPath.h"
 #include "ompl_manip/problem/ManipulationProblem.h"
 #include "test_util.h"

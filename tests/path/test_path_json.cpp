@@ -1,12 +1,14 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Path JSON (docs/path-format.md): round trip, and each malformed file gives its InputError naming file and key.
 #include <gtest/gtest.h>
+#include <unistd.h>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <nlohmann/json.hpp>
-#include <unistd.h>
+
 #include "ompl_manip/kinematics/Kinematics.h"
 #include "ompl_manip/path/ManipulationPath.h"
 #include "ompl_manip/path/PathValidator.h"
@@ -302,7 +304,8 @@ TEST_F(PathJsonTest, MissingFileAndUnwritableFile)
 TEST_F(PathJsonTest, ResourcePathFilesMatchTheHandMadePaths)
 {
     // tests/resources/paths/ (used by the CLI tests) hold exactly the fixture's paths.
-    const ManipulationPath valid = readPathJson(*problem_, ompl_manip_test::resource("paths/validator_gantry.path.json"));
+    const ManipulationPath valid =
+        readPathJson(*problem_, ompl_manip_test::resource("paths/validator_gantry.path.json"));
     ManipulationPath expected = gantry::pickPlace();
     expected.info["source"] = "tests/path/gantry_paths.h: gantry::pickPlace()";
     expectSamePath(valid, expected);

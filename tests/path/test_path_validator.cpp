@@ -2,8 +2,10 @@
 // The independent path validator on hand-made paths (closed-form gantry configurations, tests/path/gantry_paths.h):
 // valid paths pass; each corruption is rejected with its own message naming segment and waypoint.
 #include <gtest/gtest.h>
+
 #include <cmath>
 #include <limits>
+
 #include "ompl_manip/kinematics/Kinematics.h"
 #include "ompl_manip/path/PathValidator.h"
 #include "ompl_manip/util/Exception.h"
@@ -192,8 +194,7 @@ TEST_F(PathValidatorTest, WrongStartIsRejected)
     path.segments[0].waypoints[0][1] = 0.2;
     PathValidationReport r = validate(path);
     EXPECT_FALSE(r.valid);
-    EXPECT_EQ(count(r, {"segments[0].waypoints[0]: the robot is not at start.robot", "joint 'y' = 0.2, expected 0"}),
-              1)
+    EXPECT_EQ(count(r, {"segments[0].waypoints[0]: the robot is not at start.robot", "joint 'y' = 0.2, expected 0"}), 1)
         << all(r);
     EXPECT_EQ(r.errors.size(), 1u) << all(r);
 
@@ -219,8 +220,7 @@ TEST_F(PathValidatorTest, WrongGoalIsRejected)
     path.segments[2].waypoints.back()[3] = 0.5;
     const PathValidationReport r = validate(path);
     EXPECT_FALSE(r.valid);
-    EXPECT_EQ(count(r, {"segments[2].waypoints[2]: the robot is not at goal.robot", "joint 'yaw' = 0.5"}), 1)
-        << all(r);
+    EXPECT_EQ(count(r, {"segments[2].waypoints[2]: the robot is not at goal.robot", "joint 'yaw' = 0.5"}), 1) << all(r);
     EXPECT_EQ(r.errors.size(), 1u) << all(r);
 
     // Ending with the bar still in the gripper above the table: the object is not at the goal placement.
@@ -240,8 +240,7 @@ TEST_F(PathValidatorTest, GraspOutsideItsClassIsRejected)
     const PathValidationReport r = validate(path);
     EXPECT_FALSE(r.valid);
     ASSERT_EQ(r.errors.size(), 1u) << all(r);
-    EXPECT_EQ(count(r, {"segments[1].grasp: class 'top'", "is outside its class: slide = 0.1 not in [-0.06, 0.06]"}),
-              1)
+    EXPECT_EQ(count(r, {"segments[1].grasp: class 'top'", "is outside its class: slide = 0.1 not in [-0.06, 0.06]"}), 1)
         << all(r);
 }
 

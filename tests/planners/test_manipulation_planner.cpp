@@ -100,7 +100,9 @@ class PlannerTest : public ::testing::Test
 protected:
     void SetUp() override
     {
-        ompl::msg::setLogLevel(std::getenv("OMPL_MANIP_VERBOSE") ? ompl::msg::LOG_INFO : ompl::msg::LOG_WARN);
+        const char *v = std::getenv("OMPL_MANIP_VERBOSE");
+        ompl::msg::setLogLevel(v == nullptr ? ompl::msg::LOG_WARN :
+                                              (std::string(v) == "2" ? ompl::msg::LOG_DEBUG : ompl::msg::LOG_INFO));
     }
 };
 
@@ -311,7 +313,10 @@ TEST_F(PlannerTest, DISABLED_Statistics)
             }
             if (r.status == ob::PlannerStatus::EXACT_SOLUTION)
             {
-                const bool valid = validatePath(*problem, setup.manipulationPath()).valid;
+                const PathValidationReport rep = validatePath(*problem, setup.manipulationPath());
+                const bool valid = rep.valid;
+                if (!valid)
+                    std::printf("  seed %d: %s\n", seed, rep.errors.front().c_str());
                 solved += valid ? 1 : 0;
                 regrasps += setup.manipulationPath().numRegrasps();
                 if (!valid)
@@ -324,3 +329,4 @@ TEST_F(PlannerTest, DISABLED_Statistics)
                     solved ? double(regrasps) / solved : 0.0);
     }
 }
+

@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // GraspClass and PlacementRegion: closed forms, Jacobians against central finite differences, contains/project.
 #include <gtest/gtest.h>
-#include <cmath>
 #include <ompl/util/RandomNumbers.h>
+
+#include <cmath>
+
 #include "ompl_manip/problem/ManipulationProblem.h"
 #include "ompl_manip/util/Exception.h"
 
@@ -47,7 +49,7 @@ namespace
         using K = GraspParameter::Kind;
         g.params = {param("tx", K::Translation, 0, -0.2, 0.2), param("rz", K::Rotation, 2, -1, 1),
                     param("ty", K::Translation, 1, -0.1, 0.1), param("rx", K::Rotation, 0, -2, 2),
-                    param("tz", K::Translation, 2, 0, 0.3), param("ry", K::Rotation, 1, -0.5, 0.5)};
+                    param("tz", K::Translation, 2, 0, 0.3),    param("ry", K::Rotation, 1, -0.5, 0.5)};
         return g;
     }
 }  // namespace
@@ -100,8 +102,8 @@ TEST(GraspClass, JacobianMatchesCentralDifferences)
             qp[k] += h;
             qm[k] -= h;
             const auto fd = centralTwist(g.gripperInObject(qp), g.gripperInObject(qm), h);
-            EXPECT_LT((J.col(k) - fd).norm(), 1e-7) << "column " << k << "\nJ  " << J.col(k).transpose()
-                                                    << "\nfd " << fd.transpose();
+            EXPECT_LT((J.col(k) - fd).norm(), 1e-7)
+                << "column " << k << "\nJ  " << J.col(k).transpose() << "\nfd " << fd.transpose();
         }
     }
 }
@@ -157,8 +159,8 @@ TEST(PlacementRegion, JacobianMatchesCentralDifferences)
             centralTwist(r.objectPose(x, y + h, t), r.objectPose(x, y - h, t), h),
             centralTwist(r.objectPose(x, y, t + h), r.objectPose(x, y, t - h), h)};
         for (int k = 0; k < 3; ++k)
-            EXPECT_LT((J.col(k) - fd[k]).norm(), 1e-7) << "column " << k << "\nJ  " << J.col(k).transpose()
-                                                      << "\nfd " << fd[k].transpose();
+            EXPECT_LT((J.col(k) - fd[k]).norm(), 1e-7)
+                << "column " << k << "\nJ  " << J.col(k).transpose() << "\nfd " << fd[k].transpose();
     }
 }
 

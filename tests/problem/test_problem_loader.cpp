@@ -3,12 +3,14 @@
 // InputError (file, key path, message text, 1-based line).
 #include <gtest/gtest.h>
 #include <unistd.h>
+
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <string>
+
 #include "ompl_manip/problem/ManipulationProblem.h"
 #include "ompl_manip/util/Exception.h"
 #include "test_util.h"
@@ -67,9 +69,8 @@ planner:
     protected:
         void SetUp() override
         {
-            dir_ = fs::temp_directory_path() /
-                   ("ompl_manip_problem_" + std::to_string(::getpid()) + "_" +
-                    ::testing::UnitTest::GetInstance()->current_test_info()->name());
+            dir_ = fs::temp_directory_path() / ("ompl_manip_problem_" + std::to_string(::getpid()) + "_" +
+                                                ::testing::UnitTest::GetInstance()->current_test_info()->name());
             fs::create_directories(dir_);
         }
         void TearDown() override
@@ -185,7 +186,7 @@ TEST_F(ProblemLoaderTest, DocumentedExampleLoads)
     double zmax = 0.0;
     for (const auto &v : mesh.mesh->vertices)
         zmax = std::max(zmax, v.z());
-    EXPECT_NEAR(zmax, 0.2, 1e-6);  // scale [1, 1, 2] applied (assimp stores floats)
+    EXPECT_NEAR(zmax, 0.2, 1e-6);                            // scale [1, 1, 2] applied (assimp stores floats)
     EXPECT_EQ(pb->scene->bodies[3].body.name, "spare_bar");  // URDF body renamed by the problem
     ASSERT_EQ(pb->grasps.size(), 2u);
     EXPECT_EQ(pb->grasps[1].dimension(), 1u);
@@ -213,15 +214,21 @@ TEST_F(ProblemLoaderTest, SharedDataVariableAndFixedValuesAndQuaternions)
 {
     // ${OMPL_MANIP_SHARED_DATA} expands to the environment variable.
     const std::string urdfDir = fs::absolute(ompl_manip_test::resource("urdf")).string();
+    const char *old = std::getenv("OMPL_MANIP_SHARED_DATA");
+    const std::string saved = old != nullptr ? old : "";
+    const bool wasSet = old != nullptr;
     ::setenv("OMPL_MANIP_SHARED_DATA", urdfDir.c_str(), 1);
     std::string text = base();
     const std::string urdf = fs::absolute(ompl_manip_test::resource("urdf/test_scara_4dof.urdf")).string();
     text.replace(text.find(urdf), urdf.size(), "${OMPL_MANIP_SHARED_DATA}/test_scara_4dof.urdf");
     text = edit("fixed: {finger_joint: 0.0}", "fixed: {finger_joint: 0.005}", text);
-    text = edit("offset: {xyz: [0, 0, -0.07], rpy: [0, 0, 0]}", "offset: {xyz: [0, 0, -0.07], quat: [0, 0, 0, 2]}",
-                text);
+    text =
+        edit("offset: {xyz: [0, 0, -0.07], rpy: [0, 0, 0]}", "offset: {xyz: [0, 0, -0.07], quat: [0, 0, 0, 2]}", text);
     const auto pb = loadProblem(write(text));
-    ::setenv("OMPL_MANIP_SHARED_DATA", ompl_manip_test::sharedData().c_str(), 1);
+    if (wasSet)
+        ::setenv("OMPL_MANIP_SHARED_DATA", saved.c_str(), 1);
+    else
+        ::unsetenv("OMPL_MANIP_SHARED_DATA");
     const int j = pb->robot->jointIndex("finger_joint");
     EXPECT_DOUBLE_EQ(pb->group->fixedConfiguration()[pb->robot->joints()[j].variable], 0.005);
     // quat [w, x, y, z] = [0, 0, 0, 2] normalised: half a turn about z.
@@ -361,7 +368,8 @@ TEST_F(ProblemLoaderTest, UnknownNames)
     t = edit("fixed: {finger_joint: 0.0}", "fixed: {finger_joint: 0.5}");
     expectError(t, "robot.group.fixed.finger_joint", "value 0.5 is outside the limits [-0.015, 0.01]",
                 lineOf(t, "finger_joint: 0.5"));
-    t = edit("  - name: table\n    shapes", "  - name: table\n    shapes:\n      - {sphere: 0.1}\n  - name: table\n    shapes");
+    t = edit("  - name: table\n    shapes",
+             "  - name: table\n    shapes:\n      - {sphere: 0.1}\n  - name: table\n    shapes");
     expectError(t, "scene[1].name", "duplicate scene body name 'table'", 0);
 }
 
@@ -373,8 +381,7 @@ TEST_F(ProblemLoaderTest, StartAndGoalSizesLimitsAndRegions)
     t = edit("robot: [1.8, -0.8, 0.05, 0.0]", "robot: [1.8, 3.0, 0.05, 0.0]");
     expectError(t, "goal.robot[1]", "value 3 of 'elbow' is outside its limits [-2.6, 2.6]", lineOf(t, "3.0, 0.05"));
     t = edit("robot: [-1.5, 1.2, 0.05, 0.0]", "robot: [-1.5, 1.2, -0.05, 0.0]");
-    expectError(t, "start.robot[2]", "value -0.05 of 'wrist_slide' is outside its limits [0, 0.3]",
-                lineOf(t, "-0.05"));
+    expectError(t, "start.robot[2]", "value -0.05 of 'wrist_slide' is outside its limits [0, 0.3]", lineOf(t, "-0.05"));
     t = edit("x: 0.45, y: -0.25", "x: 1.5, y: -0.25");
     expectError(t, "start.object.x", "x = 1.5 is outside region 'table' x interval [-0.9, 1.1]", lineOf(t, "x: 1.5"));
     t = edit("theta: -0.6}", "theta: -3.5}");
@@ -453,4 +460,52 @@ TEST_F(ProblemLoaderTest, FinalizeChecksHandBuiltProblems)
         EXPECT_EQ(e.key(), "placements[1].name");
         EXPECT_EQ(e.message(), "duplicate placement region name 'table'");
     }
+}
+
+TEST_F(ProblemLoaderTest, RealRobotThroughSharedDataAndPackages)
+{
+    OMPL_MANIP_REQUIRE_SHARED_DATA();
+    const std::string text = R"(name: ur5_on_table
+packages:
+  example-robot-data: ${OMPL_MANIP_SHARED_DATA}/robots/ur5
+robot:
+  urdf: ${OMPL_MANIP_SHARED_DATA}/robots/ur5/robots/ur_description/urdf/ur5_gripper.urdf
+  srdf: ${OMPL_MANIP_SHARED_DATA}/robots/ur5/robots/ur_description/srdf/ur5_gripper.srdf
+  base_pose: {xyz: [0, 0, 0.01]}
+  group: {base_link: base_link, tip_link: tool0}
+  gripper:
+    offset: {xyz: [0, 0, 0.1]}
+object:
+  name: box
+  shapes:
+    - {box: [0.05, 0.05, 0.1]}
+scene:
+  - name: table
+    shapes:
+      - {box: [1.5, 1.5, 0.05], origin: {xyz: [0, 0, -0.025]}}
+grasps:
+  - name: side
+    base: {rpy: [0, 1.5707963267948966, 0]}
+    params:
+      - {name: turn, rotate: x, interval: [-3.14159, 3.14159]}
+placements:
+  - name: table
+    stable: {xyz: [0, 0, 0.05]}
+    x: [0.3, 0.6]
+    y: [-0.4, 0.4]
+    theta: [-3.14159, 3.14159]
+start:
+  robot: [0, -1.5707963267948966, 1.5707963267948966, 0, 0, 0]
+  object: {region: table, x: 0.4, y: -0.2, theta: 0}
+goal:
+  robot: [0, -1.5707963267948966, 1.5707963267948966, 0, 0, 0]
+  object: {region: table, x: 0.4, y: 0.2, theta: 0}
+)";
+    const auto pb = loadProblem(write(text));
+    EXPECT_EQ(pb->group->dimension(), 6u);
+    EXPECT_EQ(pb->group->variableNames().front(), "shoulder_pan_joint");
+    EXPECT_FALSE(pb->robot->disabledPairs().empty());  // the SRDF was read
+    EXPECT_NEAR(pb->group->rootPose().translation().z(), 0.01, 1e-15);
+    EXPECT_NEAR(pb->placements[0].clearance, 0.001, 1e-15);  // documented default
+    EXPECT_TRUE(pb->collision);
 }

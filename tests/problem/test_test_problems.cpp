@@ -6,8 +6,10 @@
 //    restarts, plus the reach bound of the arm checked by sampling FK), while a put-down-and-regrasp route exists;
 //  - infeasible: no grasp reaches any placement of the goal region.
 #include <gtest/gtest.h>
-#include <cmath>
 #include <ompl/util/RandomNumbers.h>
+
+#include <cmath>
+
 #include "ompl_manip/collision/CollisionWorld.h"
 #include "ompl_manip/kinematics/IKSolver.h"
 #include "ompl_manip/kinematics/Kinematics.h"
@@ -91,8 +93,8 @@ namespace
             EXPECT_TRUE(r.contains(s->object.x, s->object.y, s->object.theta));
             EXPECT_NO_THROW(pb.group->checkConfiguration(s->robot, "state"));
             CollisionReport report;
-            EXPECT_FALSE(pb.collision->inCollision(data, s->robot, ObjectState::atRest(pb.objectPose(s->object)),
-                                                   &report))
+            EXPECT_FALSE(
+                pb.collision->inCollision(data, s->robot, ObjectState::atRest(pb.objectPose(s->object)), &report))
                 << pb.name << ": " << report.bodyA << " touches " << report.bodyB;
             // The object rests `clearance` above its support: the region's pose round-trips through project().
             double x, y, t;
@@ -152,7 +154,7 @@ TEST(TestProblems, ArmReachIsBoundedAsDesigned)
     }
     EXPECT_LE(maxReach, kMaxReach + 1e-12);
     EXPECT_GT(maxReach, kMaxReach - 0.01);  // the bound is tight
-    EXPECT_GT(minReach, 0.17);             // elbow limit 2.6 rad: r >= 0.18 m
+    EXPECT_GT(minReach, 0.17);              // elbow limit 2.6 rad: r >= 0.18 m
 }
 
 TEST(TestProblems, PickPlaceNeedsNoRegrasp)
@@ -170,9 +172,10 @@ TEST(TestProblems, PickPlaceNeedsNoRegrasp)
     lower[2] += 0.03;  // wrist_slide 3 cm further down: fingertips (1.2 cm above the table) go into it
     EXPECT_TRUE(pb->collision->inCollision(data, lower, ObjectState::absent()));
     Eigen::VectorXd turned;
-    ASSERT_TRUE(solveIK(*pb, pb->objectPose(pb->start.object) *
-                                 poseFromXyzRpy(Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 0, M_PI / 2)),
-                        turned));  // a hand turned 90 degrees (outside the class): fingers on the bar
+    ASSERT_TRUE(solveIK(
+        *pb,
+        pb->objectPose(pb->start.object) * poseFromXyzRpy(Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 0, M_PI / 2)),
+        turned));  // a hand turned 90 degrees (outside the class): fingers on the bar
     EXPECT_TRUE(pb->collision->inCollision(data, turned, atStart));
     EXPECT_FALSE(pb->collision->inCollision(data, turned, ObjectState::absent()));
 }
@@ -261,10 +264,11 @@ TEST(TestProblems, InfeasibleGoalIsOutOfReach)
     for (double a : {gc.params[0].lower, gc.params[0].upper})
     {
         Eigen::VectorXd q;
-        ikFound += solveIK(*pb, gripperTarget(*pb, placement(pb->goal.object.region, far.xMin, far.yMin, M_PI), grasp(a, 0)),
-                           q, 4)
-                       ? 1
-                       : 0;
+        ikFound +=
+            solveIK(*pb, gripperTarget(*pb, placement(pb->goal.object.region, far.xMin, far.yMin, M_PI), grasp(a, 0)),
+                    q, 4)
+                ? 1
+                : 0;
     }
     EXPECT_EQ(ikFound, 0);
     // Closed-form lower bound of the comment in infeasible.yaml (1.61 m) versus the 0.65 m reach.

@@ -4,6 +4,7 @@
 // and intermediate placements), and it needs what the paper says (checked by sampling with IK and collisions).
 #include <gtest/gtest.h>
 #include <cmath>
+#include <initializer_list>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -257,7 +258,8 @@ namespace
             return true;
         }
 
-        /** Straight joint-space motion to an IK solution for \e target found from \e seed. */
+        /** Straight joint-space motion to an IK solution for \e target: of 20 solutions (from \e seed, then random
+            restarts), the one nearest to \e seed. */
         bool jointToPose(const Pose &target, const Eigen::VectorXd &seed)
         {
             IKOptions options;
@@ -265,13 +267,22 @@ namespace
             const IKSolver ik(pb_.group, options);
             KinematicsData kd(pb_.group->model());
             ompl::RNG rng(3);
-            Eigen::VectorXd q;
-            if (!ik.solve(target, seed, rng, kd, q))
+            Eigen::VectorXd q, best;
+            for (int i = 0; i < 20; ++i)
+            {
+                Eigen::VectorXd s = seed;
+                if (i > 0)
+                    for (Eigen::Index j = 0; j < s.size(); ++j)
+                        s[j] = rng.uniformReal(pb_.group->lowerBounds()[j], pb_.group->upperBounds()[j]);
+                if (ik.solve(target, s, rng, kd, q) && (best.size() == 0 || (q - seed).norm() < (best - seed).norm()))
+                    best = q;
+            }
+            if (best.size() == 0)
             {
                 failure = "no IK solution for " + toString(target);
                 return false;
             }
-            jointTo(q);
+            jointTo(best);
             return true;
         }
 
@@ -292,7 +303,31 @@ namespace
         PathValidationReport finish()
         {
             jointTo(pb_.goal.robot);
+            double length = 0.0;
+            EXPECT_EQ(collidingMotions(length), 0);
+            EXPECT_GT(length, 0.5);
             return validatePath(pb_, path);
+        }
+
+        /** Own re-check of every straight motion with CollisionWorld::motionValid (object at rest at the segment's
+            placement, or attached at its grasp); returns the number of colliding motions, adds the length. */
+        int collidingMotions(double &length) const
+        {
+            CollisionData data(*pb_.collision);
+            int bad = 0;
+            length = 0.0;
+            for (const PathSegment &s : path.segments)
+            {
+                const ObjectState o = s.kind == PathSegment::Kind::Transit ?
+                                          ObjectState::atRest(pb_.objectPose(s.placement)) :
+                                          ObjectState::attached(pb_.gripperInObject(s.grasp).inverse());
+                for (std::size_t i = 0; i + 1 < s.waypoints.size(); ++i)
+                {
+                    length += (s.waypoints[i + 1] - s.waypoints[i]).norm();
+                    bad += pb_.collision->motionValid(data, s.waypoints[i], s.waypoints[i + 1], o, 0.01) ? 0 : 1;
+                }
+            }
+            return bad;
         }
 
         ManipulationPath path;
@@ -548,8 +583,26 @@ TEST(UR5Scene, NoSingleGraspWorksAtStartAndGoal)
     }
     EXPECT_GT(startTotal, 0);
     EXPECT_GT(goalTotal, 0);
-    // The sufficient reason, checked exhaustively over the parameters: a grasp's hand geometry at the goal
-    // would be under the table for the classes reachable at the start (and vice versa); shown above by sampling.
+    // The reason, independent of IK: with the gripper at the grasp pose of an end resting on the table, the
+    // hand alone (robot ignored: object and gripper geometry compared directly) is inside the table. Checked on
+    // a grid of the parameter for the classes of the end that rests on the table.
+    const Pose startBox = pb.objectPose(pb.start.object), goalBox = pb.objectPose(pb.goal.object);
+    for (std::size_t c = 0; c < pb.grasps.size(); ++c)
+    {
+        const bool endA = pb.grasps[c].name[0] == 'a';
+        const Pose &box = endA ? goalBox : startBox;  // end a rests on the table at the goal, end b at the start
+        for (double s = -0.02; s <= 0.02 + 1e-9; s += 0.01)
+        {
+            const Grasp g = grasp(static_cast<int>(c), {s});
+            const Pose gripper = box * pb.gripperInObject(g);
+            // The palm is 0.0425-0.0475 m behind the gripper frame along its x axis (approach direction).
+            const Eigen::Vector3d palm = gripper * Eigen::Vector3d(-0.045, 0, 0);
+            EXPECT_LT(palm.z(), 0.296 - 0.0025) << pb.grasps[c].name << " palm not under the table top";
+            EXPECT_GT(palm.z(), 0.296 - 0.07) << pb.grasps[c].name << " palm below the table top's thickness";
+            EXPECT_LT(std::abs(palm.x() - 0.45), 0.15) << pb.grasps[c].name << " palm off the table (x)";
+            EXPECT_LT(std::abs(palm.y()), 0.15) << pb.grasps[c].name << " palm off the table (y)";
+        }
+    }
 }
 
 TEST(UR5Scene, BoxCanBeRegraspedLyingOnItsSide)
@@ -679,7 +732,9 @@ TEST(UR5Scene, HandMadeSolutionIsValid)
     const ManipulationProblem &pb = *probe.problem;
     const Eigen::Vector3d up(0, 0, 1), y(0, 1, 0);
     const Placement side = placement(regionIndex(pb, "table_side"), 0.0, 0.0, 0.0);
-    const Grasp ga = grasp(graspIndex(pb, "a_nx"), {0.0}), gb = grasp(graspIndex(pb, "b_nx"), {0.0});
+    // Lying, the fingers are 0.02 m above the middle of the wall (grasp parameter) so that the wrist (radius about
+    // 0.045 m behind the gripper) clears the table while backing off horizontally.
+    const Grasp ga = grasp(graspIndex(pb, "a_nx"), {0.02}), gb = grasp(graspIndex(pb, "b_px"), {0.02});
     PathBuilder b(probe);
     ASSERT_TRUE(b.jointToPose(b.graspPose(pb.start.object, ga, 0.1 * up), pb.start.robot)) << b.failure;
     ASSERT_TRUE(b.lineTo(b.graspPose(pb.start.object, ga), 20)) << b.failure;
@@ -691,6 +746,8 @@ TEST(UR5Scene, HandMadeSolutionIsValid)
     // End a faces -y when lying: back off along -y, go over the box to the +y side, approach end b along -y.
     ASSERT_TRUE(b.lineTo(b.graspPose(side, ga, -0.1 * y), 10)) << b.failure;
     ASSERT_TRUE(b.lineTo(b.graspPose(side, ga, -0.1 * y + 0.15 * up), 15)) << b.failure;
+    const Pose over = b.graspPose(pb.start.object, ga, 0.2 * up);  // hand pointing down above the table
+    ASSERT_TRUE(b.jointToPose(over, b.q())) << b.failure;
     ASSERT_TRUE(b.jointToPose(b.graspPose(side, gb, 0.1 * y + 0.15 * up), b.q())) << b.failure;
     ASSERT_TRUE(b.lineTo(b.graspPose(side, gb, 0.1 * y), 15)) << b.failure;
     ASSERT_TRUE(b.lineTo(b.graspPose(side, gb), 10)) << b.failure;
@@ -700,6 +757,63 @@ TEST(UR5Scene, HandMadeSolutionIsValid)
     ASSERT_TRUE(b.lineTo(b.graspPose(pb.goal.object, gb), 15)) << b.failure;
     b.beginTransit(pb.goal.object);
     ASSERT_TRUE(b.lineTo(b.graspPose(pb.goal.object, gb, 0.1 * up), 10)) << b.failure;
+    const PathValidationReport report = b.finish();
+    EXPECT_TRUE(report.valid) << errors(report);
+    EXPECT_EQ(b.path.numRegrasps(), 1u);
+}
+
+TEST(MobMScene, HandMadeSolutionIsValid)
+{
+    // Push the frame (held by its south bar) from table a through the window onto the central table, drive through
+    // the passage, regrasp the south bar from the other side and push the frame on to table b.
+    SceneProbe probe("mobm");
+    const ManipulationProblem &pb = *probe.problem;
+    const double half = 1.5707963267949;
+    const Eigen::Vector3d up(0, 0, 1);
+    const int south = graspIndex(pb, "south");
+    const Placement center = placement(regionIndex(pb, "table_center"), 0.0, 0.0, 0.0);
+    Eigen::VectorXd fold = pb.start.robot;  // base x, y, yaw + folded arm
+    auto at = [&](double x, double y, double yaw) {
+        Eigen::VectorXd q = fold;
+        q[0] = x;
+        q[1] = y;
+        q[2] = yaw;
+        return q;
+    };
+    // IK seeds that keep the base away from the wall and the table legs when the frame is on the central table.
+    auto reach = [&](double x, double y) {
+        Eigen::VectorXd q = at(x, y, 1.2);
+        q.tail(6) << -0.8, 0.5, 1.2, 0.0, 1.4, 0.0;
+        return q;
+    };
+    auto push = [](const Eigen::VectorXd &q, double dx) {
+        Eigen::VectorXd r = q;
+        r[0] += dx;
+        return r;
+    };
+    PathBuilder b(probe);
+    Grasp g = grasp(south, {-0.6});
+    ASSERT_TRUE(b.jointToPose(b.graspPose(pb.start.object, g, 0.1 * up), reach(-3.25, -0.2))) << b.failure;
+    ASSERT_TRUE(b.lineTo(b.graspPose(pb.start.object, g), 5)) << b.failure;
+    b.beginTransfer(g);
+    b.jointTo(push(b.q(), 2.3));  // the base drives 2.3 m along x; the frame slides flat through the window
+    b.beginTransit(center);
+    ASSERT_TRUE(b.lineTo(b.graspPose(center, g, 0.18 * up), 10)) << b.failure;
+    b.jointTo(push(b.q(), 0.0) - Eigen::VectorXd::Unit(9, 1) * 0.4);  // back off south, then fold
+    b.jointTo(at(b.q()[0], b.q()[1], b.q()[2]));
+    b.jointTo(at(-0.9, -0.6, 0.0));
+    b.jointTo(at(-0.9, -1.45, 0.0));
+    b.jointTo(at(0.9, -1.45, 0.0));  // through the passage
+    b.jointTo(at(0.55, -0.6, half));
+    g = grasp(south, {0.6});
+    ASSERT_TRUE(b.jointToPose(b.graspPose(center, g, 0.1 * up), reach(0.6, -0.5))) << b.failure;
+    ASSERT_TRUE(b.lineTo(b.graspPose(center, g), 5)) << b.failure;
+    b.beginTransfer(g);
+    b.jointTo(push(b.q(), 2.3));
+    b.beginTransit(pb.goal.object);
+    ASSERT_TRUE(b.lineTo(b.graspPose(pb.goal.object, g, 0.18 * up), 10)) << b.failure;
+    b.jointTo(push(b.q(), 0.0) - Eigen::VectorXd::Unit(9, 1) * 0.4);
+    b.jointTo(at(b.q()[0], b.q()[1], b.q()[2]));
     const PathValidationReport report = b.finish();
     EXPECT_TRUE(report.valid) << errors(report);
     EXPECT_EQ(b.path.numRegrasps(), 1u);

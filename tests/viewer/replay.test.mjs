@@ -23,7 +23,7 @@ let skip = false;
 if (!existsSync(chromiumPath)) {
   skip = `chromium not found at ${chromiumPath} (scripts/install_deps.sh installs Debian's chromium)`;
 } else if (!existsSync(path.join(nodeModules, 'playwright-core'))) {
-  skip = `playwright-core not installed in '${nodeModules}' (build the ompl_manip_viewer_node_modules target)`;
+  skip = `playwright-core not installed in '${nodeModules}' (build ompl_manip_io, which runs npm ci)`;
 } else if (!existsSync(makeReplay) || !existsSync(problem)) {
   skip = `make_replay ('${makeReplay}') or the problem ('${problem}') is missing (build make_replay)`;
 }

@@ -8,8 +8,7 @@ add_executable(make_replay ${CMAKE_CURRENT_LIST_DIR}/make_replay.cpp)
 target_link_libraries(make_replay PRIVATE ompl_manip)
 target_include_directories(make_replay PRIVATE ${CMAKE_CURRENT_LIST_DIR}/..)
 target_compile_options(make_replay PRIVATE -Wall -Wextra)
-# playwright-core must be installed before the test runs.
-add_dependencies(make_replay ompl_manip_viewer_node_modules)
+# playwright-core is installed by the npm ci that building ompl_manip_io runs (cmake/ompl_manipViewer.cmake).
 
 add_test(NAME viewer_replay_browser
   COMMAND ${OMPL_MANIP_NODE} --test --test-reporter=spec ${CMAKE_CURRENT_LIST_DIR}/replay.test.mjs)

@@ -84,18 +84,26 @@ const applyFrame = (i) => {
   for (let b = 0; b < moving.length; ++b) setPose(moving[b], poses, 7 * b);
 };
 
-// ---- camera framing: the scene at frame 0 plus every frame's body origins
+// ---- camera framing: what moves (robot and object over the whole path, sampled) and the graph; the static
+// scene only when nothing else gives a box (a large table would otherwise make the robot tiny).
 const box = new THREE.Box3();
-applyFrame(0);
-scene.updateMatrixWorld(true);
-for (const g of bodyGroups) box.expandByObject(g);
-for (const poses of data.framePoses) {
-  for (let b = 0; b < moving.length; ++b) box.expandByPoint(new THREE.Vector3(poses[7 * b], poses[7 * b + 1], poses[7 * b + 2]));
+const samples = Math.min(frameCount, 24);
+for (let k = 0; k < samples; ++k) {
+  applyFrame(Math.round((k * (frameCount - 1)) / Math.max(1, samples - 1)));
+  for (const g of moving) {
+    g.updateMatrixWorld(true);
+    box.expandByObject(g);
+  }
+}
+if (data.graph) for (const n of data.graph.nodes) box.expandByPoint(new THREE.Vector3(...n.position));
+if (box.isEmpty()) {
+  scene.updateMatrixWorld(true);
+  for (const g of bodyGroups) box.expandByObject(g);
 }
 if (box.isEmpty()) box.set(new THREE.Vector3(-1, -1, 0), new THREE.Vector3(1, 1, 1));
 const center = box.getCenter(new THREE.Vector3());
 const radius = Math.max(0.1, box.getSize(new THREE.Vector3()).length() / 2);
-camera.position.copy(center).add(new THREE.Vector3(1.3, -1.9, 1.1).normalize().multiplyScalar(radius * 2.6));
+camera.position.copy(center).add(new THREE.Vector3(1.3, -1.9, 1.1).normalize().multiplyScalar(radius * 2.4));
 camera.near = radius / 200;
 camera.far = radius * 100;
 camera.updateProjectionMatrix();
@@ -103,7 +111,11 @@ controls.target.copy(center);
 controls.update();
 
 // Ground grid on z = 0 (three's grid lies in x-z; rotate it into x-y).
-const gridSize = Math.max(1, Math.ceil(radius * 3));
+const sceneBox = box.clone();
+scene.updateMatrixWorld(true);
+for (const g of bodyGroups) sceneBox.expandByObject(g);
+const sceneSize = sceneBox.getSize(new THREE.Vector3());
+const gridSize = Math.min(40, Math.max(1, Math.ceil(radius * 3), Math.ceil(2 * Math.max(sceneSize.x, sceneSize.y))));
 const grid = new THREE.GridHelper(gridSize, gridSize * 10, 0xb0b4bc, 0xdadde2);
 grid.rotation.x = Math.PI / 2;
 scene.add(grid);
@@ -192,9 +204,12 @@ if (graphGroup) {
   if (data.graph.components.length > 12) legendRow('#ffffff', `(${data.graph.components.length - 12} more components)`);
   for (const [kind, color] of Object.entries(data.graph.edgeKinds)) legendRow(color, `${kind} edge`);
 }
-$('notes').textContent = data.robotMeshesAsConvexHulls
-  ? 'Robot meshes are drawn as their convex hulls: that is what the collision checker uses.'
-  : 'Robot meshes are drawn as triangle meshes, as the collision checker uses them.';
+const robotHasMeshes = data.bodies.some((b) => (b.kind === 'robot' || b.kind === 'gripper')
+  && b.geometries.some((g) => g.shape === 'mesh'));
+$('notes').textContent = !robotHasMeshes ? 'Bodies are drawn as the collision model checks them.'
+  : data.robotMeshesAsConvexHulls
+    ? 'Robot meshes are drawn as their convex hulls: that is what the collision checker uses.'
+    : 'Robot meshes are drawn as triangle meshes, as the collision checker uses them.';
 
 // ---- playback
 const slider = $('timeline');
