@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "ompl_manip/planners/ManipulationPlanner.h"
+#include <ompl/util/Console.h>
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -1405,7 +1406,13 @@ namespace ompl_manip
 
     ob::PlannerStatus ManipulationSetup::solve(double seconds)
     {
+        // Re-seeding after some RNG exists makes OMPL print an error saying sampling will not be deterministic; it
+        // is, here, because every RNG the planner uses from now on (its own, recreated by clear(), and those of the
+        // per-query sub-planners) is created after this call. So the message is silenced for this one call.
+        const ompl::msg::LogLevel level = ompl::msg::getLogLevel();
+        ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
         ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(problem_->seed == 0 ? 1 : problem_->seed));
+        ompl::msg::setLogLevel(level);
         planner_->clear();
         return ss_->solve(seconds);
     }

@@ -2,7 +2,7 @@
 # "RoBr" (Sahbani, Cortes, Simeon, IROS 2002, Fig. 8 bottom and section 4; the MOLOG project): a 4-DOF rolling
 # bridge (bridge x, trolley y, hoist z, hook yaw) moves a large load (1.2 x 0.6 x 0.5 m) with two rings on top
 # (at x = -0.45 "a" and x = +0.45 "b" in the load frame) along a manufacturing line (the floor strip
-# y in [-0.3, 0.3]) from x = -2.5 to x = +2.5, through an arch at x = 0 (pillars at |y| > 1.2, lintel
+# y in [-0.2, 0.2], yaw within 0.4 rad of the line) from x = -2.5 to x = +2.5, through an arch at x = 0 (pillars at |y| > 1.2, lintel
 # x in [-0.15, 0.15], z in [1.2, 1.6], across all of the trolley's travel).
 # The load fits under the lintel, but the hoist rod does not pass it while the hook is low, and when the hook is
 # raised over the lintel (>= 1.75 m) the load hanging under it hits the lintel; the hoist cannot lift the load over
@@ -73,8 +73,8 @@ placements:
     support: {xyz: [0, 0, 0]}
     stable: {xyz: [0, 0, 0.25]}
     x: [-3.0, 3.0]
-    y: [-0.3, 0.3]
-    theta: [-3.14159265358979, 3.14159265358979]
+    y: [-0.2, 0.2]
+    theta: [-0.4, 0.4]                 # the line's guides keep the load roughly aligned with it
     clearance: 0.002
 
 start:

@@ -12,3 +12,4 @@ cmake -S "$src_dir/tests/install/outside_project" -B "$work/build" -DCMAKE_PREFI
   -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build "$work/build" -j2 >/dev/null
 "$work/build/app"
+(cd "$work" && "$work/build/plan_example" "$src_dir/tests/resources/problems/pick_place.yaml")
