@@ -2,6 +2,8 @@
 #include "ompl_manip/spaces/ManipulationContext.h"
 #include <Eigen/Dense>
 #include <cmath>
+#include "ompl_manip/spaces/GraspSpace.h"
+#include "ompl_manip/spaces/PlacementSpace.h"
 #include "ompl_manip/util/Exception.h"
 
 namespace ompl_manip
@@ -161,13 +163,7 @@ namespace ompl_manip
 
     Placement ManipulationContext::samplePlacement(ompl::RNG &rng, int region) const
     {
-        const PlacementRegion &r = problem_->placements.at(region);
-        Placement p;
-        p.region = region;
-        p.x = r.xMin < r.xMax ? rng.uniformReal(r.xMin, r.xMax) : r.xMin;
-        p.y = r.yMin < r.yMax ? rng.uniformReal(r.yMin, r.yMax) : r.yMin;
-        p.theta = r.thetaMin < r.thetaMax ? rng.uniformReal(r.thetaMin, r.thetaMax) : r.thetaMin;
-        return p;
+        return samplePlacementOfRegion(problem_->placements.at(region), region, rng);
     }
 
     Grasp ManipulationContext::sampleGrasp(ompl::RNG &rng) const
@@ -177,16 +173,7 @@ namespace ompl_manip
 
     Grasp ManipulationContext::sampleGrasp(ompl::RNG &rng, int cls) const
     {
-        const GraspClass &gc = problem_->grasps.at(cls);
-        Grasp g;
-        g.graspClass = cls;
-        g.params.resize(gc.dimension());
-        for (std::size_t d = 0; d < gc.dimension(); ++d)
-        {
-            const GraspParameter &p = gc.params[d];
-            g.params[d] = p.lower < p.upper ? rng.uniformReal(p.lower, p.upper) : p.lower;
-        }
-        return g;
+        return sampleGraspOfClass(problem_->grasps.at(cls), cls, rng);
     }
 
     Eigen::VectorXd ManipulationContext::sampleConfiguration(ompl::RNG &rng) const
