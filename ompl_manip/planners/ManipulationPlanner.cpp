@@ -653,7 +653,7 @@ namespace ompl_manip
                 {
                     const Sample sn = at(j + 1);
                     Eigen::VectorXd qn;
-                    if (!fixJoints(sn.q, si.g, sn.p, qn))
+                    if (!fixJoints(W.back(), si.g, sn.p, qn))
                     {
                         OMPL_DEBUG("refine: transfer stops at %zu/%zu: no joint solution", j + 1, X.size());
                         break;
