@@ -8,7 +8,7 @@ runs=${1:-20}; limit=${2:-60}; shift $(( $# > 2 ? 2 : $# )) || true
 problems=("$@")
 if ((${#problems[@]} == 0)); then
   problems=(problems/cage/cage.yaml problems/mobm/mobm.yaml problems/robr/robr.yaml)
-  [[ -d ../shared/data/robots ]] && problems+=(problems/ur5/ur5_regrasp.yaml)
+  [[ -d ../shared/data/robots ]] && problems+=(problems/ur5/ur5.yaml)
 fi
 bash scripts/build.sh >/dev/null
 out=benchmarks/results; mkdir -p "$out/images"

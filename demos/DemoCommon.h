@@ -158,7 +158,8 @@ namespace ompl_manip
 #endif
                 if (status != ompl::base::PlannerStatus::EXACT_SOLUTION)
                 {
-                    std::printf("no solution within %.1f s\n", timeLimit);
+                    std::printf("no solution (status %s after %.1f s of at most %.1f s)\n", status.asString().c_str(),
+                                st.timeTotal, timeLimit);
                     return 1;
                 }
                 const ManipulationPath &path = setup.manipulationPath();

@@ -68,5 +68,6 @@ goal:
   object: {region: floor, x: -0.5, y: -0.35, theta: 0.0}
 
 planner:
-  time_limit: 120
+  time_limit: 300
   seed: 1
+  params: {max_nodes: 2000}            # many CG∩CP nodes are needed to cover the slide out of the cage
