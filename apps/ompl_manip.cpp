@@ -303,7 +303,7 @@ namespace
         const ompl::base::PlannerStatus status = future.get();
         const ManipulationStatistics st = planner->statistics();
 
-        std::cout << "status: " << status.asString() << "\n";
+        std::cout << "status: " << ompl_manip::statusString(status) << "\n";
         const bool solved = status == ompl::base::PlannerStatus::EXACT_SOLUTION;
         const ManipulationPath &path = setup.manipulationPath();
         if (solved)

@@ -59,7 +59,7 @@ namespace ompl_manip
                                      const ManipulationStatistics &st)
         {
             std::printf("\nFigure 10 row (Sahbani et al. 2002), problem '%s', status %s\n", problem.name.c_str(),
-                        status.asString().c_str());
+                        ompl_manip::statusString(status).c_str());
             std::printf("  %-26s %9.3f s\n", "total time", st.timeTotal);
             std::printf("  %-26s %9.3f s\n", "computing CG∩CP", st.timeCGCP);
             std::printf("  %-26s %9.3f s  (transit %.3f s + transfer %.3f s)\n", "transit and transfer",
@@ -158,7 +158,7 @@ namespace ompl_manip
 #endif
                 if (status != ompl::base::PlannerStatus::EXACT_SOLUTION)
                 {
-                    std::printf("no solution (status %s after %.1f s of at most %.1f s)\n", status.asString().c_str(),
+                    std::printf("no solution (status %s after %.1f s of at most %.1f s)\n", ompl_manip::statusString(status).c_str(),
                                 st.timeTotal, timeLimit);
                     return 1;
                 }

@@ -1259,7 +1259,7 @@ namespace ompl_manip
             I.stats = st;
         }
         OMPL_INFORM("%s: %s after %.3f s: %u nodes, %u components, %u manipulation paths", getName().c_str(),
-                    status.asString().c_str(), st.timeTotal, st.nodes, st.components, st.manipulationPaths);
+                    statusString(status).c_str(), st.timeTotal, st.nodes, st.components, st.manipulationPaths);
         return status;
     }
 
@@ -1402,6 +1402,13 @@ namespace ompl_manip
                 throw InputError(problem_->sourceFile, key,
                                  "bad value '" + kv.second + "' for planner parameter '" + kv.first + "'");
         }
+    }
+
+    std::string statusString(const ompl::base::PlannerStatus &status)
+    {
+        if (status == ompl::base::PlannerStatus::ABORT)
+            return "Aborted (graph exhausted)";
+        return status.asString();
     }
 
     ob::PlannerStatus ManipulationSetup::solve(double seconds)

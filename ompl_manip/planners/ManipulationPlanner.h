@@ -27,6 +27,11 @@ namespace ompl_manip
         unsigned int pathSegments{0};
     };
 
+    /** \brief Readable name of a planner status. OMPL 1.5.2's PlannerStatus::asString() has no entry for ABORT
+        (it prints "Unknown status"); ManipulationPlanner returns ABORT when MAX_NTRY expansion tries failed in a
+        row, which this names "Aborted (graph exhausted)". */
+    std::string statusString(const ompl::base::PlannerStatus &status);
+
     /** \brief Sahbani, Cortes, Simeon, "A probabilistic algorithm for manipulation planning under continuous grasps
         and placements", IROS 2002: a manipulation graph of CG∩CP nodes grown by EXPAND_GRAPH, queried for a path
         between the start and goal of a ManipulationProblem. A drop-in ompl::base::Planner on the SpaceInformation
