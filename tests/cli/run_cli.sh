@@ -21,7 +21,8 @@ for r in "${regexes[@]}"; do
     echo "FAIL: output does not match /$r/"; fail=1
   fi
 done
-if printf '%s\n' "$out" | grep -Eq 'terminate called|Segmentation fault|Aborted|core dumped'; then
+# A crash: killed by a signal (exit code >= 128) or the C++ runtime's own last words.
+if [ "$code" -ge 128 ] || printf '%s\n' "$out" | grep -Eq 'terminate called|Segmentation fault|core dumped'; then
   echo "FAIL: crash"; fail=1
 fi
 [ "$fail" = 0 ] && echo "PASS"
