@@ -784,8 +784,8 @@ namespace ompl_manip
             }
         }
 
-        /** "Unnecessary regrasps removed": for each transfer A (grasp g_A), tries (furthest first, at most
-            4 candidates) to carry the object with g_A directly to the placement of a later release transit T and
+        /** "Unnecessary regrasps removed": for each transfer A (grasp g_A), tries (furthest first; at most
+            4 candidates at which g_A is reachable by IK) to carry the object with g_A directly to the placement of a later release transit T and
             to move from there to T's end: transfer(g_A) + transit replace every segment from A to T. */
         void removeRegrasps(std::vector<PathSegment> &segs)
         {
@@ -800,13 +800,16 @@ namespace ompl_manip
                         return;
                     if (segs[t].kind != PathSegment::Kind::Transit || segs[t - 1].kind != PathSegment::Kind::Transfer)
                         continue;
-                    ++tries;
                     const Grasp gA = segs[a].grasp;
                     const Placement pt = segs[t].placement;
                     ManipulationNode v;
                     std::vector<Eigen::VectorXd> carry, release;
-                    if (!nodeAt(pt, gA, segs[t].waypoints.front(), v) ||
-                        !transferPath(segs[a].waypoints.front(), v.q, gA, carry) ||
+                    // holding g_A at p_t must be possible at all (IK, cheap): placements out of reach with g_A do
+                    // not use up one of the few sub-query tries
+                    if (!nodeAt(pt, gA, segs[t].waypoints.front(), v))
+                        continue;
+                    ++tries;
+                    if (!transferPath(segs[a].waypoints.front(), v.q, gA, carry) ||
                         !transitPath(v.q, segs[t].waypoints.back(), pt, release))
                         continue;
                     std::vector<PathSegment> out(segs.begin(), segs.begin() + static_cast<long>(a));
