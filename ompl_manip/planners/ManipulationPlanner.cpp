@@ -1035,28 +1035,19 @@ namespace ompl_manip
                                    [p] { return p->maxNtry; }, "1:10000");
         declare<unsigned int>(params(), "max_nodes", [p](unsigned int v) { p->maxNodes = std::max(3u, v); },
                                    [p] { return p->maxNodes; }, "3:100000");
-        declare<double>(params(), "in_gnp_bias",
-                             [p](double v) {
-                                 if (!(v >= 0.0 && v <= 1.0))
-                                     throw Exception("in_gnp_bias must be in [0, 1], got " + std::to_string(v));
-                                 p->inGnPBias = v;
-                             },
-                             [p] { return p->inGnPBias; }, "0.:0.05:1.");
-        declare<double>(params(), "regrasp_ratio",
-                             [p](double v) {
-                                 if (!(v >= 0.0 && v <= 1.0))
-                                     throw Exception("regrasp_ratio must be in [0, 1], got " + std::to_string(v));
-                                 p->regraspRatio = v;
-                             },
-                             [p] { return p->regraspRatio; }, "0.:0.05:1.");
-        declare<double>(params(), "existing_node_ratio",
-                             [p](double v) {
-                                 if (!(v >= 0.0 && v <= 1.0))
-                                     throw Exception("existing_node_ratio must be in [0, 1], got " +
-                                                     std::to_string(v));
-                                 p->existingNodeRatio = v;
-                             },
-                             [p] { return p->existingNodeRatio; }, "0.:0.05:1.");
+        // probabilities in [0, 1]: the strategy bias and the two choices of SAME_PLACEMENT_NODES
+        auto declareRatio = [this](const std::string &name, double *value) {
+            declare<double>(params(), name,
+                            [name, value](double v) {
+                                if (!(v >= 0.0 && v <= 1.0))
+                                    throw Exception(name + " must be in [0, 1], got " + std::to_string(v));
+                                *value = v;
+                            },
+                            [value] { return *value; }, "0.:0.05:1.");
+        };
+        declareRatio("in_gnp_bias", &p->inGnPBias);
+        declareRatio("regrasp_ratio", &p->regraspRatio);
+        declareRatio("existing_node_ratio", &p->existingNodeRatio);
         declare<unsigned int>(params(), "ik_retries", [p](unsigned int v) { p->ikRetries = std::max(1u, v); },
                                    [p] { return p->ikRetries; }, "1:1000");
         declare<double>(params(), "subquery_time",
