@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <functional>
 #include <queue>
+#include <string>
+#include "ompl_manip/util/Exception.h"
 
 namespace ompl_manip
 {
@@ -22,7 +24,15 @@ namespace ompl_manip
     {
         const int id = static_cast<int>(nodes_.size());
         if (node.kind == ManipulationNode::Kind::CGCP)
+        {
+            if (node.grasp.graspClass < 0 || node.placement.region < 0 ||
+                node.grasp.graspClass * numRegions_ + node.placement.region >= static_cast<int>(pairs_.size()))
+                throw Exception("ManipulationGraph::addNode: CG∩CP node of grasp class " +
+                                std::to_string(node.grasp.graspClass) + " and region " +
+                                std::to_string(node.placement.region) + " outside the graph's " +
+                                std::to_string(pairs_.size()) + " (class, region) pairs");
             pairs_[node.grasp.graspClass * numRegions_ + node.placement.region].push_back(id);
+        }
         nodes_.push_back(std::move(node));
         adjacency_.emplace_back();
         parent_.push_back(id);
@@ -81,7 +91,7 @@ namespace ompl_manip
         return out;
     }
 
-    bool ManipulationGraph::shortestPath(int from, int to, std::vector<int> &edgePath) const
+    bool ManipulationGraph::shortestPath(int from, int to, std::vector<int> &edgePath, double regraspCost) const
     {
         edgePath.clear();
         if (from == to)
@@ -108,7 +118,7 @@ namespace ompl_manip
                     continue;
                 const int v = E.a == u ? E.b : E.a;
                 // every edge costs at least a small constant so that equal-length detours never win
-                const double nd = d + E.length + 1e-6;
+                const double nd = d + E.length + regraspCost * E.regrasps + 1e-6;
                 if (nd < dist[v])
                 {
                     dist[v] = nd;

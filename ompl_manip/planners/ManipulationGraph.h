@@ -35,6 +35,9 @@ namespace ompl_manip
         std::vector<Eigen::VectorXd> cgcp;
         std::vector<PathSegment> segments;
         double length{0.0};
+        /** \brief Regrasps the edge makes (a release and a new grasp between two CG∩CP nodes: a transit edge or the
+            transit of a transit-transfer edge); counted by shortestPath()'s regrasp cost. */
+        unsigned int regrasps{0};
         /** \brief Set when refinement of the edge failed: ignored by shortestPath(). */
         bool disabled{false};
     };
@@ -94,9 +97,10 @@ namespace ompl_manip
         /** \brief Representatives of the components, ascending. */
         std::vector<int> components() const;
 
-        /** \brief Dijkstra from \e from to \e to over enabled edges; edge indices in order (empty if unreachable or
-            from == to). Returns false when unreachable. */
-        bool shortestPath(int from, int to, std::vector<int> &edgePath) const;
+        /** \brief Dijkstra from \e from to \e to over enabled edges, an edge costing its length plus \e regraspCost
+            (joint-space length units) per regrasp; edge indices in order (empty if unreachable or from == to).
+            Returns false when unreachable. */
+        bool shortestPath(int from, int to, std::vector<int> &edgePath, double regraspCost = 0.0) const;
 
         /** \brief Disables edge \e e (shortestPath() ignores it) and recomputes the components from the enabled
             edges. */

@@ -2,10 +2,12 @@
 #include "ompl_manip/planners/ManipulationPlanner.h"
 #include <ompl/util/Console.h>
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <mutex>
 #include <numeric>
+#include <set>
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/Time.h>
@@ -135,7 +137,15 @@ namespace ompl_manip
         bool removeUnneededRegrasps{true};
         unsigned int linkCandidates{8};
         unsigned int transferCandidates{3};
+        unsigned int transferComponents{3};
+        // node pairs LINKED_OUT_OF_GnP has tried (a failed pair is not tried again)
+        std::set<std::pair<int, int>> triedPairs;
         unsigned int queryNodes{4};
+        double regraspCost{5.0};
+        bool adaptiveStrategy{true};
+        // per strategy (in G∩P, regrasping, transfer): tries and successes of this graph, for adaptive_strategy
+        // cost: one per try plus one per sub-query that needed the planner (the straight line failed)
+        std::array<unsigned int, 3> strategyTries{{0, 0, 0}}, strategySuccesses{{0, 0, 0}}, strategyCost{{0, 0, 0}};
 
         // progress and statistics
         std::atomic<unsigned int> nodes{0}, components{0}, manipulationPaths{0};
@@ -346,23 +356,42 @@ namespace ompl_manip
             return false;
         }
 
-        /** LINKED_OUT_OF_GnP (Figure 7): tries nodes of component \e comp (random order, at most
-            transfer_candidates) until one is linked to \e n by transfer/transit paths. */
-        bool linkedOutOfGnP(int n, int comp, ManipulationEdge &edge)
+        /** Distance between the object's positions at the placements of nodes \e a and \e b (m). */
+        double objectDistance(int a, int b) const
         {
-            std::vector<int> cands;
+            return (problem->objectPose(graph.node(a).placement).translation() -
+                    problem->objectPose(graph.node(b).placement).translation())
+                .norm();
+        }
+
+        /** Candidates of LINKED_OUT_OF_GnP from node \e n into component \e comp: its CG∩CP nodes not yet tried with
+            \e n, nearest object position first, at most transfer_candidates. */
+        std::vector<int> transferCandidatesOf(int n, int comp) const
+        {
+            std::vector<std::pair<double, int>> c;
             for (std::size_t m = 0; m < graph.numNodes(); ++m)
-                if (graph.component(static_cast<int>(m)) == comp &&
-                    graph.node(static_cast<int>(m)).kind == ManipulationNode::Kind::CGCP)
-                    cands.push_back(static_cast<int>(m));
-            for (std::size_t i = cands.size(); i > 1; --i)
-                std::swap(cands[i - 1], cands[rng->uniformInt(0, static_cast<int>(i) - 1)]);
-            if (cands.size() > transferCandidates)
-                cands.resize(transferCandidates);
+            {
+                const int mi = static_cast<int>(m);
+                if (graph.component(mi) == comp && graph.node(mi).kind == ManipulationNode::Kind::CGCP &&
+                    triedPairs.count(std::minmax(n, mi)) == 0)
+                    c.emplace_back(objectDistance(n, mi), mi);
+            }
+            std::sort(c.begin(), c.end());
+            std::vector<int> out;
+            for (std::size_t i = 0; i < c.size() && i < transferCandidates; ++i)
+                out.push_back(c[i].second);
+            return out;
+        }
+
+        /** LINKED_OUT_OF_GnP (Figure 7): tries the nodes \e cands (of one component) until one is linked to \e n by
+            transfer/transit paths. A pair that failed once is not tried again on this graph. */
+        bool linkedOutOfGnP(int n, const std::vector<int> &cands, ManipulationEdge &edge)
+        {
             for (int m : cands)
             {
                 if (stop())
                     return false;
+                triedPairs.insert(std::minmax(n, m));
                 std::vector<PathSegment> segs;
                 if (linkedOutOfGnPPair(graph.node(n), graph.node(m), segs))
                 {
@@ -374,6 +403,8 @@ namespace ompl_manip
                                                         ManipulationEdgeKind::Transfer) :
                                                    ManipulationEdgeKind::TransitTransfer;
                     edge.length = segmentsLength(segs);
+                    // a transit between two grasping nodes is a regrasp (a transfer alone is not)
+                    edge.regrasps = edge.kind == ManipulationEdgeKind::Transfer ? 0 : 1;
                     edge.segments = std::move(segs);
                     return true;
                 }
@@ -490,6 +521,7 @@ namespace ompl_manip
             t.a = i1;
             t.b = i2;
             t.kind = ManipulationEdgeKind::Transit;
+            t.regrasps = 1;
             t.segments.push_back(transitSegment(n1.placement, path));
             t.length = segmentsLength(t.segments);
             graph.addEdge(std::move(t));
@@ -497,22 +529,36 @@ namespace ompl_manip
             return true;
         }
 
-        /** EXPAND_USING_TRANSFER (Figure 7): EXISTING_NODE N, LINKED_OUT_OF_GnP to every other component. */
+        /** EXPAND_USING_TRANSFER (Figure 7): EXISTING_NODE N, LINKED_OUT_OF_GnP to the other components: those whose
+            nearest untried node (object position) is nearest first, at most transfer_components of them (0: all, as
+            in the paper). */
         bool expandUsingTransfer()
         {
             const int n = existingNode();
             if (n < 0)
                 return false;
             const int own = graph.component(n);
-            bool linked = false;
+            std::vector<std::pair<double, std::vector<int>>> targets;
             for (int comp : componentsSnapshot())
+            {
+                if (comp == own)
+                    continue;
+                std::vector<int> cands = transferCandidatesOf(n, comp);
+                if (!cands.empty())
+                    targets.emplace_back(objectDistance(n, cands.front()), std::move(cands));
+            }
+            std::sort(targets.begin(), targets.end());
+            if (transferComponents > 0 && targets.size() > transferComponents)
+                targets.resize(transferComponents);
+            bool linked = false;
+            for (const auto &t : targets)
             {
                 if (stop())
                     break;
-                if (comp == own || graph.connected(n, comp))
+                if (graph.connected(n, t.second.front()))
                     continue;
                 ManipulationEdge e;
-                if (linkedOutOfGnP(n, comp, e))
+                if (linkedOutOfGnP(n, t.second, e))
                 {
                     graph.addEdge(std::move(e));
                     linked = true;
@@ -538,11 +584,23 @@ namespace ompl_manip
             double pIn = inGnPBias * (1.0 - r) + (1.0 - inGnPBias) * r;
             if (graph.numNodes() >= maxNodes)
                 pIn = 0.0;
-            const double u = rng->uniform01();
-            if (u < pIn)
-                return 0;
             const bool regraspPossible = graph.numNodes() + 1 < maxNodes;
-            if (regraspPossible && (u - pIn) < regraspRatio * (1.0 - pIn))
+            std::array<double, 3> w{{pIn, regraspPossible ? regraspRatio * (1.0 - pIn) : 0.0,
+                                     (regraspPossible ? 1.0 - regraspRatio : 1.0) * (1.0 - pIn)}};
+            if (adaptiveStrategy)
+                // each strategy weighted by its successes per unit of cost on this graph so far (Laplace's rule of
+                // succession; cost = tries + sub-queries that needed a planner), so that a strategy that keeps
+                // failing expensively (e.g. transfers across an obstacle the object cannot pass, each a full
+                // sub-query) is tried less, but never ruled out
+                for (std::size_t k = 0; k < 3; ++k)
+                    w[k] *= (strategySuccesses[k] + 1.0) / (strategyCost[k] + 2.0);
+            const double total = w[0] + w[1] + w[2];
+            if (!(total > 0.0))
+                return 2;
+            const double u = rng->uniform01() * total;
+            if (u < w[0])
+                return 0;
+            if (u < w[0] + w[1])
                 return 1;
             return 2;
         }
@@ -554,7 +612,9 @@ namespace ompl_manip
             bool expanded = false;
             while (ntry < maxNtry && !expanded && !stop())
             {
-                switch (randomStrategy(ntry))
+                const int strategy = randomStrategy(ntry);
+                const unsigned int calls0 = transit->plannerCalls() + transfer->plannerCalls();
+                switch (strategy)
                 {
                     case 0:
                         expanded = expandInGnP();
@@ -565,6 +625,13 @@ namespace ompl_manip
                     default:
                         expanded = expandUsingTransfer();
                         break;
+                }
+                if (!stop())
+                {
+                    ++strategyTries[strategy];
+                    strategyCost[strategy] += 1 + transit->plannerCalls() + transfer->plannerCalls() - calls0;
+                    if (expanded)
+                        ++strategySuccesses[strategy];
                 }
                 ++ntry;
             }
@@ -845,30 +912,51 @@ namespace ompl_manip
         {
             std::vector<PathSegment> segs;
             int cur = from;
-            for (int e : edges)
+            for (std::size_t k = 0; k < edges.size(); ++k)
             {
-                const ManipulationEdge &E = graph.edge(e);
-                const bool forward = E.a == cur;
-                const int next = forward ? E.b : E.a;
-                if (E.kind == ManipulationEdgeKind::CGCP)
+                const ManipulationEdge &E = graph.edge(edges[k]);
+                if (E.kind != ManipulationEdgeKind::CGCP)
                 {
-                    const ManipulationNode &na = graph.node(E.a);
-                    const CGCPSpace *sp = pairSpace(na.grasp.graspClass, na.placement.region);
-                    std::vector<Eigen::VectorXd> X = E.cgcp;
-                    if (!forward)
-                        std::reverse(X.begin(), X.end());
-                    if (!refineCGCP(*sp, std::move(X), segs))
-                    {
-                        badEdge = e;
-                        return false;
-                    }
-                }
-                else
-                {
+                    const bool forward = E.a == cur;
                     std::vector<PathSegment> s = forward ? E.segments : reversed(E.segments);
                     segs.insert(segs.end(), s.begin(), s.end());
+                    cur = forward ? E.b : E.a;
+                    continue;
                 }
-                cur = next;
+                // a chain of consecutive CG∩CP edges (all of one (class, region) pair: they share nodes) is refined
+                // as one geodesic, so that the object is carried across the nodes in between without a regrasp at
+                // each of them
+                const ManipulationNode &na = graph.node(E.a);
+                const CGCPSpace *sp = pairSpace(na.grasp.graspClass, na.placement.region);
+                std::vector<Eigen::VectorXd> X;
+                const std::size_t first = k;
+                for (; k < edges.size() && graph.edge(edges[k]).kind == ManipulationEdgeKind::CGCP; ++k)
+                {
+                    const ManipulationEdge &C = graph.edge(edges[k]);
+                    const bool forward = C.a == cur;
+                    std::vector<Eigen::VectorXd> Y = C.cgcp;
+                    if (!forward)
+                        std::reverse(Y.begin(), Y.end());
+                    X.insert(X.end(), Y.begin() + (X.empty() ? 0 : 1), Y.end());
+                    cur = forward ? C.b : C.a;
+                }
+                --k;
+                if (!refineCGCP(*sp, std::move(X), segs))
+                {
+                    // the chain fails as a whole: disable its first edge that fails alone (or its first edge)
+                    badEdge = edges[first];
+                    for (std::size_t c = first; c <= k && k > first; ++c)
+                    {
+                        const ManipulationEdge &C = graph.edge(edges[c]);
+                        std::vector<PathSegment> scratch;
+                        if (!refineCGCP(*sp, C.cgcp, scratch))
+                        {
+                            badEdge = edges[c];
+                            break;
+                        }
+                    }
+                    return false;
+                }
             }
             mergeSegments(segs);
             if (removeUnneededRegrasps)
@@ -916,7 +1004,7 @@ namespace ompl_manip
             for (int attempt = 0; attempt < 20 && !stop(); ++attempt)
             {
                 std::vector<int> edges;
-                if (!graph.shortestPath(startNode, goalNode, edges))
+                if (!graph.shortestPath(startNode, goalNode, edges, regraspCost))
                     return false;
                 int bad = -1;
                 if (buildSolution(startNode, edges, path, bad))
@@ -973,6 +1061,10 @@ namespace ompl_manip
             startNode = goalNode = -1;
             solution = ManipulationPath();
             freeDataStates();
+            triedPairs.clear();
+            strategyTries = {{0, 0, 0}};
+            strategySuccesses = {{0, 0, 0}};
+            strategyCost = {{0, 0, 0}};
             timeCGCP = 0.0;
             timeTransit = 0.0;
             timeTransfer = 0.0;
@@ -1083,8 +1175,19 @@ namespace ompl_manip
         declare<unsigned int>(params(), "transfer_candidates",
                                    [p](unsigned int v) { p->transferCandidates = std::max(1u, v); },
                                    [p] { return p->transferCandidates; }, "1:1000");
+        declare<unsigned int>(params(), "transfer_components", [p](unsigned int v) { p->transferComponents = v; },
+                              [p] { return p->transferComponents; }, "0:1000");
         declare<unsigned int>(params(), "query_nodes", [p](unsigned int v) { p->queryNodes = std::max(1u, v); },
                                    [p] { return p->queryNodes; }, "1:1000");
+        declare<bool>(params(), "adaptive_strategy", [p](bool v) { p->adaptiveStrategy = v; },
+                      [p] { return p->adaptiveStrategy; }, "0,1");
+        declare<double>(params(), "regrasp_cost",
+                        [p](double v) {
+                            if (!(v >= 0.0) || !std::isfinite(v))
+                                throw Exception("regrasp_cost must be finite and >= 0, got " + std::to_string(v));
+                            p->regraspCost = v;
+                        },
+                        [p] { return p->regraspCost; }, "0.:0.5:100.");
         declare<std::string>(params(), "transit_planner",
                                   [this, p](const std::string &v) {
                                       p->transit->setPlannerName(v);

@@ -338,3 +338,69 @@ TEST(PlannerStatusString, NamesAbortWhichOmpl152Cannot)
     EXPECT_EQ(ompl_manip::statusString(ob::PlannerStatus::TIMEOUT), "Timeout");
     EXPECT_EQ(ompl_manip::statusString(ob::PlannerStatus::EXACT_SOLUTION), "Exact solution");
 }
+
+// shortestPath's regrasp cost: a short route through a regrasp loses against a longer one without once the cost of a
+// regrasp exceeds the difference in length
+TEST(ManipulationGraphRoute, RegraspCostPrefersFewerRegrasps)
+{
+    ManipulationGraph g;
+    g.reset(1, 1);
+    ManipulationNode n;
+    n.q = Eigen::VectorXd::Zero(2);
+    n.grasp.graspClass = 0;
+    n.placement.region = 0;
+    for (int i = 0; i < 4; ++i)
+        g.addNode(n);
+    auto edge = [&](int a, int b, double length, unsigned int regrasps) {
+        ManipulationEdge e;
+        e.a = a;
+        e.b = b;
+        e.kind = regrasps > 0 ? ManipulationEdgeKind::Transit : ManipulationEdgeKind::Transfer;
+        e.length = length;
+        e.regrasps = regrasps;
+        return g.addEdge(e);
+    };
+    const int viaRegrasp = edge(0, 1, 1.0, 1);
+    edge(1, 3, 1.0, 0);
+    const int direct1 = edge(0, 2, 2.0, 0);
+    const int direct2 = edge(2, 3, 2.0, 0);
+    std::vector<int> route;
+    ASSERT_TRUE(g.shortestPath(0, 3, route, 0.0));
+    ASSERT_EQ(route.size(), 2u);
+    EXPECT_EQ(route[0], viaRegrasp);
+    ASSERT_TRUE(g.shortestPath(0, 3, route, 1.9));
+    EXPECT_EQ(route[0], viaRegrasp);
+    ASSERT_TRUE(g.shortestPath(0, 3, route, 2.1));
+    EXPECT_EQ(route, (std::vector<int>{direct1, direct2}));
+}
+
+TEST_F(PlannerTest, RoutingParametersAreCheckedAndDeclared)
+{
+    ManipulationSetup setup(load("pick_place"));
+    ob::ParamSet &ps = setup.planner()->params();
+    for (const char *name : {"regrasp_cost", "adaptive_strategy", "transfer_components"})
+        EXPECT_TRUE(ps.hasParam(name)) << name;
+    // the setter throws for an out-of-range value
+    auto refused = [&](const std::string &value) {
+        try
+        {
+            ps.setParam("regrasp_cost", value);
+            return false;
+        }
+        catch (const Exception &e)
+        {
+            return std::string(e.what()).find("regrasp_cost must be finite and >= 0") != std::string::npos;
+        }
+    };
+    EXPECT_TRUE(refused("-1"));
+    EXPECT_THROW(ps.setParam("regrasp_cost", "nan"), ompl::Exception);  // OMPL parses no nan
+    EXPECT_THROW(ps.setParam("regrasp_cost", "abc"), ompl::Exception);  // OMPL's own lexical cast
+    EXPECT_TRUE(ps.setParam("regrasp_cost", "2.5"));
+    EXPECT_EQ(ps.getParam("regrasp_cost")->getValue(), "2.5");
+    // the paper's non-adaptive strategy and "every component" transfers still solve the problem
+    ASSERT_TRUE(ps.setParam("adaptive_strategy", "0"));
+    ASSERT_TRUE(ps.setParam("transfer_components", "0"));
+    const RunResult r = solve(setup, 20.0);
+    ASSERT_EQ(r.status, ob::PlannerStatus::EXACT_SOLUTION);
+    expectValidSolution(setup);
+}

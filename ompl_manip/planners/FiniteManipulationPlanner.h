@@ -1,0 +1,92 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+#include <memory>
+#include <ompl/base/Planner.h>
+#include <ompl/tools/benchmark/Benchmark.h>
+#include "ompl_manip/path/ManipulationPath.h"
+#include "ompl_manip/planners/ManipulationPlanner.h"
+#include "ompl_manip/problem/ManipulationProblem.h"
+#include "ompl_manip/spaces/ManipulationContext.h"
+
+namespace ompl_manip
+{
+    /** \brief The classical baseline that Sahbani, Cortes, Simeon (IROS 2002) improve on: manipulation planning with
+        \e finite sets of grasps and placements sampled up front, then a transit/transfer graph search.
+
+        Sampling (once per graph, with the planner's own ompl::RNG): K grasps per grasp class
+        (ManipulationContext::sampleGrasp(rng, class)) and K placements per placement region
+        (ManipulationContext::samplePlacement(rng, region)), plus the start and the goal placements (one if they are
+        the same).
+
+        Nodes: the start and the goal (object at rest, robot not grasping), and one grasping node per (grasp,
+        placement) combination that has a valid CG∩CP configuration: IK of the gripper at graspTarget(p, g) (seeded
+        by the start configuration, then by random configurations, at most ik_retries tries), refined by a Newton
+        projection with the grasp and placement fixed (CGCPConstraint::projectJoints, so that the node has exactly
+        its placement and grasp), valid with the object at rest (validAtRest) and with the object held
+        (validAttached). Node generation polls the termination condition and resumes on the next solve().
+
+        Edges (implicit, undirected): a transit between any two nodes of the same placement (a regrasp between two
+        grasping nodes; the start/goal to the grasping nodes at their placement; the start to the goal if they
+        share their placement), and a transfer between two grasping nodes of the same grasp at different
+        placements. Edge validity is decided lazily by SubQuerySolver (straight joint-space line, then the
+        transit_planner / transfer_planner within subquery_time), one solver for transits and one for transfers;
+        both outcomes are cached (an edge interrupted by the termination condition stays unknown).
+
+        Search (as LazyPRM): Dijkstra from the start to the goal on an optimistic cost (joint-space distance between
+        the end configurations, or the length of the found path once an edge is valid, + regrasp_cost per transit
+        between two grasping nodes), skipping invalid edges; the route's unknown edges are evaluated in order, a
+        failure marks the edge invalid and the search is repeated. When every edge of the route is valid the
+        solution is built: consecutive edges of the same mode (same placement / same grasp) are merged into one
+        PathSegment, each segment is re-checked at the context's resolution and shortcut in its own mode
+        (SubQuerySolver::simplify, re-checked again; a failing shortcut keeps the original waypoints, a failing
+        original rejects the route and invalidates its edges).
+
+        Statuses: INVALID_START / INVALID_GOAL (not a valid CS state at rest at a placement), UNRECOGNIZED_GOAL_TYPE
+        (goal not an ompl::base::GoalState), TIMEOUT (ptc became true), ABORT (every node generated and no route of
+        edges that are not invalid is left: the finite graph is exhausted), EXACT_SOLUTION.
+        solve() twice continues with the same samples, nodes and edge cache; clear() forgets everything (and
+        recreates the RNG); changing k also discards the graph.
+
+        Parameters (params()): k (>= 1, default 4), subquery_time, simplify_time, ik_retries, regrasp_cost,
+        transit_planner, transfer_planner (+ "transit_planner." / "transfer_planner." parameters of the selected
+        planners). Progress properties: "nodes INTEGER", "components INTEGER" (connected components of the graph of
+        valid edges, start and goal included), "manipulation paths INTEGER" (valid edges found). */
+    class FiniteManipulationPlanner : public ompl::base::Planner
+    {
+    public:
+        /** \brief \e si must be built on a ManipulationStateSpace (see ManipulationSetup or
+            createManipulationSpaceInformation()) for \e problem (null: the space's problem); throws Exception
+            otherwise. Sets the context's collision-checking resolution to 0.001 (as ManipulationPlanner). */
+        FiniteManipulationPlanner(const ompl::base::SpaceInformationPtr &si, ManipulationProblem::ConstPtr problem);
+        ~FiniteManipulationPlanner() override;
+
+        ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &ptc) override;
+        void clear() override;
+        void setup() override;
+        /** \brief Start, goal and grasping nodes (states at rest, tag: component of the valid-edge graph) and the
+            valid edges (ManipulationGraphEdge of kind Transit or Transfer, cost: joint-space length). */
+        void getPlannerData(ompl::base::PlannerData &data) const override;
+
+        /** \brief The manipulation path of the last solution (empty if none). */
+        const ManipulationPath &manipulationPath() const;
+        /** \brief Figures of the last solve(): nodes, components, manipulationPaths (valid edges), regrasps,
+            timeCGCP (sampling + IK/node generation), timeTransit, timeTransfer (edge evaluations and
+            simplification), timeTotal, pathSegments; times in seconds, cumulated since clear() except timeTotal. */
+        ManipulationStatistics statistics() const;
+        /** \brief Number of sampled grasps (K per class) and placements (K per region + start/goal) of the graph
+            (0 before the first solve()). */
+        std::size_t numSampledGrasps() const;
+        std::size_t numSampledPlacements() const;
+        const ManipulationContext::ConstPtr &context() const;
+
+        /** \brief For ompl::tools::Benchmark::setPostRunEvent: fills the same run keys as
+            ManipulationPlanner::postRunEvent ("nodes INTEGER", "components INTEGER", "manipulation paths INTEGER",
+            "regrasps INTEGER", "time cgcp REAL", "time transit REAL", "time transfer REAL",
+            "path segments INTEGER") from statistics(); no-op for other planners. */
+        static void postRunEvent(const ompl::base::PlannerPtr &planner, ompl::tools::Benchmark::RunProperties &run);
+
+    private:
+        struct Impl;
+        std::unique_ptr<Impl> impl_;
+    };
+}  // namespace ompl_manip
