@@ -35,7 +35,9 @@ namespace
         rest << in.rdbuf();
         in.close();
         if (first.rfind("OMPL version", 0) == 0)
-            first = std::string("OMPL version ") + OMPL_VERSION;
+            // OMPL_VERSION is "" in Debian's config.h too: build the version from its numeric parts
+            first = "OMPL version " + std::to_string(OMPL_MAJOR_VERSION) + "." + std::to_string(OMPL_MINOR_VERSION) +
+                    "." + std::to_string(OMPL_PATCH_VERSION);
         std::ofstream out(log);
         out << first << "\n" << rest.str();
     }
@@ -119,7 +121,11 @@ int main(int argc, char **argv)
             std::cerr << "[benchmark] " << p->getName() << " run " << (done % runs) + 1 << "/" << runs << std::endl;
         });
         b.setPostRunEvent([&](const ompl::base::PlannerPtr &p, ompl::tools::Benchmark::RunProperties &run) {
+            // each fills the run's manipulation figures for its own class and ignores the other
             ompl_manip::ManipulationPlanner::postRunEvent(p, run);
+#ifdef OMPL_MANIP_HAVE_FINITE_BASELINE
+            ompl_manip::FiniteManipulationPlanner::postRunEvent(p, run);
+#endif
             ++done;
             std::cerr << "[benchmark] " << p->getName() << " solved=" << run["solved BOOLEAN"]
                       << " time=" << run["time REAL"] << " s" << std::endl;

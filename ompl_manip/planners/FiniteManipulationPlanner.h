@@ -34,12 +34,13 @@ namespace ompl_manip
 
         Search (as LazyPRM): Dijkstra from the start to the goal on an optimistic cost (joint-space distance between
         the end configurations, or the length of the found path once an edge is valid, + regrasp_cost per transit
-        between two grasping nodes), skipping invalid edges; the route's unknown edges are evaluated in order, a
-        failure marks the edge invalid and the search is repeated. When every edge of the route is valid the
-        solution is built: consecutive edges of the same mode (same placement / same grasp) are merged into one
-        PathSegment, each segment is re-checked at the context's resolution and shortcut in its own mode
-        (SubQuerySolver::simplify, re-checked again; a failing shortcut keeps the original waypoints, a failing
-        original rejects the route and invalidates its edges).
+        between two grasping nodes), skipping invalid edges; the route's unknown edges are evaluated in order until
+        one fails (a failure marks the edge invalid, a success replaces its cost by the path's length) and the
+        search is repeated. When the search returns a route whose edges are all known valid, the solution is built:
+        consecutive edges of the same mode (same placement / same grasp) are merged into one PathSegment, each
+        segment is re-checked at the context's resolution and shortcut in its own mode (SubQuerySolver::simplify,
+        re-checked again; a failing shortcut keeps the original waypoints, a failing original rejects the route and
+        invalidates its edges).
 
         Statuses: INVALID_START / INVALID_GOAL (not a valid CS state at rest at a placement), UNRECOGNIZED_GOAL_TYPE
         (goal not an ompl::base::GoalState), TIMEOUT (ptc became true), ABORT (every node generated and no route of

@@ -5,6 +5,7 @@
 #include <array>
 #include <atomic>
 #include <cmath>
+#include <limits>
 #include <mutex>
 #include <numeric>
 #include <set>
@@ -142,6 +143,7 @@ namespace ompl_manip
         std::set<std::pair<int, int>> triedPairs;
         unsigned int queryNodes{4};
         double regraspCost{5.0};
+        double ikSeedRatio{0.5};
         bool adaptiveStrategy{true};
         // per strategy (in G∩P, regrasping, transfer): tries and successes of this graph, for adaptive_strategy
         // cost: one per try plus one per sub-query that needed the planner (the straight line failed)
@@ -197,7 +199,11 @@ namespace ompl_manip
                 const CGCPSpace *sp = pairSpace(g.graspClass, p.region);
                 if (sp == nullptr)
                     continue;
-                const Eigen::VectorXd s = (attempt == 0 && seed != nullptr) ? *seed : ctx->sampleConfiguration(*rng);
+                Eigen::VectorXd s;
+                if (attempt == 0 && seed != nullptr)
+                    s = *seed;
+                else if (!nearestPairSeed(*sp, g, p, s))
+                    s = ctx->sampleConfiguration(*rng);
                 if (!ctx->ik().solve(ctx->graspTarget(p, g), s, *rng, kd, q))
                     continue;
                 // IK satisfies the pose up to its tolerance: refine with the grasp and placement fixed so that
@@ -210,6 +216,33 @@ namespace ompl_manip
                 return true;
             }
             return false;
+        }
+
+        /** With probability ik_seed_ratio, \e seed = the configuration of the node of the pair (\e g's class,
+            \e p's region) nearest to (g, p) in grasp and placement coordinates, so that the IK solution lies on the
+            same branch (for a redundant robot: near the same self-motion) as an existing node, where LINKED_IN_GnP's
+            geodesics can reach it; random IK seeds give configurations far apart in joint space even for nearly equal
+            grasps and placements. False when not drawn or the pair has no node. */
+        bool nearestPairSeed(const CGCPSpace &sp, const Grasp &g, const Placement &p, Eigen::VectorXd &seed)
+        {
+            if (!(ikSeedRatio > 0.0) || rng->uniform01() >= ikSeedRatio)
+                return false;
+            const std::vector<int> &ids = graph.pairNodes(g.graspClass, p.region);
+            if (ids.empty())
+                return false;
+            const int nq = static_cast<int>(ctx->dimension());
+            const Eigen::VectorXd target = sp.pack(Eigen::VectorXd::Zero(nq), g, p).tail(sp.ambientDimension() - nq);
+            double best = std::numeric_limits<double>::infinity();
+            for (int id : ids)
+            {
+                const double d = (pack(graph.node(id)).tail(target.size()) - target).norm();
+                if (d < best)
+                {
+                    best = d;
+                    seed = graph.node(id).q;
+                }
+            }
+            return true;
         }
 
         /** Node at placement \e p with grasp \e g (a virtual node of Figure 7, or N2 of SAME_PLACEMENT_NODES),
@@ -1140,6 +1173,7 @@ namespace ompl_manip
         declareRatio("in_gnp_bias", &p->inGnPBias);
         declareRatio("regrasp_ratio", &p->regraspRatio);
         declareRatio("existing_node_ratio", &p->existingNodeRatio);
+        declareRatio("ik_seed_ratio", &p->ikSeedRatio);
         declare<unsigned int>(params(), "ik_retries", [p](unsigned int v) { p->ikRetries = std::max(1u, v); },
                                    [p] { return p->ikRetries; }, "1:1000");
         declare<double>(params(), "subquery_time",

@@ -16,7 +16,7 @@
     <child link="shoulder_link"/>
     <origin xyz="0 0 0.3"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-3.14159265" upper="3.14159265" effort="100" velocity="2"/>
+    <limit lower="-6.2831853" upper="6.2831853" effort="100" velocity="2"/>
   </joint>
   <link name="shoulder_link">
     <collision>
@@ -55,7 +55,7 @@
     <child link="wrist_link"/>
     <origin xyz="0 0 0.45"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-3.14159265" upper="3.14159265" effort="50" velocity="3"/>
+    <limit lower="-6.2831853" upper="6.2831853" effort="50" velocity="3"/>
   </joint>
   <link name="wrist_link">
     <collision>
@@ -80,7 +80,7 @@
     <child link="hand"/>
     <origin xyz="0 0 0.15"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-3.14159265" upper="3.14159265" effort="50" velocity="3"/>
+    <limit lower="-6.2831853" upper="6.2831853" effort="50" velocity="3"/>
   </joint>
   <link name="hand">
     <collision>

@@ -63,19 +63,19 @@ scene:
         origin: {xyz: [0.55, -0.55, 0.23]}
       - box: [0.04, 0.04, 0.46]
         origin: {xyz: [0.55, 0.55, 0.23]}
-  - name: table_center
+  - name: table_center               # 3 m long, through the window: x in [-1.5, 1.5]
     pose: {xyz: [0.0, 0.9, 0]}
     shapes:
-      - box: [1.5, 1.5, 0.04]          # top at z = 0.5
+      - box: [3.0, 1.5, 0.04]          # top at z = 0.5
         origin: {xyz: [0, 0, 0.48]}
       - box: [0.04, 0.04, 0.46]
-        origin: {xyz: [-0.55, -0.55, 0.23]}
+        origin: {xyz: [-1.4, -0.55, 0.23]}
       - box: [0.04, 0.04, 0.46]
-        origin: {xyz: [-0.55, 0.55, 0.23]}
+        origin: {xyz: [-1.4, 0.55, 0.23]}
       - box: [0.04, 0.04, 0.46]
-        origin: {xyz: [0.55, -0.55, 0.23]}
+        origin: {xyz: [1.4, -0.55, 0.23]}
       - box: [0.04, 0.04, 0.46]
-        origin: {xyz: [0.55, 0.55, 0.23]}
+        origin: {xyz: [1.4, 0.55, 0.23]}
   - name: table_b
     pose: {xyz: [2.3, 0.9, 0]}
     shapes:
@@ -116,10 +116,10 @@ placements:
     y: [-0.05, 0.05]
     theta: [-0.1, 0.1]
     clearance: 0.002
-  - name: table_center
+  - name: table_center               # from wholly on the start side (x = -0.8) to wholly on the goal side
     support: {xyz: [0.0, 0.9, 0.5]}
     stable: {xyz: [0, 0, 0.02]}
-    x: [-0.05, 0.05]
+    x: [-0.8, 0.8]
     y: [-0.05, 0.05]
     theta: [-0.05, 0.05]
     clearance: 0.002

@@ -25,7 +25,7 @@
     <parent link="base_y_link"/>
     <child link="base_link"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-3.14159265" upper="3.14159265" effort="100" velocity="1"/>
+    <limit lower="-6.2831853" upper="6.2831853" effort="100" velocity="1"/>
   </joint>
   <link name="base_link">
     <collision>
@@ -38,7 +38,7 @@
     <child link="shoulder_link"/>
     <origin xyz="0.1 0 0.22"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-3.14159265" upper="3.14159265" effort="100" velocity="2"/>
+    <limit lower="-6.2831853" upper="6.2831853" effort="100" velocity="2"/>
   </joint>
   <link name="shoulder_link">
     <collision>
@@ -77,7 +77,7 @@
     <child link="wrist_link"/>
     <origin xyz="0 0 0.35"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-3.14159265" upper="3.14159265" effort="50" velocity="3"/>
+    <limit lower="-6.2831853" upper="6.2831853" effort="50" velocity="3"/>
   </joint>
   <link name="wrist_link">
     <collision>
@@ -101,7 +101,7 @@
     <child link="hand"/>
     <origin xyz="0 0 0.12"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-3.14159265" upper="3.14159265" effort="50" velocity="3"/>
+    <limit lower="-6.2831853" upper="6.2831853" effort="50" velocity="3"/>
   </joint>
   <link name="hand">
     <collision>

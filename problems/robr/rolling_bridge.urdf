@@ -48,7 +48,7 @@
     <parent link="hoist_link"/>
     <child link="hook"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-3.14159265" upper="3.14159265" effort="100" velocity="1"/>
+    <limit lower="-6.2831853" upper="6.2831853" effort="100" velocity="1"/>
   </joint>
   <link name="hook">
     <collision>
