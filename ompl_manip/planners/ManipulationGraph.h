@@ -38,6 +38,8 @@ namespace ompl_manip
         /** \brief Regrasps the edge makes (a release and a new grasp between two CG∩CP nodes: a transit edge or the
             transit of a transit-transfer edge); counted by shortestPath()'s regrasp cost. */
         unsigned int regrasps{0};
+        /** \brief Set once the planner has re-checked (and repaired) the segments at its final resolution. */
+        bool verified{false};
         /** \brief Set when refinement of the edge failed: ignored by shortestPath(). */
         bool disabled{false};
     };

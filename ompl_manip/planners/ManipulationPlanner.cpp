@@ -6,6 +6,7 @@
 #include <atomic>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <mutex>
 #include <numeric>
 #include <set>
@@ -143,7 +144,13 @@ namespace ompl_manip
         std::set<std::pair<int, int>> triedPairs;
         unsigned int queryNodes{4};
         double regraspCost{5.0};
+        // collision-checking steps (rad/m): exploration (sub-queries, CG∩CP links) at the coarse one, the solution
+        // (its edges, the refinement, the regrasp removal and the shortcuts) re-checked and repaired at the fine one
+        double exploreResolution{0.01};
+        double finalResolution{0.001};
         double ikSeedRatio{0.5};
+        double nearSampleRatio{0.3};
+        double nearSampleStd{0.05};
         bool adaptiveStrategy{true};
         // per strategy (in G∩P, regrasping, transfer): tries and successes of this graph, for adaptive_strategy
         // cost: one per try plus one per sub-query that needed the planner (the straight line failed)
@@ -194,15 +201,22 @@ namespace ompl_manip
             Eigen::VectorXd q;
             for (unsigned int attempt = 0; attempt < ikRetries && !stop(); ++attempt)
             {
-                const Placement p = fixedPlacement != nullptr ? *fixedPlacement : ctx->samplePlacement(*rng);
+                Eigen::VectorXd s;
+                bool seeded = attempt == 0 && seed != nullptr;
+                if (seeded)
+                    s = *seed;
+                Placement p;
+                if (fixedPlacement != nullptr)
+                    p = *fixedPlacement;
+                else if (!seeded && placementNearComponent(p, s))
+                    seeded = true;
+                else
+                    p = ctx->samplePlacement(*rng);
                 const Grasp g = ctx->sampleGrasp(*rng);
                 const CGCPSpace *sp = pairSpace(g.graspClass, p.region);
                 if (sp == nullptr)
                     continue;
-                Eigen::VectorXd s;
-                if (attempt == 0 && seed != nullptr)
-                    s = *seed;
-                else if (!nearestPairSeed(*sp, g, p, s))
+                if (!seeded && !nearestPairSeed(*sp, g, p, s))
                     s = ctx->sampleConfiguration(*rng);
                 if (!ctx->ik().solve(ctx->graspTarget(p, g), s, *rng, kd, q))
                     continue;
@@ -216,6 +230,32 @@ namespace ompl_manip
                 return true;
             }
             return false;
+        }
+
+        /** With probability near_sample_ratio: a component drawn uniformly (so that a small one, e.g. around a
+            start placement in a narrow place, gets as many samples as a big one), a node drawn uniformly in it, and
+            \e p = its placement moved by a Gaussian step (standard deviation near_sample_std in x and y, the same in
+            radians for theta) kept inside its region; \e seed = the node's configuration. False when not drawn. */
+        bool placementNearComponent(Placement &p, Eigen::VectorXd &seed)
+        {
+            if (!(nearSampleRatio > 0.0) || rng->uniform01() >= nearSampleRatio)
+                return false;
+            std::map<int, std::vector<int>> byComponent;
+            for (std::size_t i = 0; i < graph.numNodes(); ++i)
+                if (graph.node(static_cast<int>(i)).kind == ManipulationNode::Kind::CGCP)
+                    byComponent[graph.component(static_cast<int>(i))].push_back(static_cast<int>(i));
+            if (byComponent.empty())
+                return false;
+            auto it = byComponent.begin();
+            std::advance(it, rng->uniformInt(0, static_cast<int>(byComponent.size()) - 1));
+            const ManipulationNode &n = graph.node(it->second[rng->uniformInt(0, static_cast<int>(it->second.size()) - 1)]);
+            const PlacementRegion &r = problem->placements[n.placement.region];
+            p = n.placement;
+            p.x = std::clamp(p.x + rng->gaussian(0.0, nearSampleStd), r.xMin, r.xMax);
+            p.y = std::clamp(p.y + rng->gaussian(0.0, nearSampleStd), r.yMin, r.yMax);
+            p.theta = std::clamp(p.theta + rng->gaussian(0.0, nearSampleStd), r.thetaMin, r.thetaMax);
+            seed = n.q;
+            return true;
         }
 
         /** With probability ik_seed_ratio, \e seed = the configuration of the node of the pair (\e g's class,
@@ -923,6 +963,54 @@ namespace ompl_manip
             mergeSegments(segs);
         }
 
+        /** Sets the context's collision-checking resolution for the scope of the object. */
+        class ResolutionScope
+        {
+        public:
+            ResolutionScope(const ManipulationContext &c, double r) : c_(c), saved_(c.resolution())
+            {
+                c_.setResolution(r);
+            }
+            ~ResolutionScope()
+            {
+                c_.setResolution(saved_);
+            }
+
+        private:
+            const ManipulationContext &c_;
+            double saved_;
+        };
+
+        /** Re-checks \e s at the current (fine) resolution and repairs each motion that fails it by a sub-query
+            between its two waypoints (the exploration checked it at a coarser step, so a grazing contact may have
+            been stepped over). False if a waypoint is out of bounds or in collision, or a repair fails. */
+        bool verifyAndRepair(PathSegment &s)
+        {
+            const bool transitMode = s.kind == PathSegment::Kind::Transit;
+            const ObjectState obj = transitMode ? ctx->atRest(s.placement) : ctx->attached(s.grasp);
+            std::vector<Eigen::VectorXd> out{s.waypoints.front()};
+            if (!ctx->withinBounds(out.front()))
+                return false;
+            for (std::size_t i = 1; i < s.waypoints.size(); ++i)
+            {
+                if (stop() || !ctx->withinBounds(s.waypoints[i]))
+                    return false;
+                if (ctx->collision().motionValid(ctx->data(), out.back(), s.waypoints[i], obj, ctx->resolution()))
+                {
+                    out.push_back(s.waypoints[i]);
+                    continue;
+                }
+                std::vector<Eigen::VectorXd> detour;
+                const bool ok = transitMode ? transitPath(out.back(), s.waypoints[i], s.placement, detour) :
+                                              transferPath(out.back(), s.waypoints[i], s.grasp, detour);
+                if (!ok)
+                    return false;
+                out.insert(out.end(), detour.begin() + 1, detour.end());
+            }
+            s.waypoints = std::move(out);
+            return true;
+        }
+
         /** Every waypoint within bounds and every motion collision-free in the segment's mode. */
         bool verifySegment(const PathSegment &s) const
         {
@@ -943,13 +1031,26 @@ namespace ompl_manip
             cannot be refined. */
         bool buildSolution(int from, const std::vector<int> &edges, ManipulationPath &path, int &badEdge)
         {
+            const ResolutionScope fine(*ctx, finalResolution);
             std::vector<PathSegment> segs;
             int cur = from;
             for (std::size_t k = 0; k < edges.size(); ++k)
             {
-                const ManipulationEdge &E = graph.edge(edges[k]);
+                ManipulationEdge &E = graph.edge(edges[k]);
                 if (E.kind != ManipulationEdgeKind::CGCP)
                 {
+                    if (!E.verified)
+                    {
+                        for (PathSegment &seg : E.segments)
+                            if (!verifyAndRepair(seg))
+                            {
+                                if (!stop())
+                                    badEdge = edges[k];
+                                return false;
+                            }
+                        E.length = segmentsLength(E.segments);
+                        E.verified = true;
+                    }
                     const bool forward = E.a == cur;
                     std::vector<PathSegment> s = forward ? E.segments : reversed(E.segments);
                     segs.insert(segs.end(), s.begin(), s.end());
@@ -1174,6 +1275,15 @@ namespace ompl_manip
         declareRatio("regrasp_ratio", &p->regraspRatio);
         declareRatio("existing_node_ratio", &p->existingNodeRatio);
         declareRatio("ik_seed_ratio", &p->ikSeedRatio);
+        declareRatio("near_sample_ratio", &p->nearSampleRatio);
+        declare<double>(params(), "near_sample_std",
+                        [p](double v) {
+                            if (!(v > 0.0) || !std::isfinite(v))
+                                throw Exception("near_sample_std must be a positive number (m, rad), got " +
+                                                std::to_string(v));
+                            p->nearSampleStd = v;
+                        },
+                        [p] { return p->nearSampleStd; }, "0.001:0.01:1.");
         declare<unsigned int>(params(), "ik_retries", [p](unsigned int v) { p->ikRetries = std::max(1u, v); },
                                    [p] { return p->ikRetries; }, "1:1000");
         declare<double>(params(), "subquery_time",
@@ -1184,8 +1294,20 @@ namespace ompl_manip
                              [p] { return p->transit->timeLimit(); }, "0.01:0.01:10.");
         declare<double>(params(), "simplify_time", [p](double v) { p->simplifyTime = std::max(0.0, v); },
                              [p] { return p->simplifyTime; }, "0.:0.01:10.");
-        declare<double>(params(), "resolution", [p](double v) { p->ctx->setResolution(v); },
-                             [p] { return p->ctx->resolution(); }, "0.001:0.001:1.");
+        declare<double>(params(), "resolution",
+                        [p](double v) {
+                            p->ctx->setResolution(v);
+                            p->finalResolution = v;
+                        },
+                        [p] { return p->finalResolution; }, "0.001:0.001:1.");
+        declare<double>(params(), "explore_resolution",
+                        [p](double v) {
+                            if (!(v > 0.0) || !std::isfinite(v))
+                                throw Exception("explore_resolution must be a positive number (rad/m), got " +
+                                                std::to_string(v));
+                            p->exploreResolution = v;
+                        },
+                        [p] { return p->exploreResolution; }, "0.001:0.001:1.");
         declare<double>(params(), "geodesic_step",
                              [p](double v) {
                                  if (!(v > 0.0))
@@ -1298,6 +1420,9 @@ namespace ompl_manip
                 I.ptc = nullptr;
             }
         } reset{I};
+        // explore at the coarse resolution; the context is back at the fine one (that of the SpaceInformation's
+        // motion validator, which users' PathGeometric::check() runs) when solve() returns
+        const Impl::ResolutionScope explore(*I.ctx, std::max(I.exploreResolution, I.finalResolution));
 
         // start and goal: CS states with the object at rest at a placement
         const ob::State *start = pdef_->getStartStateCount() > 0 ? pdef_->getStartState(0) : nullptr;
