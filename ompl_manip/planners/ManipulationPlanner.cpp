@@ -150,6 +150,7 @@ namespace ompl_manip
         double finalResolution{0.001};
         double ikSeedRatio{0.5};
         double nearSampleRatio{0.3};
+        double frontierRatio{0.5};
         double nearSampleStd{0.05};
         bool adaptiveStrategy{true};
         // per strategy (in G∩P, regrasping, transfer): tries and successes of this graph, for adaptive_strategy
@@ -286,8 +287,9 @@ namespace ompl_manip
         }
 
         /** Node at placement \e p with grasp \e g (a virtual node of Figure 7, or N2 of SAME_PLACEMENT_NODES),
-            IK seeded by \e seed first. */
-        bool nodeAt(const Placement &p, const Grasp &g, const Eigen::VectorXd &seed, ManipulationNode &out)
+            IK seeded by \e seed first, then by \e seed2 (if not null), then by random configurations. */
+        bool nodeAt(const Placement &p, const Grasp &g, const Eigen::VectorXd &seed, ManipulationNode &out,
+                    const Eigen::VectorXd *seed2 = nullptr)
         {
             ScopedTimer timer(timeCGCP);
             const CGCPSpace *sp = pairSpace(g.graspClass, p.region);
@@ -297,7 +299,8 @@ namespace ompl_manip
             Eigen::VectorXd q;
             for (unsigned int attempt = 0; attempt < std::max(1u, ikRetries / 2) && !stop(); ++attempt)
             {
-                const Eigen::VectorXd s = attempt == 0 ? seed : ctx->sampleConfiguration(*rng);
+                const Eigen::VectorXd s = attempt == 0 ? seed :
+                                          (attempt == 1 && seed2 != nullptr) ? *seed2 : ctx->sampleConfiguration(*rng);
                 if (!ctx->ik().solve(ctx->graspTarget(p, g), s, *rng, kd, q))
                     continue;
                 Eigen::VectorXd x = sp->pack(q, g, p);
@@ -410,16 +413,17 @@ namespace ompl_manip
             if (n.kind != ManipulationNode::Kind::CGCP || m.kind != ManipulationNode::Kind::CGCP)
                 return false;
             ManipulationNode v;
-            // transit N -> Nv1 then transfer Nv1 -> Nij
-            if (!stop() && nodeAt(n.placement, m.grasp, n.q, v) && transitPath(n.q, v.q, n.placement, p1) &&
+            // transit N -> Nv1 then transfer Nv1 -> Nij; Nv1 holds Nij's grasp: IK seeded by Nij first (a short
+            // transfer, the free robot makes the long way), then by N
+            if (!stop() && nodeAt(n.placement, m.grasp, m.q, v, &n.q) && transitPath(n.q, v.q, n.placement, p1) &&
                 transferPath(v.q, m.q, m.grasp, p2))
             {
                 segs.push_back(transitSegment(n.placement, p1));
                 segs.push_back(transferSegment(m.grasp, p2));
                 return true;
             }
-            // transfer N -> Nv2 then transit Nv2 -> Nij
-            if (!stop() && nodeAt(m.placement, n.grasp, m.q, v) && transferPath(n.q, v.q, n.grasp, p1) &&
+            // transfer N -> Nv2 then transit Nv2 -> Nij; Nv2 holds N's grasp: seeded by N first
+            if (!stop() && nodeAt(m.placement, n.grasp, n.q, v, &m.q) && transferPath(n.q, v.q, n.grasp, p1) &&
                 transitPath(v.q, m.q, m.placement, p2))
             {
                 segs.push_back(transferSegment(n.grasp, p1));
@@ -529,17 +533,80 @@ namespace ompl_manip
             return true;
         }
 
-        /** SAME_PLACEMENT_NODES (Figure 6): N1 is an existing node (probability existing_node_ratio) or a new node
-            at a new placement; N2 has the same placement and a random grasp (any class). */
-        bool sameplacementNodes(int &n1Index, ManipulationNode &n1, ManipulationNode &n2)
+        /** Frontier of a component in CG∩CP: from a random existing node, walks the geodesic towards a random
+            ambient point (CGCPSpace::extend) as far as it stays valid; \e n1 is the last state reached (at least
+            one geodesic step away) and \e edge the CG∩CP path to it from the node (edge.b = the node). Such a
+            state lies where the node's component ends in that direction (e.g. the bar slid as far out of the cage
+            as the jaws allow), which is where a regrasp is needed. */
+        bool frontierNode(ManipulationNode &n1, ManipulationEdge &edge)
+        {
+            const int from = existingNode();
+            if (from < 0 || !expandInCGCP)
+                return false;
+            ScopedTimer timer(timeCGCP);
+            const ManipulationNode &nf = graph.node(from);
+            const CGCPSpace *sp = pairSpace(nf.grasp.graspClass, nf.placement.region);
+            const Eigen::VectorXd x0 = sp->pack(nf.q, nf.grasp, nf.placement);
+            std::vector<Eigen::VectorXd> geo;
+            sp->extend(x0, sp->sampleAmbient(*rng), geo);
+            if (geo.size() < 2 || !sp->isValid(geo.back()))
+                return false;
+            n1.kind = ManipulationNode::Kind::CGCP;
+            sp->unpack(geo.back(), n1.q, n1.grasp, n1.placement);
+            edge = ManipulationEdge();
+            edge.b = from;
+            edge.kind = ManipulationEdgeKind::CGCP;
+            const int nq = static_cast<int>(ctx->dimension());
+            for (std::size_t i = 1; i < geo.size(); ++i)
+                edge.length += (geo[i].head(nq) - geo[i - 1].head(nq)).norm();
+            std::reverse(geo.begin(), geo.end());  // the edge goes from N1 (edge.a, set when added) to the node
+            edge.cgcp = std::move(geo);
+            return true;
+        }
+
+        /** SAME_PLACEMENT_NODES (Figure 6): N1 is an existing node (probability existing_node_ratio; half of these
+            draws take instead a frontier state reached from an existing node along CG∩CP, see frontierNode()) or a
+            new node at a new placement; N2 has the same placement and a random grasp (any class). \e n1Links: the
+            edges N1 gets when it is added (its CG∩CP path to the node it was reached from, or LINKED_IN_GnP links of
+            a new node). */
+        bool sameplacementNodes(int &n1Index, ManipulationNode &n1, ManipulationNode &n2,
+                                std::vector<ManipulationEdge> &n1Links)
         {
             n1Index = -1;
-            if (rng->uniform01() < existingNodeRatio)
+            n1Links.clear();
+            const double u = rng->uniform01();
+            bool haveN1 = false;
+            if (u < existingNodeRatio * (1.0 - frontierRatio))
+            {
                 n1Index = existingNode();
-            if (n1Index >= 0)
-                n1 = graph.node(n1Index);
-            else if (graph.numNodes() + 2 > maxNodes || !newNode(n1))
-                return false;
+                if (n1Index >= 0)
+                {
+                    n1 = graph.node(n1Index);
+                    haveN1 = true;
+                }
+            }
+            else if (u < existingNodeRatio && graph.numNodes() + 2 <= maxNodes)
+            {
+                ManipulationEdge e;
+                if (frontierNode(n1, e))
+                {
+                    n1Links.push_back(std::move(e));
+                    haveN1 = true;
+                }
+            }
+            if (!haveN1)
+            {
+                if (graph.numNodes() + 2 > maxNodes || !newNode(n1))
+                    return false;
+                for (int comp : componentsSnapshot())
+                {
+                    if (stop())
+                        return false;
+                    ManipulationEdge e;
+                    if (linkedInGnP(n1, comp, e))
+                        n1Links.push_back(std::move(e));
+                }
+            }
             if (graph.numNodes() + (n1Index >= 0 ? 1 : 2) > maxNodes)
                 return false;
             for (unsigned int attempt = 0; attempt < std::max(1u, ikRetries / 2) && !stop(); ++attempt)
@@ -567,20 +634,26 @@ namespace ompl_manip
         {
             int n1Index;
             ManipulationNode n1, n2;
-            if (!sameplacementNodes(n1Index, n1, n2))
+            std::vector<ManipulationEdge> n1Links;
+            if (!sameplacementNodes(n1Index, n1, n2, n1Links))
                 return false;
             if (regraspInGnP(n1, n2))
                 return false;
             std::vector<Eigen::VectorXd> path;
             if (!transitPath(n1.q, n2.q, n1.placement, path))
                 return false;
-            const int ownComp = n1Index >= 0 ? graph.component(n1Index) : -1;
+            // N1's component(s): its own if it is an existing node, else those its links reach
+            std::set<int> ownComps;
+            if (n1Index >= 0)
+                ownComps.insert(graph.component(n1Index));
+            for (const ManipulationEdge &e : n1Links)
+                ownComps.insert(graph.component(e.b));
             std::vector<ManipulationEdge> links;
             for (int comp : componentsSnapshot())
             {
                 if (stop())
                     return false;
-                if (comp == ownComp)
+                if (ownComps.count(comp) > 0)
                     continue;
                 ManipulationEdge e;
                 if (linkedInGnP(n2, comp, e))
@@ -588,7 +661,7 @@ namespace ompl_manip
             }
             if (links.empty())
                 return false;
-            const int i1 = n1Index >= 0 ? n1Index : addNodeWithEdges(n1, {});
+            const int i1 = n1Index >= 0 ? n1Index : addNodeWithEdges(n1, std::move(n1Links));
             const int i2 = addNodeWithEdges(n2, std::move(links));
             ManipulationEdge t;
             t.a = i1;
@@ -620,6 +693,11 @@ namespace ompl_manip
                 if (!cands.empty())
                     targets.emplace_back(objectDistance(n, cands.front()), std::move(cands));
             }
+            // the components of the query's start and goal first (a link to them is what the query needs), then
+            // the nearest others
+            for (auto &t : targets)
+                if (graph.connected(t.second.front(), startNode) || graph.connected(t.second.front(), goalNode))
+                    t.first = -1.0;
             std::sort(targets.begin(), targets.end());
             if (transferComponents > 0 && targets.size() > transferComponents)
                 targets.resize(transferComponents);
@@ -1276,6 +1354,7 @@ namespace ompl_manip
         declareRatio("existing_node_ratio", &p->existingNodeRatio);
         declareRatio("ik_seed_ratio", &p->ikSeedRatio);
         declareRatio("near_sample_ratio", &p->nearSampleRatio);
+        declareRatio("frontier_ratio", &p->frontierRatio);
         declare<double>(params(), "near_sample_std",
                         [p](double v) {
                             if (!(v > 0.0) || !std::isfinite(v))

@@ -289,6 +289,38 @@ namespace ompl_manip
         return ok;
     }
 
+    bool CGCPSpace::extend(const Eigen::Ref<const Eigen::VectorXd> &a, const Eigen::Ref<const Eigen::VectorXd> &b,
+                           std::vector<Eigen::VectorXd> &path) const
+    {
+        ob::State *sa = css_->allocState();
+        ob::State *sb = css_->allocState();
+        static_cast<Eigen::Map<Eigen::VectorXd> &>(*sa->as<ob::ConstrainedStateSpace::StateType>()) = a;
+        static_cast<Eigen::Map<Eigen::VectorXd> &>(*sb->as<ob::ConstrainedStateSpace::StateType>()) = b;
+        std::vector<ob::State *> geodesic;
+        const bool reached = css_->discreteGeodesic(sa, sb, false, &geodesic);
+        path.clear();
+        path.emplace_back(a);
+        for (ob::State *s : geodesic)
+        {
+            Eigen::VectorXd x(*s->as<ob::ConstrainedStateSpace::StateType>());
+            if ((x - path.back()).norm() > 0.0)
+                path.push_back(std::move(x));
+            css_->freeState(s);
+        }
+        css_->freeState(sa);
+        css_->freeState(sb);
+        return reached && (path.back() - b).norm() <= 2.0 * css_->getDelta();
+    }
+
+    Eigen::VectorXd CGCPSpace::sampleAmbient(ompl::RNG &rng) const
+    {
+        const ob::RealVectorBounds &b = ambient_->getBounds();
+        Eigen::VectorXd x(dim_);
+        for (int i = 0; i < dim_; ++i)
+            x[i] = b.low[i] < b.high[i] ? rng.uniformReal(b.low[i], b.high[i]) : b.low[i];
+        return x;
+    }
+
     void CGCPSpace::setDelta(double delta)
     {
         css_->setDelta(delta);

@@ -109,6 +109,16 @@ namespace ompl_manip
         bool connect(const Eigen::Ref<const Eigen::VectorXd> &a, const Eigen::Ref<const Eigen::VectorXd> &b,
                      std::vector<Eigen::VectorXd> *path) const;
 
+        /** \brief Walks the discrete geodesic from \e a towards \e b (ProjectedStateSpace::discreteGeodesic) and
+            stops at its first invalid, off-manifold or non-progressing step: \e path holds a and the valid states
+            reached, in order (just a if the first step fails). Returns whether b itself was reached. */
+        bool extend(const Eigen::Ref<const Eigen::VectorXd> &a, const Eigen::Ref<const Eigen::VectorXd> &b,
+                    std::vector<Eigen::VectorXd> &path) const;
+
+        /** \brief A random ambient vector: joints, grasp parameters and placement uniform in their bounds (not on
+            the manifold). */
+        Eigen::VectorXd sampleAmbient(ompl::RNG &rng) const;
+
         /** \brief Geodesic step (ambient distance) and maximum ratio path length / distance. */
         void setDelta(double delta);
         void setLambda(double lambda);

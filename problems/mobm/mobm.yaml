@@ -40,8 +40,8 @@ scene:
     shapes:
       - box: [0.1, 2.1, 2.0]     # wall south of the passage, y in [-4, -1.9]
         origin: {xyz: [0, -2.95, 1.0]}
-      - box: [0.1, 0.9, 1.1]     # lintel over the passage, y in [-1.9, -1.0], z in [0.9, 2]
-        origin: {xyz: [0, -1.45, 1.45]}
+      - box: [0.1, 0.9, 1.0]     # lintel over the passage, y in [-1.9, -1.0], z in [1.0, 2]
+        origin: {xyz: [0, -1.45, 1.5]}
       - box: [0.1, 1.0, 2.0]     # between passage and window, y in [-1, 0]
         origin: {xyz: [0, -0.5, 1.0]}
       - box: [0.1, 1.8, 0.5]     # under the window, y in [0, 1.8], z in [0, 0.5]
