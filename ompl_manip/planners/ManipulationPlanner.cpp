@@ -126,10 +126,10 @@ namespace ompl_manip
         const ob::PlannerTerminationCondition *ptc{nullptr};
 
         // parameters
-        unsigned int maxNtry{100};
+        unsigned int maxNtry{500};
         unsigned int maxNodes{300};
-        double inGnPBias{0.8};
-        double regraspRatio{0.5};
+        double inGnPBias{0.5};
+        double regraspRatio{0.8};
         double existingNodeRatio{0.5};
         unsigned int ikRetries{10};
         double simplifyTime{0.05};
@@ -150,7 +150,8 @@ namespace ompl_manip
         double finalResolution{0.001};
         double ikSeedRatio{0.5};
         double nearSampleRatio{0.3};
-        double frontierRatio{0.5};
+        double frontierRatio{0.8};
+        bool keepFrontierRegrasps{true};
         double nearSampleStd{0.05};
         bool adaptiveStrategy{true};
         // per strategy (in G∩P, regrasping, transfer): tries and successes of this graph, for adaptive_strategy
@@ -233,6 +234,20 @@ namespace ompl_manip
             return false;
         }
 
+        /** A CG∩CP node drawn uniformly in a component drawn uniformly among those with CG∩CP nodes; -1 if none. */
+        int nodeOfRandomComponent()
+        {
+            std::map<int, std::vector<int>> byComponent;
+            for (std::size_t i = 0; i < graph.numNodes(); ++i)
+                if (graph.node(static_cast<int>(i)).kind == ManipulationNode::Kind::CGCP)
+                    byComponent[graph.component(static_cast<int>(i))].push_back(static_cast<int>(i));
+            if (byComponent.empty())
+                return -1;
+            auto it = byComponent.begin();
+            std::advance(it, rng->uniformInt(0, static_cast<int>(byComponent.size()) - 1));
+            return it->second[rng->uniformInt(0, static_cast<int>(it->second.size()) - 1)];
+        }
+
         /** With probability near_sample_ratio: a component drawn uniformly (so that a small one, e.g. around a
             start placement in a narrow place, gets as many samples as a big one), a node drawn uniformly in it, and
             \e p = its placement moved by a Gaussian step (standard deviation near_sample_std in x and y, the same in
@@ -241,15 +256,10 @@ namespace ompl_manip
         {
             if (!(nearSampleRatio > 0.0) || rng->uniform01() >= nearSampleRatio)
                 return false;
-            std::map<int, std::vector<int>> byComponent;
-            for (std::size_t i = 0; i < graph.numNodes(); ++i)
-                if (graph.node(static_cast<int>(i)).kind == ManipulationNode::Kind::CGCP)
-                    byComponent[graph.component(static_cast<int>(i))].push_back(static_cast<int>(i));
-            if (byComponent.empty())
+            const int ni = nodeOfRandomComponent();
+            if (ni < 0)
                 return false;
-            auto it = byComponent.begin();
-            std::advance(it, rng->uniformInt(0, static_cast<int>(byComponent.size()) - 1));
-            const ManipulationNode &n = graph.node(it->second[rng->uniformInt(0, static_cast<int>(it->second.size()) - 1)]);
+            const ManipulationNode &n = graph.node(ni);
             const PlacementRegion &r = problem->placements[n.placement.region];
             p = n.placement;
             p.x = std::clamp(p.x + rng->gaussian(0.0, nearSampleStd), r.xMin, r.xMax);
@@ -540,15 +550,19 @@ namespace ompl_manip
             as the jaws allow), which is where a regrasp is needed. */
         bool frontierNode(ManipulationNode &n1, ManipulationEdge &edge)
         {
-            const int from = existingNode();
+            const int from = nodeOfRandomComponent();
             if (from < 0 || !expandInCGCP)
                 return false;
             ScopedTimer timer(timeCGCP);
             const ManipulationNode &nf = graph.node(from);
             const CGCPSpace *sp = pairSpace(nf.grasp.graspClass, nf.placement.region);
             const Eigen::VectorXd x0 = sp->pack(nf.q, nf.grasp, nf.placement);
+            // towards a random grasp and placement with the node's joints: the projection moves the joints only as
+            // the object requires (random joints would mostly walk the arm into the nearest obstacle)
+            Eigen::VectorXd target = sp->sampleAmbient(*rng);
+            target.head(ctx->dimension()) = nf.q;
             std::vector<Eigen::VectorXd> geo;
-            sp->extend(x0, sp->sampleAmbient(*rng), geo);
+            sp->extend(x0, target, geo);
             if (geo.size() < 2 || !sp->isValid(geo.back()))
                 return false;
             n1.kind = ManipulationNode::Kind::CGCP;
@@ -570,9 +584,10 @@ namespace ompl_manip
             edges N1 gets when it is added (its CG∩CP path to the node it was reached from, or LINKED_IN_GnP links of
             a new node). */
         bool sameplacementNodes(int &n1Index, ManipulationNode &n1, ManipulationNode &n2,
-                                std::vector<ManipulationEdge> &n1Links)
+                                std::vector<ManipulationEdge> &n1Links, bool &frontier)
         {
             n1Index = -1;
+            frontier = false;
             n1Links.clear();
             const double u = rng->uniform01();
             bool haveN1 = false;
@@ -592,6 +607,7 @@ namespace ompl_manip
                 {
                     n1Links.push_back(std::move(e));
                     haveN1 = true;
+                    frontier = true;
                 }
             }
             if (!haveN1)
@@ -635,7 +651,8 @@ namespace ompl_manip
             int n1Index;
             ManipulationNode n1, n2;
             std::vector<ManipulationEdge> n1Links;
-            if (!sameplacementNodes(n1Index, n1, n2, n1Links))
+            bool n1IsFrontier = false;
+            if (!sameplacementNodes(n1Index, n1, n2, n1Links, n1IsFrontier))
                 return false;
             if (regraspInGnP(n1, n2))
                 return false;
@@ -659,7 +676,10 @@ namespace ompl_manip
                 if (linkedInGnP(n2, comp, e))
                     links.push_back(std::move(e));
             }
-            if (links.empty())
+            // Figure 6 keeps N1 and N2 only if N2 links another component; a regrasp at a frontier state is kept
+            // without one too: it extends its component with a grasp that reaches further (in the cage: the end of
+            // the bar that came out), from which later expansions continue
+            if (links.empty() && !(n1IsFrontier && keepFrontierRegrasps))
                 return false;
             const int i1 = n1Index >= 0 ? n1Index : addNodeWithEdges(n1, std::move(n1Links));
             const int i2 = addNodeWithEdges(n2, std::move(links));
@@ -1319,8 +1339,8 @@ namespace ompl_manip
             throw Exception("ManipulationPlanner: the problem differs from the one of the SpaceInformation");
         I.transit = std::make_unique<SubQuerySolver>(I.ctx);
         I.transfer = std::make_unique<SubQuerySolver>(I.ctx);
-        I.transit->setTimeLimit(0.25);
-        I.transfer->setTimeLimit(0.25);
+        I.transit->setTimeLimit(0.1);
+        I.transfer->setTimeLimit(0.1);
         I.transit->setSimplifyTime(0.02);
         I.transfer->setSimplifyTime(0.02);
         // a fifth of the independent validator's default step (PathValidatorOptions::resolution = 0.005), so that
@@ -1414,6 +1434,8 @@ namespace ompl_manip
                               [p] { return p->transferComponents; }, "0:1000");
         declare<unsigned int>(params(), "query_nodes", [p](unsigned int v) { p->queryNodes = std::max(1u, v); },
                                    [p] { return p->queryNodes; }, "1:1000");
+        declare<bool>(params(), "keep_frontier_regrasps", [p](bool v) { p->keepFrontierRegrasps = v; },
+                      [p] { return p->keepFrontierRegrasps; }, "0,1");
         declare<bool>(params(), "adaptive_strategy", [p](bool v) { p->adaptiveStrategy = v; },
                       [p] { return p->adaptiveStrategy; }, "0,1");
         declare<double>(params(), "regrasp_cost",

@@ -393,8 +393,20 @@ TEST_F(PlannerTest, RoutingParametersAreCheckedAndDeclared)
         }
     };
     EXPECT_TRUE(refused("-1"));
-    EXPECT_THROW(ps.setParam("regrasp_cost", "nan"), ompl::Exception);  // OMPL parses no nan
-    EXPECT_THROW(ps.setParam("regrasp_cost", "abc"), ompl::Exception);  // OMPL's own lexical cast
+    // OMPL's own lexical cast refuses what is not a number (and has no nan)
+    for (const char *bad : {"nan", "abc"})
+    {
+        try
+        {
+            ps.setParam("regrasp_cost", bad);
+            ADD_FAILURE() << bad << " accepted";
+        }
+        catch (const std::runtime_error &e)
+        {
+            EXPECT_NE(std::string(e.what()).find("Failed converting string to real number"), std::string::npos)
+                << e.what();
+        }
+    }
     EXPECT_TRUE(ps.setParam("regrasp_cost", "2.5"));
     EXPECT_EQ(ps.getParam("regrasp_cost")->getValue(), "2.5");
     // the paper's non-adaptive strategy and "every component" transfers still solve the problem
