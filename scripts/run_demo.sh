@@ -5,11 +5,12 @@
 #   out/demo_graph.png   the manipulation graph (nodes by component, edges by kind)
 #   out/demo.path.json   the manipulation path (docs/path-format.md)
 # Usage: scripts/run_demo.sh [PROBLEM.yaml] [extra `ompl_manip plan` options]
-# The default problem is tests/resources/problems/regrasp.yaml (a 4-DOF arm must put a bar down and regrasp
-# it). The paper's Cage/MobM/RoBr problems are in problems/ (demos/*_demo); see the README for their status.
+# The default problem is the paper's Cage (problems/cage/cage.yaml: a 6-DOF arm slides a bar out of a low cage with
+# many pushes and regrasps, carries it to its goal and returns home; about 30 s on 2 cores). Other problems:
+# problems/{mobm,robr,ur5}/*.yaml, tests/resources/problems/*.yaml (small, fast).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-problem=${1:-tests/resources/problems/regrasp.yaml}
+problem=${1:-problems/cage/cage.yaml}
 shift $(( $# > 0 ? 1 : 0 ))
 bash scripts/build.sh
 mkdir -p out

@@ -2,14 +2,14 @@
 # "MobM" (Sahbani, Cortes, Simeon, IROS 2002, Fig. 8 top and section 4): a holonomic mobile manipulator (base x,
 # y, yaw + 6-DOF arm: 9 DOF, redundant) must move a big square frame (1.4 m, bars 0.04 m) from a table on one
 # side of a big vertical wall (the plane x = 0, 2 m high) to a table on the other side.
-# - The robot crosses the wall through a passage under it (y in [-1.9, -1.0], 0.9 m high): with its arm folded
+# - The robot crosses the wall through a passage under it (y in [-1.9, -1.0], 1.0 m high): with its arm folded
 #   it is 0.77 m tall and 0.4 m wide. The frame does not fit: crossing the wall its centre is on the plane x = 0
 #   and a chord through the centre, at least the frame's width (1.4 m), must lie in the opening, whose diagonal
-#   is 1.27 m. So the frame cannot be carried through.
-# - A central table goes through a low window in the wall (y in [0, 1.8], z in [0.5, 0.7]): the frame, lying
-#   flat, slides through it; the arm does not (the hand and wrist need 0.3 m above the bar). So the robot places
-#   the frame across the wall on the central table, goes through the passage, and regrasps it from the other
-#   side: one regrasp. Grasps are continuous along each of the four bars (top grasps, fingers across the bar).
+#   is 1.35 m. So the frame cannot be carried through.
+# - A central table, 3 m long, goes through a low window in the wall (y in [0, 1.8], z in [0.5, 0.7]): the frame,
+#   lying flat, slides through it on the table; the arm does not (the hand and wrist need 0.3 m above the bar).
+#   So the robot puts the frame on the central table, pushes it across the wall, goes through the passage, and
+#   regrasps it from the other side: one regrasp. Grasps are continuous along each of the four bars (top grasps, fingers across the bar).
 name: mobm
 
 robot:

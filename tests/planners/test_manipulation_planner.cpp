@@ -378,8 +378,13 @@ TEST_F(PlannerTest, RoutingParametersAreCheckedAndDeclared)
 {
     ManipulationSetup setup(load("pick_place"));
     ob::ParamSet &ps = setup.planner()->params();
-    for (const char *name : {"regrasp_cost", "adaptive_strategy", "transfer_components"})
+    for (const char *name : {"regrasp_cost", "adaptive_strategy", "transfer_components", "explore_resolution",
+                             "ik_seed_ratio", "near_sample_ratio", "near_sample_std", "frontier_ratio",
+                             "keep_frontier_regrasps"})
         EXPECT_TRUE(ps.hasParam(name)) << name;
+    EXPECT_THROW(ps.setParam("explore_resolution", "0"), Exception);
+    EXPECT_THROW(ps.setParam("near_sample_std", "-0.1"), Exception);
+    EXPECT_THROW(ps.setParam("frontier_ratio", "1.5"), Exception);
     // the setter throws for an out-of-range value
     auto refused = [&](const std::string &value) {
         try
@@ -412,7 +417,11 @@ TEST_F(PlannerTest, RoutingParametersAreCheckedAndDeclared)
     // the paper's non-adaptive strategy and "every component" transfers still solve the problem
     ASSERT_TRUE(ps.setParam("adaptive_strategy", "0"));
     ASSERT_TRUE(ps.setParam("transfer_components", "0"));
+    ASSERT_TRUE(ps.setParam("explore_resolution", "0.02"));
     const RunResult r = solve(setup, 20.0);
     ASSERT_EQ(r.status, ob::PlannerStatus::EXACT_SOLUTION);
+    // explored at 0.02, but the context is back at the fine resolution the solution was re-checked and repaired at
+    // (that of the SpaceInformation's motion validator used by PathGeometric::check())
+    EXPECT_DOUBLE_EQ(setup.context()->resolution(), 0.001);
     expectValidSolution(setup);
 }

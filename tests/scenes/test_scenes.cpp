@@ -447,14 +447,14 @@ TEST(MobMScene, FrameDoesNotFitThroughThePassageButTheRobotDoes)
     SceneProbe probe("mobm");
     const ManipulationProblem &pb = *probe.problem;
     // When the frame crosses the wall (x in [-0.05, 0.05]) its centre is on the plane x = 0 and the chord through
-    // it, at least its width 1.4 m, lies in the opening; the passage (0.9 x 0.9 m, diagonal 1.27 m) is smaller.
+    // it, at least its width 1.4 m, lies in the opening; the passage (0.9 x 1.0 m, diagonal 1.35 m) is smaller.
     // Whatever the orientation (and so whatever the grasp and the robot holding it), it collides there.
     int checked = 0;
     for (int i = 0; i < 300; ++i)
     {
         double q[4];
         probe.rng().quaternion(q);  // x, y, z, w
-        Pose pose = poseFromXyzQuat(Eigen::Vector3d(0.0, probe.rng().uniformReal(-1.9, -1.0), probe.rng().uniformReal(0.0, 0.9)),
+        Pose pose = poseFromXyzQuat(Eigen::Vector3d(0.0, probe.rng().uniformReal(-1.9, -1.0), probe.rng().uniformReal(0.0, 1.0)),
                                     Eigen::Quaterniond(q[3], q[0], q[1], q[2]));
         EXPECT_FALSE(probe.freeAtRestPose(pb.start.robot, pose)) << "frame fits the passage at " << toString(pose);
         ++checked;

@@ -158,6 +158,45 @@ TEST(CGCPSpace, GeodesicStatesAreValidAndOnTheManifold)
         EXPECT_LT((path[i] - path[i - 1]).norm(), 0.05 * 2.0 + 1e-9);
 }
 
+// extend() walks towards an unreachable target and stops where the manifold walk stops: every state valid, on the
+// manifold, a geodesic step apart, starting at a; towards a reachable one it reports reaching it.
+TEST(CGCPSpace, ExtendStopsAtTheFirstInvalidStepAndReportsReaching)
+{
+    auto c = context();
+    CGCPSpace sp(c, 0, 0);
+    sp.setDelta(0.05);
+    ompl::RNG rng(7);
+    Eigen::VectorXd a;
+    ASSERT_TRUE(sampleNode(rng, *c, sp, a));
+    Eigen::VectorXd b = a;
+    b[b.size() - 3] += 0.04;
+    ASSERT_TRUE(sp.constraint()->projectJoints(b));
+    ASSERT_TRUE(sp.isValid(b));
+    std::vector<Eigen::VectorXd> path;
+    EXPECT_TRUE(sp.extend(a, b, path));
+    ASSERT_GE(path.size(), 1u);
+    EXPECT_EQ(path.front(), a);
+    EXPECT_LE((path.back() - b).norm(), 2.0 * 0.05);
+    // a target far outside the placement region: the walk must stop at the region's border, valid
+    Eigen::VectorXd far = a;
+    far[far.size() - 3] += 100.0;
+    EXPECT_FALSE(sp.extend(a, far, path));
+    ASSERT_GE(path.size(), 1u);
+    EXPECT_EQ(path.front(), a);
+    for (std::size_t i = 0; i < path.size(); ++i)
+    {
+        EXPECT_TRUE(sp.isValid(path[i])) << i;
+        EXPECT_LT(sp.constraint()->distance(path[i]), 1e-6) << i;
+        if (i > 0)
+        {
+            EXPECT_LT((path[i] - path[i - 1]).norm(), 2.0 * 0.05 + 1e-9) << i;
+        }
+    }
+    // sampleAmbient stays inside the ambient bounds
+    for (int k = 0; k < 50; ++k)
+        EXPECT_TRUE(sp.withinBounds(sp.sampleAmbient(rng)));
+}
+
 class ModeTest : public ::testing::Test
 {
 protected:
