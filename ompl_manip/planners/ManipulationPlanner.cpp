@@ -13,6 +13,7 @@
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/Time.h>
+#include "ompl_manip/path/PathValidator.h"
 #include "ompl_manip/planners/SubQuerySolver.h"
 #include "ompl_manip/spaces/CGCPSpace.h"
 #include "ompl_manip/spaces/ManipulationStateSpace.h"
@@ -1093,7 +1094,7 @@ namespace ompl_manip
             {
                 if (stop() || !ctx->withinBounds(s.waypoints[i]))
                     return false;
-                if (ctx->collision().motionValid(ctx->data(), out.back(), s.waypoints[i], obj, ctx->resolution()))
+                if (solutionMotionValid(out.back(), s.waypoints[i], obj))
                 {
                     out.push_back(s.waypoints[i]);
                     continue;
@@ -1103,6 +1104,9 @@ namespace ompl_manip
                                               transferPath(out.back(), s.waypoints[i], s.grasp, detour);
                 if (!ok)
                     return false;
+                for (std::size_t k = 1; k < detour.size(); ++k)
+                    if (!solutionMotionValid(detour[k - 1], detour[k], obj))
+                        return false;
                 out.insert(out.end(), detour.begin() + 1, detour.end());
             }
             s.waypoints = std::move(out);
@@ -1118,11 +1122,23 @@ namespace ompl_manip
             {
                 if (!ctx->withinBounds(s.waypoints[i]))
                     return false;
-                if (i > 0 && !ctx->collision().motionValid(ctx->data(), s.waypoints[i - 1], s.waypoints[i], obj,
-                                                           ctx->resolution()))
+                if (i > 0 && !solutionMotionValid(s.waypoints[i - 1], s.waypoints[i], obj))
                     return false;
             }
             return true;
+        }
+
+        /** A motion of the solution: collision-free at the current (fine) resolution and on the sample grid of the
+            independent validator's default resolution (PathValidatorOptions::resolution). Sampled checks at two
+            steps find different grazing contacts (a sliver of collision narrower than the step between samples);
+            checking the validator's own grid too means a path this planner returns passes the validator's default
+            check, and the fine grid keeps the slivers that either can miss small. */
+        bool solutionMotionValid(const Eigen::VectorXd &a, const Eigen::VectorXd &b, const ObjectState &obj) const
+        {
+            const CollisionWorld &cw = ctx->collision();
+            const double validatorStep = PathValidatorOptions().resolution;
+            return cw.motionValid(ctx->data(), a, b, obj, ctx->resolution()) &&
+                   (ctx->resolution() >= validatorStep || cw.motionValid(ctx->data(), a, b, obj, validatorStep));
         }
 
         /** Builds the manipulation path along \e edges from \e from; false (and \e badEdge set) when a CG∩CP edge
@@ -1198,7 +1214,9 @@ namespace ompl_manip
             for (std::size_t k = 0; k < segs.size(); ++k)
             {
                 PathSegment &s = segs[k];
-                if (!verifySegment(s))
+                // the refinement's and regrasp removal's pieces were checked at the fine step only: re-check every
+                // motion on both grids, repairing those that fail (see solutionMotionValid)
+                if (!verifyAndRepair(s))
                 {
                     OMPL_WARN("ManipulationPlanner: segment %zu of the route fails its re-check; route rejected", k);
                     return false;
