@@ -30,5 +30,7 @@ for p in "${problems[@]}"; do
   if (( ${#pids[@]} >= ${JOBS:-1} )); then wait "${pids[0]}"; pids=("${pids[@]:1}"); fi
 done
 for pid in "${pids[@]}"; do wait "$pid"; done
-python3 benchmarks/scripts/report.py "${dbs[@]}" --out-md "$out/results.md" --out-dir "$out/images"
+# Debian's python3 (it has python3-matplotlib from scripts/install_deps.sh) even when another python3 comes first
+py=/usr/bin/python3; [[ -x $py ]] || py=python3
+"$py" benchmarks/scripts/report.py "${dbs[@]}" --out-md "$out/results.md" --out-dir "$out/images"
 lscpu | grep 'Model name' || true
