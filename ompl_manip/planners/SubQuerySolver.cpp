@@ -206,8 +206,15 @@ namespace ompl_manip
             return false;
         ++plannerCalls_;
         ob::PlannerPtr planner = allocateGeometricPlanner(plannerName_, si_);
+        // copy only the values that differ from a fresh instance's: a getter read before setup() may report a
+        // value its setter would take literally (OMPL 1.5's PRM reports max_nearest_neighbors = 0 until its
+        // connection strategy exists, and setting 0 leaves its roadmap without a single edge)
         for (const auto &p : prototype()->params().getParams())
-            planner->params().setParam(p.first, p.second->getValue());
+        {
+            const std::string value = p.second->getValue();
+            if (planner->params().hasParam(p.first) && planner->params().getParam(p.first)->getValue() != value)
+                planner->params().setParam(p.first, value);
+        }
         auto pdef = std::make_shared<ob::ProblemDefinition>(si_);
         const unsigned int n = si_->getStateDimension();
         ob::ScopedState<> s(si_), g(si_);

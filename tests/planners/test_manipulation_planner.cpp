@@ -425,3 +425,17 @@ TEST_F(PlannerTest, RoutingParametersAreCheckedAndDeclared)
     EXPECT_DOUBLE_EQ(setup.context()->resolution(), 0.001);
     expectValidSolution(setup);
 }
+
+// Roadmap sub-planners: every sub-query used to fail with PRM and LazyPRM (their max_nearest_neighbors read before
+// setup() is 0, and copying it onto the query's planner left its roadmap without edges)
+TEST_F(PlannerTest, RoadmapSubPlannersSolve)
+{
+    for (const char *name : {"PRM", "LazyPRM"})
+    {
+        ManipulationSetup setup(load("pick_place"));
+        setup.applyParameters({{"transit_planner", name}, {"transfer_planner", name}});
+        const RunResult r = solve(setup, 20.0);
+        ASSERT_EQ(r.status, ob::PlannerStatus::EXACT_SOLUTION) << name;
+        expectValidSolution(setup);
+    }
+}
