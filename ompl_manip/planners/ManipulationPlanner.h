@@ -45,8 +45,11 @@ namespace ompl_manip
         ABORT (MAX_NTRY expansion tries failed in a row: the graph is exhausted), EXACT_SOLUTION.
         Parameters (params()): max_ntry, max_nodes, in_gnp_bias, regrasp_ratio, existing_node_ratio, ik_retries,
         subquery_time, simplify_time, transit_planner, transfer_planner (+ "transit_planner." / "transfer_planner."
-        parameters of the selected planners), resolution, geodesic_step, use_visibility, expand_in_cgcp, remove_regrasps,
-        link_candidates, transfer_candidates, query_nodes. */
+        parameters of the selected planners), resolution (the solution's collision-checking step, rad/m),
+        explore_resolution (the exploration's), geodesic_step, use_visibility, expand_in_cgcp, remove_regrasps,
+        link_candidates, transfer_candidates, transfer_components, query_nodes, regrasp_cost, adaptive_strategy,
+        ik_seed_ratio, near_sample_ratio, near_sample_std, frontier_ratio, keep_frontier_regrasps. What each of the
+        additions to the paper does: docs/architecture.md, "The planner loop". */
     class ManipulationPlanner : public ompl::base::Planner
     {
     public:
