@@ -542,37 +542,6 @@ namespace ompl_manip
             return true;
         }
 
-        /** The PathGeometric of \e mp on the top-level space. A waypoint shared by a transit and a transfer is
-            represented at rest at the transit's placement, so that both motions it ends are recognized. */
-        std::shared_ptr<og::PathGeometric> toGeometric(const ManipulationPath &mp) const
-        {
-            const ob::SpaceInformationPtr &si = owner->getSpaceInformation();
-            auto pg = std::make_shared<og::PathGeometric>(si);
-            ob::State *st = si->allocState();
-            const std::size_t ns = mp.segments.size();
-            for (std::size_t s = 0; s < ns; ++s)
-            {
-                const PathSegment &seg = mp.segments[s];
-                const std::size_t nw = seg.waypoints.size();
-                // the first waypoint of a later segment was emitted as the last one of the previous segment
-                for (std::size_t i = (s == 0 ? 0 : 1); i < nw; ++i)
-                {
-                    const Eigen::VectorXd &q = seg.waypoints[i];
-                    if (seg.kind == PathSegment::Kind::Transit)
-                        space->setAtRest(st, q, seg.placement);
-                    else if (i == 0 && s > 0 && mp.segments[s - 1].kind == PathSegment::Kind::Transit)
-                        space->setAtRest(st, q, mp.segments[s - 1].placement);
-                    else if (i + 1 == nw && s + 1 < ns && mp.segments[s + 1].kind == PathSegment::Kind::Transit)
-                        space->setAtRest(st, q, mp.segments[s + 1].placement);
-                    else
-                        space->setAttached(st, q, seg.grasp);
-                    pg->append(st);
-                }
-            }
-            si->freeState(st);
-            return pg;
-        }
-
         /** Decodes a CS state at rest: joints and placement; false if not a valid state at rest at a placement. */
         bool decodeQueryState(const ob::State *s, Eigen::VectorXd &q, Placement &p) const
         {
@@ -659,20 +628,8 @@ namespace ompl_manip
                                      p->regraspCost = v;
                                  },
                                  [p] { return p->regraspCost; }, "0.:0.5:100.");
-        declareParameter<std::string>(params(), "transit_planner",
-                                      [this, p](std::string v) {
-                                          p->transit->setPlannerName(v);
-                                          params().include(p->transit->prototype()->params(), "transit_planner");
-                                      },
-                                      [p] { return p->transit->plannerName(); });
-        declareParameter<std::string>(params(), "transfer_planner",
-                                      [this, p](std::string v) {
-                                          p->transfer->setPlannerName(v);
-                                          params().include(p->transfer->prototype()->params(), "transfer_planner");
-                                      },
-                                      [p] { return p->transfer->plannerName(); });
-        params().include(I.transit->prototype()->params(), "transit_planner");
-        params().include(I.transfer->prototype()->params(), "transfer_planner");
+        I.transit->declarePlannerParameter(*this, "transit_planner");
+        I.transfer->declarePlannerParameter(*this, "transfer_planner");
 
         addPlannerProgressProperty("nodes INTEGER", [p] { return std::to_string(p->numNodes.load()); });
         addPlannerProgressProperty("components INTEGER", [p] { return std::to_string(p->numComponents.load()); });
@@ -807,7 +764,7 @@ namespace ompl_manip
             I.solution = std::move(path);
             st.regrasps = I.solution.numRegrasps();
             st.pathSegments = static_cast<unsigned int>(I.solution.segments.size());
-            pdef_->addSolutionPath(I.toGeometric(I.solution), false, 0.0, getName());
+            pdef_->addSolutionPath(toPathGeometric(si_, I.solution), false, 0.0, getName());
             status = ob::PlannerStatus::EXACT_SOLUTION;
         }
         st.timeTotal = ompl::time::seconds(ompl::time::now() - t0);

@@ -155,9 +155,9 @@ namespace ompl_manip
         bool keepFrontierRegrasps{true};
         double nearSampleStd{0.05};
         bool adaptiveStrategy{true};
-        // per strategy (in G∩P, regrasping, transfer): tries and successes of this graph, for adaptive_strategy
+        // per strategy (in G∩P, regrasping, transfer): successes and cost on this graph, for adaptive_strategy
         // cost: one per try plus one per sub-query that needed the planner (the straight line failed)
-        std::array<unsigned int, 3> strategyTries{{0, 0, 0}}, strategySuccesses{{0, 0, 0}}, strategyCost{{0, 0, 0}};
+        std::array<unsigned int, 3> strategySuccesses{{0, 0, 0}}, strategyCost{{0, 0, 0}};
 
         // progress and statistics
         std::atomic<unsigned int> nodes{0}, components{0}, manipulationPaths{0};
@@ -800,7 +800,6 @@ namespace ompl_manip
                 }
                 if (!stop())
                 {
-                    ++strategyTries[strategy];
                     strategyCost[strategy] += 1 + transit->plannerCalls() + transfer->plannerCalls() - calls0;
                     if (expanded)
                         ++strategySuccesses[strategy];
@@ -1269,41 +1268,6 @@ namespace ompl_manip
             return false;
         }
 
-        /** The PathGeometric of \e mp on the top-level space (boundary states take the at-rest representation). */
-        std::shared_ptr<og::PathGeometric> toGeometric(const ManipulationPath &mp) const
-        {
-            auto pg = std::make_shared<og::PathGeometric>(owner->getSpaceInformation());
-            ob::State *st = owner->getSpaceInformation()->allocState();
-            for (std::size_t s = 0; s < mp.segments.size(); ++s)
-            {
-                const PathSegment &seg = mp.segments[s];
-                for (std::size_t k = 0; k < seg.waypoints.size(); ++k)
-                {
-                    const bool boundaryStart = k == 0 && s > 0;
-                    const bool boundaryEnd = k + 1 == seg.waypoints.size() && s + 1 < mp.segments.size();
-                    if (boundaryStart)
-                    {
-                        // the previous segment emitted this waypoint; a transit replaces a transfer's state
-                        if (seg.kind == PathSegment::Kind::Transit)
-                        {
-                            space->setAtRest(st, seg.waypoints[k], seg.placement);
-                            owner->getSpaceInformation()->copyState(pg->getState(pg->getStateCount() - 1), st);
-                        }
-                        continue;
-                    }
-                    if (seg.kind == PathSegment::Kind::Transit)
-                        space->setAtRest(st, seg.waypoints[k], seg.placement);
-                    else if (boundaryEnd && mp.segments[s + 1].kind == PathSegment::Kind::Transit)
-                        space->setAtRest(st, seg.waypoints[k], mp.segments[s + 1].placement);
-                    else
-                        space->setAttached(st, seg.waypoints[k], seg.grasp);
-                    pg->append(st);
-                }
-            }
-            owner->getSpaceInformation()->freeState(st);
-            return pg;
-        }
-
         void resetGraph()
         {
             graph.reset(static_cast<int>(problem->grasps.size()), static_cast<int>(problem->placements.size()));
@@ -1312,7 +1276,6 @@ namespace ompl_manip
             solution = ManipulationPath();
             freeDataStates();
             triedPairs.clear();
-            strategyTries = {{0, 0, 0}};
             strategySuccesses = {{0, 0, 0}};
             strategyCost = {{0, 0, 0}};
             timeCGCP = 0.0;
@@ -1463,20 +1426,8 @@ namespace ompl_manip
                             p->regraspCost = v;
                         },
                         [p] { return p->regraspCost; }, "0.:0.5:100.");
-        declare<std::string>(params(), "transit_planner",
-                                  [this, p](const std::string &v) {
-                                      p->transit->setPlannerName(v);
-                                      params().include(p->transit->prototype()->params(), "transit_planner");
-                                  },
-                                  [p] { return p->transit->plannerName(); });
-        declare<std::string>(params(), "transfer_planner",
-                                  [this, p](const std::string &v) {
-                                      p->transfer->setPlannerName(v);
-                                      params().include(p->transfer->prototype()->params(), "transfer_planner");
-                                  },
-                                  [p] { return p->transfer->plannerName(); });
-        params().include(I.transit->prototype()->params(), "transit_planner");
-        params().include(I.transfer->prototype()->params(), "transfer_planner");
+        I.transit->declarePlannerParameter(*this, "transit_planner");
+        I.transfer->declarePlannerParameter(*this, "transfer_planner");
 
         addPlannerProgressProperty("nodes INTEGER", [p] { return std::to_string(p->nodes.load()); });
         addPlannerProgressProperty("components INTEGER", [p] { return std::to_string(p->components.load()); });
@@ -1619,7 +1570,7 @@ namespace ompl_manip
             I.solution = std::move(path);
             st.regrasps = I.solution.numRegrasps();
             st.pathSegments = static_cast<unsigned int>(I.solution.segments.size());
-            auto pg = I.toGeometric(I.solution);
+            auto pg = toPathGeometric(si_, I.solution);
             pdef_->addSolutionPath(pg, false, 0.0, getName());
             status = ob::PlannerStatus::EXACT_SOLUTION;
         }

@@ -174,6 +174,19 @@ namespace ompl_manip
         plannerName_ = name;
     }
 
+    void SubQuerySolver::declarePlannerParameter(ob::Planner &owner, const std::string &name)
+    {
+        ob::ParamSet &ps = owner.params();
+        ps.declareParam<std::string>(
+            name,
+            [this, &ps, name](const std::string &v) {
+                setPlannerName(v);
+                ps.include(prototype()->params(), name);
+            },
+            [this] { return plannerName_; });
+        ps.include(prototype()->params(), name);
+    }
+
     const ob::PlannerPtr &SubQuerySolver::prototype() const
     {
         return prototypes_.at(plannerName_);

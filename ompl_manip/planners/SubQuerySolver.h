@@ -35,6 +35,10 @@ namespace ompl_manip
         {
             return plannerName_;
         }
+        /** \brief Declares on \e owner's params() the parameter \e name that selects this solver's planner, and
+            includes the selected planner's parameters there as "name.PARAM" (again after each selection). The
+            solver must live as long as \e owner. */
+        void declarePlannerParameter(ompl::base::Planner &owner, const std::string &name);
         /** \brief The prototype of the selected planner (whose params() are copied onto each query's planner). */
         const ompl::base::PlannerPtr &prototype() const;
         /** \brief Maximum time of one planner query, seconds. */

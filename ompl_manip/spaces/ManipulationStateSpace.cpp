@@ -274,4 +274,32 @@ namespace ompl_manip
         si->setup();
         return si;
     }
+
+    std::shared_ptr<ompl::geometric::PathGeometric> toPathGeometric(const ompl::base::SpaceInformationPtr &si,
+                                                                    const ManipulationPath &mp)
+    {
+        const auto *space = si->getStateSpace()->as<ManipulationStateSpace>();
+        auto pg = std::make_shared<ompl::geometric::PathGeometric>(si);
+        ompl::base::State *st = si->allocState();
+        const std::size_t ns = mp.segments.size();
+        for (std::size_t s = 0; s < ns; ++s)
+        {
+            const PathSegment &seg = mp.segments[s];
+            const std::size_t nw = seg.waypoints.size();
+            // the first waypoint of a later segment was emitted as the last one of the previous segment
+            for (std::size_t i = (s == 0 ? 0 : 1); i < nw; ++i)
+            {
+                const Eigen::VectorXd &q = seg.waypoints[i];
+                if (seg.kind == PathSegment::Kind::Transit)
+                    space->setAtRest(st, q, seg.placement);
+                else if (i + 1 == nw && s + 1 < ns && mp.segments[s + 1].kind == PathSegment::Kind::Transit)
+                    space->setAtRest(st, q, mp.segments[s + 1].placement);
+                else
+                    space->setAttached(st, q, seg.grasp);
+                pg->append(st);
+            }
+        }
+        si->freeState(st);
+        return pg;
+    }
 }  // namespace ompl_manip

@@ -6,6 +6,8 @@
 #include <ompl/base/StateValidityChecker.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/spaces/SE3StateSpace.h>
+#include <ompl/geometric/PathGeometric.h>
+#include "ompl_manip/path/ManipulationPath.h"
 #include "ompl_manip/spaces/ManipulationContext.h"
 
 namespace ompl_manip
@@ -97,4 +99,11 @@ namespace ompl_manip
 
     /** \brief SpaceInformation on a ManipulationStateSpace with the mode-aware checker and motion validator set up. */
     ompl::base::SpaceInformationPtr createManipulationSpaceInformation(const ManipulationContext::ConstPtr &context);
+
+    /** \brief The states of \e path on the top-level space of \e si (a ManipulationStateSpace): one state per
+        waypoint, the waypoint shared by two segments once; a state where the object rests (in a transit, or at a
+        transfer's end next to a transit) takes the at-rest representation at that transit's placement, the others
+        the attached one at the transfer's grasp. */
+    std::shared_ptr<ompl::geometric::PathGeometric> toPathGeometric(const ompl::base::SpaceInformationPtr &si,
+                                                                    const ManipulationPath &path);
 }  // namespace ompl_manip
