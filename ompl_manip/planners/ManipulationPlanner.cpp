@@ -152,6 +152,7 @@ namespace ompl_manip
         double ikSeedRatio{0.5};
         double nearSampleRatio{0.3};
         double frontierRatio{0.8};
+        double axisWalkRatio{0.5};
         bool keepFrontierRegrasps{true};
         double nearSampleStd{0.05};
         bool adaptiveStrategy{true};
@@ -560,8 +561,23 @@ namespace ompl_manip
             const Eigen::VectorXd x0 = sp->pack(nf.q, nf.grasp, nf.placement);
             // towards a random grasp and placement with the node's joints: the projection moves the joints only as
             // the object requires (random joints would mostly walk the arm into the nearest obstacle)
-            Eigen::VectorXd target = sp->sampleAmbient(*rng);
-            target.head(ctx->dimension()) = nf.q;
+            // or (axis_walk_ratio) towards the node's own state with one grasp or placement coordinate redrawn: a
+            // walk that moves the object (or the grasp) in one direction only, e.g. the bar slid along the cage,
+            // where a random direction would soon turn it into a wall
+            Eigen::VectorXd target;
+            const int nq = static_cast<int>(ctx->dimension());
+            const int dim = static_cast<int>(sp->ambientDimension());
+            if (rng->uniform01() < axisWalkRatio && dim > nq)
+            {
+                target = x0;
+                const int i = rng->uniformInt(nq, dim - 1);
+                target[i] = sp->sampleCoordinate(i, *rng);
+            }
+            else
+            {
+                target = sp->sampleAmbient(*rng);
+                target.head(nq) = nf.q;
+            }
             std::vector<Eigen::VectorXd> geo;
             sp->extend(x0, target, geo);
             if (geo.size() < 2 || !sp->isValid(geo.back()))
@@ -571,7 +587,6 @@ namespace ompl_manip
             edge = ManipulationEdge();
             edge.b = from;
             edge.kind = ManipulationEdgeKind::CGCP;
-            const int nq = static_cast<int>(ctx->dimension());
             for (std::size_t i = 1; i < geo.size(); ++i)
                 edge.length += (geo[i].head(nq) - geo[i - 1].head(nq)).norm();
             std::reverse(geo.begin(), geo.end());  // the edge goes from N1 (edge.a, set when added) to the node
@@ -1356,6 +1371,7 @@ namespace ompl_manip
         declareRatio("ik_seed_ratio", &p->ikSeedRatio);
         declareRatio("near_sample_ratio", &p->nearSampleRatio);
         declareRatio("frontier_ratio", &p->frontierRatio);
+        declareRatio("axis_walk_ratio", &p->axisWalkRatio);
         declare<double>(params(), "near_sample_std",
                         [p](double v) {
                             if (!(v > 0.0) || !std::isfinite(v))

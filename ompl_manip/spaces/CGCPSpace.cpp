@@ -314,11 +314,17 @@ namespace ompl_manip
 
     Eigen::VectorXd CGCPSpace::sampleAmbient(ompl::RNG &rng) const
     {
-        const ob::RealVectorBounds &b = ambient_->getBounds();
         Eigen::VectorXd x(dim_);
         for (int i = 0; i < dim_; ++i)
-            x[i] = b.low[i] < b.high[i] ? rng.uniformReal(b.low[i], b.high[i]) : b.low[i];
+            x[i] = sampleCoordinate(i, rng);
         return x;
+    }
+
+    double CGCPSpace::sampleCoordinate(int i, ompl::RNG &rng) const
+    {
+        const ob::RealVectorBounds &b = ambient_->getBounds();
+        const auto k = static_cast<std::size_t>(i);
+        return b.low[k] < b.high[k] ? rng.uniformReal(b.low[k], b.high[k]) : b.low[k];
     }
 
     void CGCPSpace::setDelta(double delta)

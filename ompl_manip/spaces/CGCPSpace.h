@@ -118,6 +118,8 @@ namespace ompl_manip
         /** \brief A random ambient vector: joints, grasp parameters and placement uniform in their bounds (not on
             the manifold). */
         Eigen::VectorXd sampleAmbient(ompl::RNG &rng) const;
+        /** \brief Coordinate \e i of the ambient vector drawn uniformly in its bounds. */
+        double sampleCoordinate(int i, ompl::RNG &rng) const;
 
         /** \brief Geodesic step (ambient distance) and maximum ratio path length / distance. */
         void setDelta(double delta);
