@@ -123,6 +123,7 @@ namespace ompl_manip
         int startNode{-1}, goalNode{-1};
         std::vector<std::vector<CGCPSpace::Ptr>> pairSpaces;  // [class][region], null if degenerate
         std::unique_ptr<SubQuerySolver> transit, transfer;
+        std::shared_ptr<SubQueryBudget> budget{std::make_shared<SubQueryBudget>()};
         ManipulationPath solution;
         const ob::PlannerTerminationCondition *ptc{nullptr};
 
@@ -237,6 +238,14 @@ namespace ompl_manip
         }
 
         /** A CG∩CP node drawn uniformly in a component drawn uniformly among those with CG∩CP nodes; -1 if none. */
+        /** A fresh RNG (seeded by OMPL's seed sequence), also drawn by the sub-query budget. */
+        void resetRng()
+        {
+            rng = std::make_unique<ompl::RNG>();
+            transit->setBudget(budget, rng.get());
+            transfer->setBudget(budget, rng.get());
+        }
+
         int nodeOfRandomComponent()
         {
             std::map<int, std::vector<int>> byComponent;
@@ -353,19 +362,25 @@ namespace ompl_manip
                 std::vector<Eigen::VectorXd> geo;
                 if (sp->connect(xn, pack(graph.node(c.second)), &geo))
                 {
-                    edge = ManipulationEdge();
-                    edge.b = c.second;
-                    edge.kind = ManipulationEdgeKind::CGCP;
-                    double len = 0.0;
-                    const int nq = static_cast<int>(ctx->dimension());
-                    for (std::size_t i = 1; i < geo.size(); ++i)
-                        len += (geo[i].head(nq) - geo[i - 1].head(nq)).norm();
-                    edge.length = len;
-                    edge.cgcp = std::move(geo);
+                    edge = cgcpEdge(c.second, std::move(geo));
                     return true;
                 }
             }
             return false;
+        }
+
+        /** A CG∩CP edge to node \e b along the ambient states \e geo (from the edge's a, set when it is added, to
+            b); its length is the joint-space length of the states. */
+        ManipulationEdge cgcpEdge(int b, std::vector<Eigen::VectorXd> geo) const
+        {
+            ManipulationEdge edge;
+            edge.b = b;
+            edge.kind = ManipulationEdgeKind::CGCP;
+            const int nq = static_cast<int>(ctx->dimension());
+            for (std::size_t i = 1; i < geo.size(); ++i)
+                edge.length += (geo[i].head(nq) - geo[i - 1].head(nq)).norm();
+            edge.cgcp = std::move(geo);
+            return edge;
         }
 
         /** Adds node \e n with its \e links (edge.b set, edge.a filled here); returns the node index. */
@@ -584,13 +599,8 @@ namespace ompl_manip
                 return false;
             n1.kind = ManipulationNode::Kind::CGCP;
             sp->unpack(geo.back(), n1.q, n1.grasp, n1.placement);
-            edge = ManipulationEdge();
-            edge.b = from;
-            edge.kind = ManipulationEdgeKind::CGCP;
-            for (std::size_t i = 1; i < geo.size(); ++i)
-                edge.length += (geo[i].head(nq) - geo[i - 1].head(nq)).norm();
             std::reverse(geo.begin(), geo.end());  // the edge goes from N1 (edge.a, set when added) to the node
-            edge.cgcp = std::move(geo);
+            edge = cgcpEdge(from, std::move(geo));
             return true;
         }
 
@@ -650,15 +660,17 @@ namespace ompl_manip
             return false;
         }
 
-        /** REGRASP_IN_GnP (Figure 6): whether N1 and N2 (same placement) are linked by a CG∩CP path. */
-        bool regraspInGnP(const ManipulationNode &n1, const ManipulationNode &n2)
+        /** REGRASP_IN_GnP (Figure 6): whether N1 and N2 (same placement) are linked by a CG∩CP path (its ambient
+            states from N1 to N2 in \e path, if given). */
+        bool regraspInGnP(const ManipulationNode &n1, const ManipulationNode &n2,
+                          std::vector<Eigen::VectorXd> *path = nullptr)
         {
             if (!expandInCGCP || n1.grasp.graspClass != n2.grasp.graspClass)
                 return false;
             ScopedTimer timer(timeCGCP);
             const CGCPSpace *sp = pairSpace(n1.grasp.graspClass, n1.placement.region);
             return sp->connect(sp->pack(n1.q, n1.grasp, n1.placement), sp->pack(n2.q, n2.grasp, n2.placement),
-                               nullptr);
+                               path);
         }
 
         /** EXPAND_USING_REGRASPING (Figure 6). */
@@ -670,8 +682,22 @@ namespace ompl_manip
             bool n1IsFrontier = false;
             if (!sameplacementNodes(n1Index, n1, n2, n1Links, n1IsFrontier))
                 return false;
-            if (regraspInGnP(n1, n2))
-                return false;
+            const bool keepFrontier = n1IsFrontier && keepFrontierRegrasps;
+            std::vector<Eigen::VectorXd> geo;
+            if (regraspInGnP(n1, n2, keepFrontier ? &geo : nullptr))
+            {
+                if (!keepFrontier)
+                    return false;
+                // no regrasp is needed between them, but the frontier state is kept with N2 (linked along CG∩CP):
+                // its component now reaches further (in the cage: the bar slid further out, the gripper elsewhere
+                // in the slot), and the next walks continue from there
+                const int i1 = addNodeWithEdges(n1, std::move(n1Links));
+                std::reverse(geo.begin(), geo.end());
+                std::vector<ManipulationEdge> e;
+                e.push_back(cgcpEdge(i1, std::move(geo)));
+                addNodeWithEdges(n2, std::move(e));
+                return true;
+            }
             std::vector<Eigen::VectorXd> path;
             if (!transitPath(n1.q, n2.q, n1.placement, path))
                 return false;
@@ -1342,7 +1368,7 @@ namespace ompl_manip
         // a fifth of the independent validator's default step (PathValidatorOptions::resolution = 0.005), so that
         // the validator's samples, which fall between ours, rarely find grazing contacts we stepped over
         I.ctx->setResolution(0.001);
-        I.rng = std::make_unique<ompl::RNG>();
+        I.resetRng();
         I.graph.reset(static_cast<int>(I.problem->grasps.size()), static_cast<int>(I.problem->placements.size()));
 
         specs_.approximateSolutions = false;
@@ -1388,6 +1414,12 @@ namespace ompl_manip
                                  p->transfer->setTimeLimit(v);
                              },
                              [p] { return p->transit->timeLimit(); }, "0.01:0.01:10.");
+        declare<double>(params(), "subquery_budget_factor", [p](double v) { p->budget->setFactor(v); },
+                        [p] { return p->budget->factor(); }, "0.:0.5:100.");
+        declare<double>(params(), "subquery_min_time", [p](double v) { p->budget->setMinTime(v); },
+                        [p] { return p->budget->minTime(); }, "0.001:0.001:10.");
+        declare<double>(params(), "subquery_full_ratio", [p](double v) { p->budget->setFullRatio(v); },
+                        [p] { return p->budget->fullRatio(); }, "0.:0.05:1.");
         declare<double>(params(), "simplify_time", [p](double v) { p->simplifyTime = std::max(0.0, v); },
                              [p] { return p->simplifyTime; }, "0.:0.01:10.");
         declare<double>(params(), "resolution",
@@ -1487,7 +1519,8 @@ namespace ompl_manip
     {
         Planner::clear();
         impl_->resetGraph();
-        impl_->rng = std::make_unique<ompl::RNG>();
+        impl_->resetRng();
+        impl_->budget->clear();
         std::lock_guard<std::mutex> lock(impl_->statsMutex);
         impl_->stats = ManipulationStatistics();
     }
@@ -1542,7 +1575,7 @@ namespace ompl_manip
         if (!I.graphInitialized || !sameQuery(I.graph.node(I.startNode), s))
         {
             if (!I.graphInitialized && I.graph.numNodes() == 0)
-                I.rng = std::make_unique<ompl::RNG>();
+                I.resetRng();
             I.startNode = I.graph.addNode(s);
         }
         if (!I.graphInitialized || !sameQuery(I.graph.node(I.goalNode), g))

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "ompl_manip/planners/SubQuerySolver.h"
 #include <algorithm>
+#include <cmath>
 #include <ompl/base/MotionValidator.h>
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
@@ -26,6 +27,7 @@
 #include <ompl/geometric/planners/rrt/TRRT.h>
 #include <ompl/geometric/planners/sbl/SBL.h>
 #include <ompl/geometric/planners/stride/STRIDE.h>
+#include <ompl/util/Time.h>
 #include "ompl_manip/util/Exception.h"
 
 namespace ob = ompl::base;
@@ -187,6 +189,46 @@ namespace ompl_manip
         ps.include(prototype()->params(), name);
     }
 
+    void SubQueryBudget::setFactor(double f)
+    {
+        if (!(f >= 0.0) || !std::isfinite(f))
+            throw Exception("SubQueryBudget: factor must be a finite number >= 0, got " + std::to_string(f));
+        factor_ = f;
+    }
+
+    void SubQueryBudget::setMinTime(double seconds)
+    {
+        if (!(seconds > 0.0) || !std::isfinite(seconds))
+            throw Exception("SubQueryBudget: minimum time must be a positive number of seconds, got " +
+                            std::to_string(seconds));
+        minTime_ = seconds;
+    }
+
+    void SubQueryBudget::setFullRatio(double r)
+    {
+        if (!(r >= 0.0 && r <= 1.0))
+            throw Exception("SubQueryBudget: full-budget ratio must be in [0, 1], got " + std::to_string(r));
+        fullRatio_ = r;
+    }
+
+    double SubQueryBudget::budget(double limit, ompl::RNG &rng) const
+    {
+        if (factor_ <= 0.0 || times_.size() < minSamples_)
+            return limit;
+        // drawn before the quantile so that the number of RNG draws does not depend on the recorded times
+        if (rng.uniform01() < fullRatio_)
+            return limit;
+        std::vector<double> t = times_;
+        const auto k = static_cast<std::size_t>(0.9 * static_cast<double>(t.size() - 1));
+        std::nth_element(t.begin(), t.begin() + static_cast<std::ptrdiff_t>(k), t.end());
+        return std::min(limit, std::max(minTime_, factor_ * t[k]));
+    }
+
+    void SubQueryBudget::record(double seconds)
+    {
+        times_.push_back(seconds);
+    }
+
     const ob::PlannerPtr &SubQuerySolver::prototype() const
     {
         return prototypes_.at(plannerName_);
@@ -238,12 +280,17 @@ namespace ompl_manip
         }
         pdef->setStartAndGoalStates(s, g);
         planner->setProblemDefinition(pdef);
+        const double limit =
+            budget_ != nullptr && budgetRng_ != nullptr ? budget_->budget(timeLimit_, *budgetRng_) : timeLimit_;
+        const ompl::time::point start = ompl::time::now();
         planner->setup();
-        const ob::PlannerTerminationCondition timed = ob::timedPlannerTerminationCondition(timeLimit_);
+        const ob::PlannerTerminationCondition timed = ob::timedPlannerTerminationCondition(limit);
         const ob::PlannerStatus st =
             planner->solve(outer != nullptr ? ob::plannerOrTerminationCondition(*outer, timed) : timed);
         if (st != ob::PlannerStatus::EXACT_SOLUTION)
             return false;
+        if (budget_ != nullptr)
+            budget_->record(ompl::time::seconds(ompl::time::now() - start));
         const auto *pg = pdef->getSolutionPath()->as<og::PathGeometric>();
         path.reserve(pg->getStateCount());
         for (std::size_t k = 0; k < pg->getStateCount(); ++k)

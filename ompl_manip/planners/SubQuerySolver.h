@@ -7,6 +7,7 @@
 #include <vector>
 #include <ompl/base/Planner.h>
 #include <ompl/base/SpaceInformation.h>
+#include <ompl/util/RandomNumbers.h>
 #include "ompl_manip/spaces/ManipulationContext.h"
 
 namespace ompl_manip
@@ -18,6 +19,51 @@ namespace ompl_manip
 
     /** \brief Names accepted by allocateGeometricPlanner(). */
     const std::vector<std::string> &geometricPlannerNames();
+
+    /** \brief Adaptive time budget of planner sub-queries, shared by the solvers of one planner (transit and
+        transfer). Successful planner queries (straight-line successes excluded) record their planning time; once
+        minSamples() of them exist, a query gets min(limit, max(minTime(), factor() * q)) with q the 90 % quantile of
+        the recorded times, except a fraction fullRatio() of queries (drawn with the given RNG, so a seeded run is
+        reproducible) that get the whole limit. Rationale: in every problem measured, successful sub-queries take a
+        few milliseconds while failing ones (mostly infeasible: a transfer the object cannot make) burn their whole
+        budget; the full-budget draws keep hard but feasible queries possible. factor() = 0 disables it. */
+    class SubQueryBudget
+    {
+    public:
+        void setFactor(double f);
+        double factor() const
+        {
+            return factor_;
+        }
+        void setMinTime(double seconds);
+        double minTime() const
+        {
+            return minTime_;
+        }
+        void setFullRatio(double r);
+        double fullRatio() const
+        {
+            return fullRatio_;
+        }
+        unsigned int minSamples() const
+        {
+            return minSamples_;
+        }
+        /** \brief The budget of the next query whose fixed limit is \e limit (seconds). */
+        double budget(double limit, ompl::RNG &rng) const;
+        /** \brief Records the planning time of a successful query. */
+        void record(double seconds);
+        /** \brief Forgets the recorded times (a new problem). */
+        void clear()
+        {
+            times_.clear();
+        }
+
+    private:
+        double factor_{4.0}, minTime_{0.01}, fullRatio_{0.2};
+        unsigned int minSamples_{5};
+        std::vector<double> times_;
+    };
 
     /** \brief Transit or transfer sub-query solver on the group's joint space with the object in a fixed
         ObjectState (at rest at a placement, or attached at a grasp). Tries the straight joint-space motion first,
@@ -47,6 +93,12 @@ namespace ompl_manip
         {
             return timeLimit_;
         }
+        /** \brief Uses \e budget (null: none) for the planner's time, drawing with \e rng (must outlive the solver). */
+        void setBudget(std::shared_ptr<SubQueryBudget> budget, ompl::RNG *rng)
+        {
+            budget_ = std::move(budget);
+            budgetRng_ = rng;
+        }
         /** \brief Time spent shortcutting one result, seconds (0: no simplification). */
         void setSimplifyTime(double seconds)
         {
@@ -58,7 +110,7 @@ namespace ompl_manip
         }
 
         /** \brief Joint-space path from \e a to \e b (both included) collision-free with \e object, checked at the
-            context's resolution. The planner stops after timeLimit() or when \e outer (if not null) becomes true. */
+            context's resolution. The planner stops after timeLimit() (or the budget's share of it) or when \e outer (if not null) becomes true. */
         bool solve(const Eigen::VectorXd &a, const Eigen::VectorXd &b, const ObjectState &object,
                    std::vector<Eigen::VectorXd> &path, const ompl::base::PlannerTerminationCondition *outer = nullptr);
         /** \brief Shortcuts \e path (endpoints kept) for at most \e seconds with \e object. */
@@ -86,6 +138,8 @@ namespace ompl_manip
         std::shared_ptr<ObjectState> object_;
         std::string plannerName_;
         std::map<std::string, ompl::base::PlannerPtr> prototypes_;
+        std::shared_ptr<SubQueryBudget> budget_;
+        ompl::RNG *budgetRng_{nullptr};
         double timeLimit_{0.5};
         double simplifyTime_{0.05};
         unsigned int plannerCalls_{0}, straightLines_{0};
