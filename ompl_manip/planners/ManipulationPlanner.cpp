@@ -123,7 +123,14 @@ namespace ompl_manip
         int startNode{-1}, goalNode{-1};
         std::vector<std::vector<CGCPSpace::Ptr>> pairSpaces;  // [class][region], null if degenerate
         std::unique_ptr<SubQuerySolver> transit, transfer;
-        std::shared_ptr<SubQueryBudget> budget{std::make_shared<SubQueryBudget>()};
+        // one budget per kind: transits (a mobile base driving around) may need far more time than transfers
+        // (pooled while one kind has too few successes)
+        std::shared_ptr<SubQueryBudget> pooledBudget{std::make_shared<SubQueryBudget>()},
+            transitBudget{std::make_shared<SubQueryBudget>()}, transferBudget{std::make_shared<SubQueryBudget>()};
+        std::array<SubQueryBudget *, 3> budgets() const
+        {
+            return {{pooledBudget.get(), transitBudget.get(), transferBudget.get()}};
+        }
         ManipulationPath solution;
         const ob::PlannerTerminationCondition *ptc{nullptr};
 
@@ -242,8 +249,8 @@ namespace ompl_manip
         void resetRng()
         {
             rng = std::make_unique<ompl::RNG>();
-            transit->setBudget(budget, rng.get());
-            transfer->setBudget(budget, rng.get());
+            transit->setBudget(transitBudget, rng.get());
+            transfer->setBudget(transferBudget, rng.get());
         }
 
         int nodeOfRandomComponent()
@@ -1368,6 +1375,8 @@ namespace ompl_manip
         // a fifth of the independent validator's default step (PathValidatorOptions::resolution = 0.005), so that
         // the validator's samples, which fall between ours, rarely find grazing contacts we stepped over
         I.ctx->setResolution(0.001);
+        I.transitBudget->setPooled(I.pooledBudget);
+        I.transferBudget->setPooled(I.pooledBudget);
         I.resetRng();
         I.graph.reset(static_cast<int>(I.problem->grasps.size()), static_cast<int>(I.problem->placements.size()));
 
@@ -1414,12 +1423,24 @@ namespace ompl_manip
                                  p->transfer->setTimeLimit(v);
                              },
                              [p] { return p->transit->timeLimit(); }, "0.01:0.01:10.");
-        declare<double>(params(), "subquery_budget_factor", [p](double v) { p->budget->setFactor(v); },
-                        [p] { return p->budget->factor(); }, "0.:0.5:100.");
-        declare<double>(params(), "subquery_min_time", [p](double v) { p->budget->setMinTime(v); },
-                        [p] { return p->budget->minTime(); }, "0.001:0.001:10.");
-        declare<double>(params(), "subquery_full_ratio", [p](double v) { p->budget->setFullRatio(v); },
-                        [p] { return p->budget->fullRatio(); }, "0.:0.05:1.");
+        declare<double>(params(), "subquery_budget_factor",
+                        [p](double v) {
+                            for (SubQueryBudget *b : p->budgets())
+                                b->setFactor(v);
+                        },
+                        [p] { return p->transitBudget->factor(); }, "0.:0.5:100.");
+        declare<double>(params(), "subquery_min_time",
+                        [p](double v) {
+                            for (SubQueryBudget *b : p->budgets())
+                                b->setMinTime(v);
+                        },
+                        [p] { return p->transitBudget->minTime(); }, "0.001:0.001:10.");
+        declare<double>(params(), "subquery_full_ratio",
+                        [p](double v) {
+                            for (SubQueryBudget *b : p->budgets())
+                                b->setFullRatio(v);
+                        },
+                        [p] { return p->transitBudget->fullRatio(); }, "0.:0.05:1.");
         declare<double>(params(), "simplify_time", [p](double v) { p->simplifyTime = std::max(0.0, v); },
                              [p] { return p->simplifyTime; }, "0.:0.01:10.");
         declare<double>(params(), "resolution",
@@ -1520,7 +1541,8 @@ namespace ompl_manip
         Planner::clear();
         impl_->resetGraph();
         impl_->resetRng();
-        impl_->budget->clear();
+        for (SubQueryBudget *b : impl_->budgets())
+            b->clear();
         std::lock_guard<std::mutex> lock(impl_->statsMutex);
         impl_->stats = ManipulationStatistics();
     }

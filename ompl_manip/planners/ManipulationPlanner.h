@@ -48,7 +48,8 @@ namespace ompl_manip
         parameters of the selected planners), resolution (the solution's collision-checking step, rad/m),
         explore_resolution (the exploration's), geodesic_step, use_visibility, expand_in_cgcp, remove_regrasps,
         link_candidates, transfer_candidates, transfer_components, query_nodes, regrasp_cost, adaptive_strategy,
-        ik_seed_ratio, near_sample_ratio, near_sample_std, frontier_ratio, keep_frontier_regrasps. What each of the
+        ik_seed_ratio, near_sample_ratio, near_sample_std, frontier_ratio, keep_frontier_regrasps, axis_walk_ratio,
+        subquery_budget_factor, subquery_min_time, subquery_full_ratio. What each of the
         additions to the paper does: docs/architecture.md, "The planner loop". */
     class ManipulationPlanner : public ompl::base::Planner
     {

@@ -213,8 +213,10 @@ namespace ompl_manip
 
     double SubQueryBudget::budget(double limit, ompl::RNG &rng) const
     {
-        if (factor_ <= 0.0 || times_.size() < minSamples_)
+        if (factor_ <= 0.0)
             return limit;
+        if (times_.size() < minSamples_)
+            return pooled_ != nullptr ? pooled_->budget(limit, rng) : limit;
         // drawn before the quantile so that the number of RNG draws does not depend on the recorded times
         if (rng.uniform01() < fullRatio_)
             return limit;
@@ -227,6 +229,8 @@ namespace ompl_manip
     void SubQueryBudget::record(double seconds)
     {
         times_.push_back(seconds);
+        if (pooled_ != nullptr)
+            pooled_->record(seconds);
     }
 
     const ob::PlannerPtr &SubQuerySolver::prototype() const

@@ -20,8 +20,8 @@ namespace ompl_manip
     /** \brief Names accepted by allocateGeometricPlanner(). */
     const std::vector<std::string> &geometricPlannerNames();
 
-    /** \brief Adaptive time budget of planner sub-queries, shared by the solvers of one planner (transit and
-        transfer). Successful planner queries (straight-line successes excluded) record their planning time; once
+    /** \brief Adaptive time budget of planner sub-queries (ManipulationPlanner gives its transit solver one and its
+        transfer solver another). Successful planner queries (straight-line successes excluded) record their planning time; once
         minSamples() of them exist, a query gets min(limit, max(minTime(), factor() * q)) with q the 90 % quantile of
         the recorded times, except a fraction fullRatio() of queries (drawn with the given RNG, so a seeded run is
         reproducible) that get the whole limit. Rationale: in every problem measured, successful sub-queries take a
@@ -49,20 +49,29 @@ namespace ompl_manip
         {
             return minSamples_;
         }
+        /** \brief Also records into \e pooled, and uses its times while this one has fewer than minSamples() (e.g.
+            transfers that are all straight lines use the transits' times). */
+        void setPooled(std::shared_ptr<SubQueryBudget> pooled)
+        {
+            pooled_ = std::move(pooled);
+        }
         /** \brief The budget of the next query whose fixed limit is \e limit (seconds). */
         double budget(double limit, ompl::RNG &rng) const;
         /** \brief Records the planning time of a successful query. */
         void record(double seconds);
-        /** \brief Forgets the recorded times (a new problem). */
+        /** \brief Forgets the recorded times (a new problem), also the pooled ones. */
         void clear()
         {
             times_.clear();
+            if (pooled_ != nullptr)
+                pooled_->clear();
         }
 
     private:
         double factor_{4.0}, minTime_{0.01}, fullRatio_{0.2};
         unsigned int minSamples_{5};
         std::vector<double> times_;
+        std::shared_ptr<SubQueryBudget> pooled_;
     };
 
     /** \brief Transit or transfer sub-query solver on the group's joint space with the object in a fixed

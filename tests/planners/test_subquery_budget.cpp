@@ -1,0 +1,118 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// SubQueryBudget: the adaptive sub-query time budget (closed-form values, the full-budget draws, pooling, errors).
+#include <gtest/gtest.h>
+#include <limits>
+#include <memory>
+#include <string>
+#include <ompl/util/RandomNumbers.h>
+#include "ompl_manip/planners/SubQuerySolver.h"
+#include "ompl_manip/util/Exception.h"
+
+using ompl_manip::SubQueryBudget;
+
+namespace
+{
+    /** Records 0.001, 0.002, ..., n * 0.001 s (shuffled order does not matter: inserted descending). */
+    void recordRamp(SubQueryBudget &b, int n)
+    {
+        for (int i = n; i >= 1; --i)
+            b.record(0.001 * i);
+    }
+}  // namespace
+
+TEST(SubQueryBudget, FullLimitUntilEnoughSuccesses)
+{
+    SubQueryBudget b;
+    b.setFullRatio(0.0);
+    ompl::RNG rng(7);
+    recordRamp(b, static_cast<int>(b.minSamples()) - 1);
+    EXPECT_DOUBLE_EQ(b.budget(0.1, rng), 0.1);
+    b.record(0.001);
+    EXPECT_LT(b.budget(0.1, rng), 0.1);
+}
+
+TEST(SubQueryBudget, FactorTimesNinetyPercentQuantileClamped)
+{
+    SubQueryBudget b;
+    b.setFullRatio(0.0);
+    b.setFactor(2.0);
+    b.setMinTime(0.001);
+    ompl::RNG rng(7);
+    recordRamp(b, 11);  // 1..11 ms: index floor(0.9 * 10) = 9 of the sorted times is 10 ms
+    EXPECT_NEAR(b.budget(1.0, rng), 2.0 * 0.010, 1e-12);
+    EXPECT_DOUBLE_EQ(b.budget(0.015, rng), 0.015);  // never above the limit
+    b.setMinTime(0.05);
+    EXPECT_DOUBLE_EQ(b.budget(1.0, rng), 0.05);  // never below the minimum
+    b.setFactor(0.0);                            // disabled
+    EXPECT_DOUBLE_EQ(b.budget(1.0, rng), 1.0);
+    b.clear();
+    b.setFactor(2.0);
+    EXPECT_DOUBLE_EQ(b.budget(1.0, rng), 1.0);  // forgotten
+}
+
+TEST(SubQueryBudget, FullRatioDrawsTheWholeLimit)
+{
+    SubQueryBudget b;
+    b.setFactor(1.0);
+    b.setMinTime(0.001);
+    recordRamp(b, 20);
+    ompl::RNG rng(3);
+    b.setFullRatio(1.0);
+    for (int i = 0; i < 20; ++i)
+        EXPECT_DOUBLE_EQ(b.budget(0.1, rng), 0.1);
+    b.setFullRatio(0.25);
+    int full = 0;
+    const int n = 4000;
+    for (int i = 0; i < n; ++i)
+        full += b.budget(0.1, rng) == 0.1 ? 1 : 0;
+    // binomial(4000, 0.25): mean 1000, standard deviation 27; 6 sigma
+    EXPECT_NEAR(full, 1000, 165);
+    // the same seed draws the same budgets
+    ompl::RNG r1(11), r2(11);
+    for (int i = 0; i < 50; ++i)
+        EXPECT_EQ(b.budget(0.1, r1), b.budget(0.1, r2));
+}
+
+TEST(SubQueryBudget, PooledTimesUntilOwnAreEnough)
+{
+    auto pooled = std::make_shared<SubQueryBudget>();
+    SubQueryBudget transit, transfer;
+    for (SubQueryBudget *b : {pooled.get(), &transit, &transfer})
+    {
+        b->setFullRatio(0.0);
+        b->setFactor(1.0);
+        b->setMinTime(0.001);
+    }
+    transit.setPooled(pooled);
+    transfer.setPooled(pooled);
+    ompl::RNG rng(5);
+    for (int i = 0; i < 10; ++i)
+        transit.record(0.02);  // also recorded in the pool
+    EXPECT_NEAR(transit.budget(1.0, rng), 0.02, 1e-12);
+    EXPECT_NEAR(transfer.budget(1.0, rng), 0.02, 1e-12);  // no transfer success yet: the pool's times
+    for (int i = 0; i < 10; ++i)
+        transfer.record(0.004);
+    EXPECT_NEAR(transfer.budget(1.0, rng), 0.004, 1e-12);  // its own
+    EXPECT_NEAR(transit.budget(1.0, rng), 0.02, 1e-12);
+}
+
+TEST(SubQueryBudget, BadValuesRejectedWithTheirName)
+{
+    SubQueryBudget b;
+    try
+    {
+        b.setFactor(-1.0);
+        FAIL() << "negative factor accepted";
+    }
+    catch (const ompl_manip::Exception &e)
+    {
+        EXPECT_NE(std::string(e.what()).find("factor must be a finite number >= 0, got -1"), std::string::npos)
+            << e.what();
+    }
+    EXPECT_THROW(b.setFactor(std::numeric_limits<double>::quiet_NaN()), ompl_manip::Exception);
+    EXPECT_THROW(b.setMinTime(0.0), ompl_manip::Exception);
+    EXPECT_THROW(b.setMinTime(std::numeric_limits<double>::infinity()), ompl_manip::Exception);
+    EXPECT_THROW(b.setFullRatio(1.5), ompl_manip::Exception);
+    EXPECT_THROW(b.setFullRatio(std::numeric_limits<double>::quiet_NaN()), ompl_manip::Exception);
+    EXPECT_DOUBLE_EQ(b.factor(), 4.0);  // unchanged by the rejected values
+}
