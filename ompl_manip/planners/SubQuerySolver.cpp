@@ -258,6 +258,8 @@ namespace ompl_manip
         if (c.collision().motionValid(c.data(), a, b, object, c.resolution()))
         {
             ++straightLines_;
+            if (budget_ != nullptr)
+                budget_->record(0.0);  // a success that needed no planning time
             path = {a, b};
             return true;
         }

@@ -21,8 +21,9 @@ namespace ompl_manip
     const std::vector<std::string> &geometricPlannerNames();
 
     /** \brief Adaptive time budget of planner sub-queries (ManipulationPlanner gives its transit solver one and its
-        transfer solver another). Successful planner queries (straight-line successes excluded) record their planning time; once
-        minSamples() of them exist, a query gets min(limit, max(minTime(), factor() * q)) with q the 90 % quantile of
+        transfer solver another). Successful queries record their planning time (straight-line successes
+        0 s: where nearly every feasible transfer is a straight line, as on MobM, planner transfers mostly fail);
+        once minSamples() of them exist, a query gets min(limit, max(minTime(), factor() * q)) with q the 90 % quantile of
         the recorded times, except a fraction fullRatio() of queries (drawn with the given RNG, so a seeded run is
         reproducible) that get the whole limit. Rationale: in every problem measured, successful sub-queries take a
         few milliseconds while failing ones (mostly infeasible: a transfer the object cannot make) burn their whole
