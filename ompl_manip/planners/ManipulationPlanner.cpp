@@ -244,7 +244,6 @@ namespace ompl_manip
             return false;
         }
 
-        /** A CG∩CP node drawn uniformly in a component drawn uniformly among those with CG∩CP nodes; -1 if none. */
         /** A fresh RNG (seeded by OMPL's seed sequence), also drawn by the sub-query budget. */
         void resetRng()
         {
@@ -253,6 +252,7 @@ namespace ompl_manip
             transfer->setBudget(transferBudget, rng.get());
         }
 
+        /** A CG∩CP node drawn uniformly in a component drawn uniformly among those with CG∩CP nodes; -1 if none. */
         int nodeOfRandomComponent()
         {
             std::map<int, std::vector<int>> byComponent;
