@@ -14,6 +14,7 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/Time.h>
 #include "ompl_manip/planners/ManipulationGraphData.h"
+#include "ompl_manip/planners/PlannerParams.h"
 #include "ompl_manip/planners/SubQuerySolver.h"
 #include "ompl_manip/spaces/CGCPSpace.h"
 #include "ompl_manip/spaces/ManipulationStateSpace.h"
@@ -61,16 +62,6 @@ namespace ompl_manip
             std::atomic<double> &total_;
             ompl::time::point start_;
         };
-
-        /** ParamSet::declareParam with std::function setter/getter and an optional range suggestion. */
-        template <typename T>
-        void declareParameter(ob::ParamSet &ps, const std::string &name, const std::function<void(T)> &setter,
-                              const std::function<T()> &getter, const std::string &range = "")
-        {
-            ps.declareParam<T>(name, setter, getter);
-            if (!range.empty())
-                ps[name].setRangeSuggestion(range);
-        }
     }  // namespace
 
     struct FiniteManipulationPlanner::Impl
@@ -584,7 +575,7 @@ namespace ompl_manip
         specs_.directed = false;
 
         Impl *p = impl_.get();
-        declareParameter<int>(params(), "k",
+        declarePlannerParam<int>(params(), "k",
                               [p](int v) {
                                   if (v < 1)
                                       throw Exception("FiniteManipulationPlanner: k must be >= 1, got " +
@@ -596,7 +587,7 @@ namespace ompl_manip
                                   }
                               },
                               [p] { return p->k; }, "1:1:64");
-        declareParameter<int>(params(), "ik_retries",
+        declarePlannerParam<int>(params(), "ik_retries",
                               [p](int v) {
                                   if (v < 1)
                                       throw Exception("FiniteManipulationPlanner: ik_retries must be >= 1, got " +
@@ -604,30 +595,14 @@ namespace ompl_manip
                                   p->ikRetries = v;
                               },
                               [p] { return p->ikRetries; }, "1:1:100");
-        declareParameter<double>(params(), "subquery_time",
+        declarePlannerParam<double>(params(), "subquery_time",
                                  [p](double v) {
                                      p->transit->setTimeLimit(v);
                                      p->transfer->setTimeLimit(v);
                                  },
                                  [p] { return p->transit->timeLimit(); }, "0.01:0.01:10.");
-        declareParameter<double>(params(), "simplify_time",
-                                 [p](double v) {
-                                     if (!(v >= 0.0) || !std::isfinite(v))
-                                         throw Exception("FiniteManipulationPlanner: simplify_time must be finite "
-                                                         "and >= 0, got " +
-                                                         std::to_string(v));
-                                     p->simplifyTime = v;
-                                 },
-                                 [p] { return p->simplifyTime; }, "0.:0.01:10.");
-        declareParameter<double>(params(), "regrasp_cost",
-                                 [p](double v) {
-                                     if (!(v >= 0.0) || !std::isfinite(v))
-                                         throw Exception("FiniteManipulationPlanner: regrasp_cost must be finite "
-                                                         "and >= 0, got " +
-                                                         std::to_string(v));
-                                     p->regraspCost = v;
-                                 },
-                                 [p] { return p->regraspCost; }, "0.:0.5:100.");
+        declareNonNegativeParam(params(), "simplify_time", &p->simplifyTime, "0.:0.01:10.", "FiniteManipulationPlanner: ");
+        declareNonNegativeParam(params(), "regrasp_cost", &p->regraspCost, "0.:0.5:100.", "FiniteManipulationPlanner: ");
         I.transit->declarePlannerParameter(*this, "transit_planner");
         I.transfer->declarePlannerParameter(*this, "transfer_planner");
 

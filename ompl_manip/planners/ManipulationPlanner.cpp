@@ -14,6 +14,7 @@
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/Time.h>
 #include "ompl_manip/path/PathValidator.h"
+#include "ompl_manip/planners/PlannerParams.h"
 #include "ompl_manip/planners/SubQuerySolver.h"
 #include "ompl_manip/spaces/CGCPSpace.h"
 #include "ompl_manip/spaces/ManipulationStateSpace.h"
@@ -79,15 +80,6 @@ namespace ompl_manip
             for (PathSegment &x : s)
                 std::reverse(x.waypoints.begin(), x.waypoints.end());
             return s;
-        }
-
-        /** ParamSet::declareParam with a range suggestion (Planner::declareParam takes member pointers only). */
-        template <typename T, typename S, typename G>
-        void declare(ob::ParamSet &ps, const std::string &name, S setter, G getter, const std::string &range = "")
-        {
-            ps.declareParam<T>(name, setter, getter);
-            if (!range.empty())
-                ps[name].setRangeSuggestion(range);
         }
 
         class ScopedTimer
@@ -1386,13 +1378,13 @@ namespace ompl_manip
         specs_.directed = false;
 
         Impl *p = impl_.get();
-        declare<unsigned int>(params(), "max_ntry", [p](unsigned int v) { p->maxNtry = std::max(1u, v); },
+        declarePlannerParam<unsigned int>(params(), "max_ntry", [p](unsigned int v) { p->maxNtry = std::max(1u, v); },
                                    [p] { return p->maxNtry; }, "1:10000");
-        declare<unsigned int>(params(), "max_nodes", [p](unsigned int v) { p->maxNodes = std::max(3u, v); },
+        declarePlannerParam<unsigned int>(params(), "max_nodes", [p](unsigned int v) { p->maxNodes = std::max(3u, v); },
                                    [p] { return p->maxNodes; }, "3:100000");
         // probabilities in [0, 1]: the strategy bias and the two choices of SAME_PLACEMENT_NODES
         auto declareRatio = [this](const std::string &name, double *value) {
-            declare<double>(params(), name,
+            declarePlannerParam<double>(params(), name,
                             [name, value](double v) {
                                 if (!(v >= 0.0 && v <= 1.0))
                                     throw Exception(name + " must be in [0, 1], got " + std::to_string(v));
@@ -1407,7 +1399,7 @@ namespace ompl_manip
         declareRatio("near_sample_ratio", &p->nearSampleRatio);
         declareRatio("frontier_ratio", &p->frontierRatio);
         declareRatio("axis_walk_ratio", &p->axisWalkRatio);
-        declare<double>(params(), "near_sample_std",
+        declarePlannerParam<double>(params(), "near_sample_std",
                         [p](double v) {
                             if (!(v > 0.0) || !std::isfinite(v))
                                 throw Exception("near_sample_std must be a positive number (m, rad), got " +
@@ -1415,41 +1407,41 @@ namespace ompl_manip
                             p->nearSampleStd = v;
                         },
                         [p] { return p->nearSampleStd; }, "0.001:0.01:1.");
-        declare<unsigned int>(params(), "ik_retries", [p](unsigned int v) { p->ikRetries = std::max(1u, v); },
+        declarePlannerParam<unsigned int>(params(), "ik_retries", [p](unsigned int v) { p->ikRetries = std::max(1u, v); },
                                    [p] { return p->ikRetries; }, "1:1000");
-        declare<double>(params(), "subquery_time",
+        declarePlannerParam<double>(params(), "subquery_time",
                              [p](double v) {
                                  p->transit->setTimeLimit(v);
                                  p->transfer->setTimeLimit(v);
                              },
                              [p] { return p->transit->timeLimit(); }, "0.01:0.01:10.");
-        declare<double>(params(), "subquery_budget_factor",
+        declarePlannerParam<double>(params(), "subquery_budget_factor",
                         [p](double v) {
                             for (SubQueryBudget *b : p->budgets())
                                 b->setFactor(v);
                         },
                         [p] { return p->transitBudget->factor(); }, "0.:0.5:100.");
-        declare<double>(params(), "subquery_min_time",
+        declarePlannerParam<double>(params(), "subquery_min_time",
                         [p](double v) {
                             for (SubQueryBudget *b : p->budgets())
                                 b->setMinTime(v);
                         },
                         [p] { return p->transitBudget->minTime(); }, "0.001:0.001:10.");
-        declare<double>(params(), "subquery_full_ratio",
+        declarePlannerParam<double>(params(), "subquery_full_ratio",
                         [p](double v) {
                             for (SubQueryBudget *b : p->budgets())
                                 b->setFullRatio(v);
                         },
                         [p] { return p->transitBudget->fullRatio(); }, "0.:0.05:1.");
-        declare<double>(params(), "simplify_time", [p](double v) { p->simplifyTime = std::max(0.0, v); },
+        declarePlannerParam<double>(params(), "simplify_time", [p](double v) { p->simplifyTime = std::max(0.0, v); },
                              [p] { return p->simplifyTime; }, "0.:0.01:10.");
-        declare<double>(params(), "resolution",
+        declarePlannerParam<double>(params(), "resolution",
                         [p](double v) {
                             p->ctx->setResolution(v);
                             p->finalResolution = v;
                         },
                         [p] { return p->finalResolution; }, "0.001:0.001:1.");
-        declare<double>(params(), "explore_resolution",
+        declarePlannerParam<double>(params(), "explore_resolution",
                         [p](double v) {
                             if (!(v > 0.0) || !std::isfinite(v))
                                 throw Exception("explore_resolution must be a positive number (rad/m), got " +
@@ -1457,7 +1449,7 @@ namespace ompl_manip
                             p->exploreResolution = v;
                         },
                         [p] { return p->exploreResolution; }, "0.001:0.001:1.");
-        declare<double>(params(), "geodesic_step",
+        declarePlannerParam<double>(params(), "geodesic_step",
                              [p](double v) {
                                  if (!(v > 0.0))
                                      throw Exception("geodesic_step must be positive, got " + std::to_string(v));
@@ -1468,33 +1460,27 @@ namespace ompl_manip
                                              s->setDelta(v);
                              },
                              [p] { return p->geodesicStep; }, "0.005:0.005:1.");
-        declare<bool>(params(), "use_visibility", [p](bool v) { p->useVisibility = v; },
+        declarePlannerParam<bool>(params(), "use_visibility", [p](bool v) { p->useVisibility = v; },
                            [p] { return p->useVisibility; }, "0,1");
-        declare<bool>(params(), "expand_in_cgcp", [p](bool v) { p->expandInCGCP = v; },
+        declarePlannerParam<bool>(params(), "expand_in_cgcp", [p](bool v) { p->expandInCGCP = v; },
                            [p] { return p->expandInCGCP; }, "0,1");
-        declare<bool>(params(), "remove_regrasps", [p](bool v) { p->removeUnneededRegrasps = v; },
+        declarePlannerParam<bool>(params(), "remove_regrasps", [p](bool v) { p->removeUnneededRegrasps = v; },
                       [p] { return p->removeUnneededRegrasps; }, "0,1");
-        declare<unsigned int>(params(), "link_candidates",
+        declarePlannerParam<unsigned int>(params(), "link_candidates",
                                    [p](unsigned int v) { p->linkCandidates = std::max(1u, v); },
                                    [p] { return p->linkCandidates; }, "1:1000");
-        declare<unsigned int>(params(), "transfer_candidates",
+        declarePlannerParam<unsigned int>(params(), "transfer_candidates",
                                    [p](unsigned int v) { p->transferCandidates = std::max(1u, v); },
                                    [p] { return p->transferCandidates; }, "1:1000");
-        declare<unsigned int>(params(), "transfer_components", [p](unsigned int v) { p->transferComponents = v; },
+        declarePlannerParam<unsigned int>(params(), "transfer_components", [p](unsigned int v) { p->transferComponents = v; },
                               [p] { return p->transferComponents; }, "0:1000");
-        declare<unsigned int>(params(), "query_nodes", [p](unsigned int v) { p->queryNodes = std::max(1u, v); },
+        declarePlannerParam<unsigned int>(params(), "query_nodes", [p](unsigned int v) { p->queryNodes = std::max(1u, v); },
                                    [p] { return p->queryNodes; }, "1:1000");
-        declare<bool>(params(), "keep_frontier_regrasps", [p](bool v) { p->keepFrontierRegrasps = v; },
+        declarePlannerParam<bool>(params(), "keep_frontier_regrasps", [p](bool v) { p->keepFrontierRegrasps = v; },
                       [p] { return p->keepFrontierRegrasps; }, "0,1");
-        declare<bool>(params(), "adaptive_strategy", [p](bool v) { p->adaptiveStrategy = v; },
+        declarePlannerParam<bool>(params(), "adaptive_strategy", [p](bool v) { p->adaptiveStrategy = v; },
                       [p] { return p->adaptiveStrategy; }, "0,1");
-        declare<double>(params(), "regrasp_cost",
-                        [p](double v) {
-                            if (!(v >= 0.0) || !std::isfinite(v))
-                                throw Exception("regrasp_cost must be finite and >= 0, got " + std::to_string(v));
-                            p->regraspCost = v;
-                        },
-                        [p] { return p->regraspCost; }, "0.:0.5:100.");
+        declareNonNegativeParam(params(), "regrasp_cost", &p->regraspCost, "0.:0.5:100.");
         I.transit->declarePlannerParameter(*this, "transit_planner");
         I.transfer->declarePlannerParameter(*this, "transfer_planner");
 
