@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "ompl_manip/spaces/CGCPSpace.h"
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include "ompl_manip/util/Exception.h"
 
@@ -15,15 +16,6 @@ namespace ompl_manip
             Eigen::Matrix3d S;
             S << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
             return S;
-        }
-
-        /** Minimal-norm least-squares step J^+ f that ignores directions with singular value below 1e-9
-            (rank-deficient constraints, e.g. a 4-DOF arm whose roll/pitch errors vanish identically). */
-        Eigen::VectorXd solveStep(const Eigen::MatrixXd &J, const Eigen::VectorXd &f)
-        {
-            Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeThinU | Eigen::ComputeThinV);
-            svd.setThreshold(1e-9);
-            return svd.solve(f);
         }
 
         unsigned int ambientDim(const ManipulationContext &c, int cls)
@@ -42,6 +34,42 @@ namespace ompl_manip
         else
             c = 1.0 / (th * th) - (1.0 + std::cos(th)) / (2.0 * th * std::sin(th));
         return Eigen::Matrix3d::Identity() + 0.5 * S + c * S * S;
+    }
+
+    Eigen::VectorXd minimumNormStep(const Eigen::Ref<const Eigen::MatrixXd> &J, const Eigen::VectorXd &f)
+    {
+        using Small = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6>;
+        using Rows = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, Eigen::Dynamic>;
+        // Rows that vanish (a constraint component no coordinate changes) are dropped: the SVD ignores them too.
+        if (J.rows() <= 6 && J.rows() == f.size() && J.size() > 0)
+        {
+            const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1> norms = J.rowwise().norm();
+            const double largest = norms.maxCoeff();
+            int kept = 0;
+            Rows Jr(J.rows(), J.cols());
+            Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1> fr(J.rows());
+            for (Eigen::Index i = 0; i < J.rows(); ++i)
+                if (norms[i] > 1e-9 * largest)
+                {
+                    Jr.row(kept) = J.row(i);
+                    fr[kept++] = f[i];
+                }
+            Jr.conservativeResize(kept, Eigen::NoChange);
+            fr.conservativeResize(kept);
+            const bool wide = Jr.cols() >= Jr.rows();
+            if (kept > 0 && (wide || Jr.cols() <= 6))
+            {
+                const Small gram = wide ? Small(Jr * Jr.transpose()) : Small(Jr.transpose() * Jr);
+                const Eigen::LDLT<Small> ldlt(gram);
+                const auto d = ldlt.vectorD();
+                if (ldlt.info() == Eigen::Success && d.minCoeff() > 1e-10 * d.maxCoeff())
+                    return wide ? Eigen::VectorXd(Jr.transpose() * ldlt.solve(fr))
+                                : Eigen::VectorXd(ldlt.solve(Jr.transpose() * fr));
+            }
+        }
+        Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeThinU | Eigen::ComputeThinV);
+        svd.setThreshold(1e-9);
+        return svd.solve(f);
     }
 
     CGCPConstraint::CGCPConstraint(ManipulationContext::ConstPtr context, int graspClass, int region)
@@ -69,12 +97,19 @@ namespace ompl_manip
     {
         Pose T;
         target(x, T);
-        const Pose G = context_->gripperPose(x.head(nq_));
+        const Pose G = context_->gripperPose(x.head(nq_));  // leaves the forward kinematics of x in data()
         out.head<3>() = T.translation() - G.translation();
         out.tail<3>() = logSO3(G.linear().transpose() * T.linear());
     }
 
     void CGCPConstraint::jacobian(const Eigen::Ref<const Eigen::VectorXd> &x, Eigen::Ref<Eigen::MatrixXd> out) const
+    {
+        forwardKinematics(context_->group(), x.head(nq_), context_->data().kinematics);
+        jacobianAfterKinematics(x, out);
+    }
+
+    void CGCPConstraint::jacobianAfterKinematics(const Eigen::Ref<const Eigen::VectorXd> &x,
+                                                 Eigen::Ref<Eigen::MatrixXd> out) const
     {
         const PlacementRegion &r = context_->problem().placements[region_];
         const GraspClass &gc = context_->problem().grasps[cls_];
@@ -84,8 +119,7 @@ namespace ompl_manip
         const Pose Gr = gc.gripperInObject(qg);
         const Pose T = O * Gr;
 
-        KinematicsData &kd = context_->data().kinematics;
-        forwardKinematics(context_->group(), x.head(nq_), kd);
+        const KinematicsData &kd = context_->data().kinematics;
         const Pose G = gripperPose(context_->group(), kd);
         Eigen::MatrixXd Jq(6, nq_);
         gripperJacobian(context_->group(), kd, Jq);
@@ -124,8 +158,8 @@ namespace ompl_manip
         unsigned int iter = 0;
         while (f.squaredNorm() > tol2 && iter++ < maxIterations_)
         {
-            jacobian(x, J);
-            const Eigen::VectorXd dx = solveStep(J, f);
+            jacobianAfterKinematics(x, J);  // function(x, f) computed the forward kinematics of x
+            const Eigen::VectorXd dx = minimumNormStep(J, f);
             if (!dx.allFinite())
                 return false;
             x -= dx;
@@ -143,8 +177,8 @@ namespace ompl_manip
         unsigned int iter = 0;
         while (f.squaredNorm() > tol2 && iter++ < maxIterations_)
         {
-            jacobian(x, J);
-            const Eigen::VectorXd dq = solveStep(J.leftCols(nq_), f);
+            jacobianAfterKinematics(x, J);  // function(x, f) computed the forward kinematics of x
+            const Eigen::VectorXd dq = minimumNormStep(J.leftCols(nq_), f);
             if (!dq.allFinite())
                 return false;
             x.head(nq_) -= dq;

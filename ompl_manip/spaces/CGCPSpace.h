@@ -47,11 +47,22 @@ namespace ompl_manip
     private:
         /** \brief Target pose (world) and its derivative twists w.r.t. grasp and placement coordinates. */
         void target(const Eigen::Ref<const Eigen::VectorXd> &x, Pose &T) const;
+        /** \brief jacobian() when the context's kinematics data already holds the forward kinematics of x's joints
+            (as function() leaves it): the Newton loops evaluate F and J at each iterate with one FK. */
+        void jacobianAfterKinematics(const Eigen::Ref<const Eigen::VectorXd> &x, Eigen::Ref<Eigen::MatrixXd> out) const;
 
         ManipulationContext::ConstPtr context_;
         int cls_, region_;
         int nq_, nk_;
     };
+
+    /** \brief The minimal-norm least-squares solution J^+ f, ignoring directions whose singular value is below 1e-9
+        of the largest (rank-deficient constraints: a 4-DOF gantry's roll and pitch errors vanish identically): the
+        Newton step of CG∩CP's projections. With at most 6 rows, rows of J that vanish are dropped (the SVD ignores
+        them as well) and the rest, when of full rank and well conditioned, is solved through the LDL^T factor of the
+        small Gram matrix (J J^T when J is wide, J^T J when it is tall: the same solution, about 3x cheaper per
+        projection than the SVD, bench_cgcp); a condition number of J above about 1e5 falls back to the SVD. */
+    Eigen::VectorXd minimumNormStep(const Eigen::Ref<const Eigen::MatrixXd> &J, const Eigen::VectorXd &f);
 
     /** \brief Inverse of the right Jacobian of SO(3) at rotation vector \e phi: d log(R) = Jr^-1 * (R^T dR)^vee. */
     Eigen::Matrix3d inverseRightJacobianSO3(const Eigen::Vector3d &phi);

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The top-level mode-aware space, its checkers, and the CG∩CP constraint spaces, on the pick_place test problem.
 #include <gtest/gtest.h>
+#include <Eigen/SVD>
 #include <cmath>
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/util/RandomNumbers.h>
@@ -69,6 +70,41 @@ TEST(InverseRightJacobianSO3, MatchesFiniteDifferencesOfLog)
     EXPECT_LT((inverseRightJacobianSO3(Eigen::Vector3d::Zero()) - Eigen::Matrix3d::Identity()).norm(), 1e-12);
 }
 
+// The projections' Newton step against the SVD's minimal-norm least-squares solution (the closed form J^+ f): wide
+// and square full-rank matrices (arms with joints, grasp and placement free), tall ones (joints only, a 4-DOF robot),
+// vanishing rows (a gantry's roll and pitch errors) and an ill-conditioned one (the SVD fallback).
+TEST(MinimumNormStep, EqualsThePseudoInverseSolution)
+{
+    ompl::RNG rng(19);
+    auto random = [&](int rows, int cols) {
+        Eigen::MatrixXd m(rows, cols);
+        for (int i = 0; i < rows; ++i)
+            for (int j = 0; j < cols; ++j)
+                m(i, j) = rng.uniformReal(-1.0, 1.0);
+        return m;
+    };
+    auto reference = [](const Eigen::MatrixXd &J, const Eigen::VectorXd &f) {
+        Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeThinU | Eigen::ComputeThinV);
+        svd.setThreshold(1e-9);
+        return Eigen::VectorXd(svd.solve(f));
+    };
+    for (int cols : {4, 6, 7, 10, 12})
+        for (int k = 0; k < 20; ++k)
+        {
+            Eigen::MatrixXd J = random(6, cols);
+            if (k % 4 == 1)  // roll and pitch rows vanish identically
+                J.row(3).setZero(), J.row(4).setZero();
+            if (k % 4 == 2)  // nearly dependent rows: condition number ~1e7
+                J.row(5) = J.row(0) + 1e-7 * J.row(5);
+            const Eigen::VectorXd f = random(6, 1);
+            const Eigen::VectorXd dx = minimumNormStep(J, f), ref = reference(J, f);
+            ASSERT_EQ(dx.size(), cols);
+            EXPECT_LT((dx - ref).norm(), 1e-6 * (1.0 + ref.norm())) << "6x" << cols << " case " << k;
+        }
+    // a zero matrix gives a zero step, not NaN
+    EXPECT_EQ(minimumNormStep(Eigen::MatrixXd::Zero(6, 8), Eigen::VectorXd::Ones(6)), Eigen::VectorXd::Zero(8));
+}
+
 TEST(CGCPConstraint, JacobianMatchesCentralDifferences)
 {
     auto c = context();
@@ -100,34 +136,40 @@ TEST(CGCPConstraint, JacobianMatchesCentralDifferences)
     }
 }
 
+// pick_place: a 6-DOF arm; validator_gantry: a 4-DOF gantry whose roll and pitch errors vanish identically (the
+// rank-deficient Newton step).
 TEST(CGCPSpace, ProjectionLandsOnTheManifold)
 {
-    auto c = context();
-    CGCPSpace sp(c, 0, 0);
-    ompl::RNG rng(11);
-    int landed = 0;
-    for (int k = 0; k < 10; ++k)
+    for (const char *name : {"pick_place", "validator_gantry"})
     {
-        Eigen::VectorXd x;
-        ASSERT_TRUE(sampleNode(rng, *c, sp, x));
-        // perturb every coordinate, then project back with all coordinates free
-        for (int d = 0; d < x.size(); ++d)
-            x[d] += rng.uniformReal(-0.03, 0.03);
-        if (!sp.project(x))
-            continue;
-        ++landed;
-        Eigen::VectorXd q;
-        Grasp g;
-        Placement p;
-        sp.unpack(x, q, g, p);
-        // independent check by forward kinematics: gripper pose = object pose * grasp
-        double t, a;
-        poseDistance(c->gripperPose(q), c->graspTarget(p, g), t, a);
-        EXPECT_LT(t, 1e-7);
-        EXPECT_LT(a, 1e-7);
-        EXPECT_LT(sp.constraint()->distance(x), 1e-7);
+        SCOPED_TRACE(name);
+        auto c = context(name);
+        CGCPSpace sp(c, 0, 0);
+        ompl::RNG rng(11);
+        int landed = 0;
+        for (int k = 0; k < 10; ++k)
+        {
+            Eigen::VectorXd x;
+            ASSERT_TRUE(sampleNode(rng, *c, sp, x));
+            // perturb every coordinate, then project back with all coordinates free
+            for (int d = 0; d < x.size(); ++d)
+                x[d] += rng.uniformReal(-0.03, 0.03);
+            if (!sp.project(x))
+                continue;
+            ++landed;
+            Eigen::VectorXd q;
+            Grasp g;
+            Placement p;
+            sp.unpack(x, q, g, p);
+            // independent check by forward kinematics: gripper pose = object pose * grasp
+            double t, a;
+            poseDistance(c->gripperPose(q), c->graspTarget(p, g), t, a);
+            EXPECT_LT(t, 1e-7);
+            EXPECT_LT(a, 1e-7);
+            EXPECT_LT(sp.constraint()->distance(x), 1e-7);
+        }
+        EXPECT_GE(landed, 8);
     }
-    EXPECT_GE(landed, 8);
 }
 
 TEST(CGCPSpace, GeodesicStatesAreValidAndOnTheManifold)
