@@ -2,19 +2,24 @@
 // Full-state collision checks (FK + all pairs, early exit on the first collision), at random collision-free and
 // colliding configurations:
 //  - the 6-DOF primitive arm of tests/resources/urdf/arm_6dof_primitives.urdf among 12 boxes;
-//  - the UR5 with its collision meshes (as convex hulls, and as triangle BVHs) in the HPP UR benchmark scene.
+//  - the UR5 with its collision meshes (as convex hulls, and as triangle BVHs) in the HPP UR benchmark scene;
+//  - the robots of the project's problems (problems/<name>/<name>.yaml) in their scenes with the object at rest at
+//    the start placement, as a transit checks them.
 // Run: bench_collision [--benchmark_filter=UR5] ; the CPU model is printed first.
 #include <benchmark/benchmark.h>
 #include <ompl/util/RandomNumbers.h>
 #include <cmath>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
 #include "ompl_manip/collision/CollisionWorld.h"
 #include "ompl_manip/model/BodyLoader.h"
 #include "ompl_manip/model/RobotModel.h"
+#include "ompl_manip/problem/ManipulationProblem.h"
+#include "ompl_manip/spaces/ManipulationContext.h"
 
 using namespace ompl_manip;
 
@@ -29,9 +34,10 @@ namespace
     /** \brief A world and pre-sampled free and colliding configurations (fixed seed). */
     struct Case
     {
-        std::shared_ptr<CollisionWorld> world;
+        std::shared_ptr<const CollisionWorld> world;
         std::vector<Eigen::VectorXd> free, colliding;
         std::string error;
+        ObjectState object{ObjectState::absent()};
     };
 
     void sample(Case &c, std::size_t n)
@@ -44,7 +50,7 @@ namespace
         {
             for (Eigen::Index k = 0; k < q.size(); ++k)
                 q[k] = rng.uniformReal(g.lowerBounds()[k], g.upperBounds()[k]);
-            auto &bucket = c.world->inCollision(data, q, ObjectState::absent()) ? c.colliding : c.free;
+            auto &bucket = c.world->inCollision(data, q, c.object) ? c.colliding : c.free;
             if (bucket.size() < n)
                 bucket.push_back(q);
         }
@@ -126,6 +132,29 @@ namespace
         return c;
     }
 
+    /** \brief The robot, scene and object of problems/<name>/<name>.yaml, the object at rest at the start. */
+    Case &problem(const std::string &name)
+    {
+        static std::map<std::string, Case> cases;
+        auto it = cases.find(name);
+        if (it != cases.end())
+            return it->second;
+        Case &c = cases[name];
+        try
+        {
+            auto context = std::make_shared<const ManipulationContext>(
+                loadProblem(std::string(OMPL_MANIP_SOURCE_DIR) + "/problems/" + name + "/" + name + ".yaml"));
+            c.world = std::shared_ptr<const CollisionWorld>(context, &context->collision());
+            c.object = context->atRest(context->problem().start.object);
+            sample(c, 1000);
+        }
+        catch (const std::exception &e)
+        {
+            c.error = e.what();
+        }
+        return c;
+    }
+
     void run(benchmark::State &state, Case &c, bool colliding)
     {
         if (!c.error.empty())
@@ -143,12 +172,12 @@ namespace
         std::size_t i = 0, hits = 0;
         for (auto _ : state)
         {
-            const bool hit = c.world->inCollision(data, qs[i], ObjectState::absent());
+            const bool hit = c.world->inCollision(data, qs[i], c.object);
             benchmark::DoNotOptimize(hit);
             hits += hit ? 1 : 0;
             i = (i + 1) % qs.size();
         }
-        state.counters["pairs"] = static_cast<double>(c.world->numPairs(ObjectState::Mode::Absent));
+        state.counters["pairs"] = static_cast<double>(c.world->numPairs(c.object.mode));
         state.counters["states"] = static_cast<double>(qs.size());
         state.counters["hit_rate"] = static_cast<double>(hits) / static_cast<double>(std::max<std::size_t>(1, state.iterations()));
     }
@@ -201,6 +230,14 @@ namespace
     {
         runClearance(s, ur5(false));
     }
+    void BM_Problem_Free(benchmark::State &s, const std::string &name)
+    {
+        run(s, problem(name), false);
+    }
+    void BM_Problem_Colliding(benchmark::State &s, const std::string &name)
+    {
+        run(s, problem(name), true);
+    }
 }  // namespace
 
 BENCHMARK(BM_PrimitiveArm12Boxes_Free);
@@ -210,6 +247,12 @@ BENCHMARK(BM_UR5_ConvexHull_Colliding);
 BENCHMARK(BM_UR5_MeshBVH_Free);
 BENCHMARK(BM_UR5_MeshBVH_Colliding);
 BENCHMARK(BM_UR5_ConvexHull_Clearance);
+BENCHMARK_CAPTURE(BM_Problem_Free, cage, std::string("cage"));
+BENCHMARK_CAPTURE(BM_Problem_Colliding, cage, std::string("cage"));
+BENCHMARK_CAPTURE(BM_Problem_Free, mobm, std::string("mobm"));
+BENCHMARK_CAPTURE(BM_Problem_Colliding, mobm, std::string("mobm"));
+BENCHMARK_CAPTURE(BM_Problem_Free, robr, std::string("robr"));
+BENCHMARK_CAPTURE(BM_Problem_Colliding, robr, std::string("robr"));
 BENCHMARK(BM_UR5_MeshBVH_Clearance);
 
 int main(int argc, char **argv)

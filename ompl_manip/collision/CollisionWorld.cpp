@@ -90,6 +90,16 @@ namespace ompl_manip
         std::uint32_t objectBegin{0};
         /** \brief Pairs checked in each ObjectState::Mode (Absent, AtRest, Attached). */
         std::vector<Pair> pairs[3];
+        /** \brief A run of consecutive pairs of one mode with the same first geometry; when the second geometries
+            are all of one scene body with several geometries (\e body >= 0), that body's box is tested first. */
+        struct PairGroup
+        {
+            std::uint32_t a{0}, begin{0}, end{0};
+            int body{-1};
+        };
+        std::vector<PairGroup> groups[3];
+        /** \brief Geometry index range [begin, end) of each scene body. */
+        std::vector<std::pair<std::uint32_t, std::uint32_t>> sceneBodies;
 
         static std::size_t modeIndex(ObjectState::Mode m)
         {
@@ -103,6 +113,8 @@ namespace ompl_manip
         /** \brief World pose of each geometry (same indexing as CollisionWorld::Impl::geoms). */
         std::vector<Pose, Eigen::aligned_allocator<Pose>> poses;
         std::vector<WorldBox> boxes;
+        /** \brief Box around all geometries of each scene body (CollisionWorld::Impl::sceneBodies). */
+        std::vector<WorldBox> sceneBodyBoxes;
         fcl_tables::Solver solver;
         fcl::CollisionRequestd request;
         fcl::CollisionResultd result;
@@ -256,6 +268,37 @@ namespace ompl_manip
             box.lo = c - h;
             box.hi = c + h;
         }
+
+        /** \brief Splits each mode's pairs into runs with the same first geometry and, for the second, one scene body
+            (body >= 0 when it has several geometries: its box is then tested before its pairs). The pairs' order is
+            kept, so the first colliding pair reported is the same as without the grouping. */
+        void groupPairs(CollisionWorld::Impl &w)
+        {
+            std::vector<int> sceneBodyOf(w.geoms.size(), -1);
+            for (std::size_t b = 0; b < w.sceneBodies.size(); ++b)
+                for (std::uint32_t i = w.sceneBodies[b].first; i < w.sceneBodies[b].second; ++i)
+                    sceneBodyOf[i] = static_cast<int>(b);
+            for (std::size_t m = 0; m < 3; ++m)
+            {
+                const std::vector<Pair> &pairs = w.pairs[m];
+                std::vector<CollisionWorld::Impl::PairGroup> &groups = w.groups[m];
+                groups.clear();
+                for (std::uint32_t i = 0; i < pairs.size();)
+                {
+                    const int body = sceneBodyOf[pairs[i].b];
+                    std::uint32_t j = i + 1;
+                    while (body >= 0 && j < pairs.size() && pairs[j].a == pairs[i].a && sceneBodyOf[pairs[j].b] == body)
+                        ++j;
+                    CollisionWorld::Impl::PairGroup g;
+                    g.a = pairs[i].a;
+                    g.begin = i;
+                    g.end = j;
+                    g.body = j - i > 1 ? body : -1;
+                    groups.push_back(g);
+                    i = j;
+                }
+            }
+        }
     }  // namespace
 
     CollisionWorld::CollisionWorld(PlanningGroup::ConstPtr group, RigidBodyPtr object, ScenePtr scene,
@@ -309,6 +352,7 @@ namespace ompl_manip
             for (std::size_t s = 0; s < scene_->bodies.size(); ++s)
             {
                 const SceneBody &body = scene_->bodies[s];
+                const auto first = static_cast<std::uint32_t>(w.geoms.size());
                 for (std::size_t c = 0; c < body.body.geometries.size(); ++c)
                 {
                     const CollisionGeometry &cg = body.body.geometries[c];
@@ -323,6 +367,7 @@ namespace ompl_manip
                     g.fcl = factory.make(cg.shape, false, g.label);
                     w.geoms.push_back(std::move(g));
                 }
+                w.sceneBodies.emplace_back(first, static_cast<std::uint32_t>(w.geoms.size()));
             }
         }
         w.objectBegin = static_cast<std::uint32_t>(w.geoms.size());
@@ -384,6 +429,7 @@ namespace ompl_manip
                     w.pairs[Impl::modeIndex(ObjectState::Mode::Attached)].push_back(p);
             }
         }
+        groupPairs(w);
     }
 
     CollisionWorld::~CollisionWorld() = default;
@@ -417,6 +463,18 @@ namespace ompl_manip
         for (std::size_t i = 0; i < w.geoms.size(); ++i)
             if (w.geoms[i].owner == CollisionWorld::Impl::Owner::Scene)
                 placeGeom(w.geoms[i], Pose::Identity(), d.poses[i], d.boxes[i]);
+        d.sceneBodyBoxes.resize(w.sceneBodies.size());
+        for (std::size_t b = 0; b < w.sceneBodies.size(); ++b)
+        {
+            WorldBox &box = d.sceneBodyBoxes[b];
+            box.lo.setConstant(std::numeric_limits<double>::infinity());
+            box.hi.setConstant(-std::numeric_limits<double>::infinity());
+            for (std::uint32_t i = w.sceneBodies[b].first; i < w.sceneBodies[b].second; ++i)
+            {
+                box.lo = box.lo.cwiseMin(d.boxes[i].lo);
+                box.hi = box.hi.cwiseMax(d.boxes[i].hi);
+            }
+        }
         if (!w.staticRobot.empty())
         {
             const PlanningGroup &group = world.group();
@@ -475,27 +533,37 @@ namespace ompl_manip
                 placeGeom(w.geoms[i], objectPose, d.poses[i], d.boxes[i]);
         }
 
+        /** \brief FCL test of one pair after its boxes; fills \e report on a collision. */
+        bool collidePair(const WorldImpl &w, DataImpl &d, const Pair &p, CollisionReport *report)
+        {
+            if (!overlap(d.boxes[p.a], d.boxes[p.b]))
+                return false;
+            d.result.clear();
+            p.collide(w.geoms[p.a].fcl.get(), d.poses[p.a], w.geoms[p.b].fcl.get(), d.poses[p.b], &d.solver, d.request,
+                      d.result);
+            if (!d.result.isCollision())
+                return false;
+            if (report != nullptr)
+            {
+                report->collision = true;
+                report->bodyA = w.geoms[p.a].bodyName;
+                report->bodyB = w.geoms[p.b].bodyName;
+                report->geometryA = w.geoms[p.a].label;
+                report->geometryB = w.geoms[p.b].label;
+            }
+            return true;
+        }
+
         bool anyCollision(const WorldImpl &w, DataImpl &d, ObjectState::Mode mode, CollisionReport *report)
         {
-            for (const Pair &p : w.pairs[WorldImpl::modeIndex(mode)])
+            const std::vector<Pair> &pairs = w.pairs[WorldImpl::modeIndex(mode)];
+            for (const WorldImpl::PairGroup &g : w.groups[WorldImpl::modeIndex(mode)])
             {
-                if (!overlap(d.boxes[p.a], d.boxes[p.b]))
+                if (g.body >= 0 && !overlap(d.boxes[g.a], d.sceneBodyBoxes[static_cast<std::size_t>(g.body)]))
                     continue;
-                d.result.clear();
-                p.collide(w.geoms[p.a].fcl.get(), d.poses[p.a], w.geoms[p.b].fcl.get(), d.poses[p.b], &d.solver,
-                          d.request, d.result);
-                if (d.result.isCollision())
-                {
-                    if (report != nullptr)
-                    {
-                        report->collision = true;
-                        report->bodyA = w.geoms[p.a].bodyName;
-                        report->bodyB = w.geoms[p.b].bodyName;
-                        report->geometryA = w.geoms[p.a].label;
-                        report->geometryB = w.geoms[p.b].label;
-                    }
-                    return true;
-                }
+                for (std::uint32_t i = g.begin; i < g.end; ++i)
+                    if (collidePair(w, d, pairs[i], report))
+                        return true;
             }
             return false;
         }
