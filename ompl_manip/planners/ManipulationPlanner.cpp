@@ -440,9 +440,11 @@ namespace ompl_manip
                 return false;
             ManipulationNode v;
             // transit N -> Nv1 then transfer Nv1 -> Nij; Nv1 holds Nij's grasp: IK seeded by Nij first (a short
-            // transfer, the free robot makes the long way), then by N
-            if (!stop() && nodeAt(n.placement, m.grasp, m.q, v, &n.q) && transitPath(n.q, v.q, n.placement, p1) &&
-                transferPath(v.q, m.q, m.grasp, p2))
+            // transfer, the free robot makes the long way), then by N. The transfer is planned first: it is the
+            // sub-query that usually fails (the object cannot be carried across; MobM: 2 of 3 transfers fail, 1 of 5
+            // transits), and a transit planned before a failing transfer is wasted.
+            if (!stop() && nodeAt(n.placement, m.grasp, m.q, v, &n.q) && transferPath(v.q, m.q, m.grasp, p2) &&
+                transitPath(n.q, v.q, n.placement, p1))
             {
                 segs.push_back(transitSegment(n.placement, p1));
                 segs.push_back(transferSegment(m.grasp, p2));
