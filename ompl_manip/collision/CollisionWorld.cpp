@@ -5,6 +5,7 @@
 #include <fcl/geometry/shape/convex.h>
 #include <fcl/geometry/shape/cylinder.h>
 #include <fcl/geometry/shape/sphere.h>
+#include <fcl/math/bv/OBB.h>
 #include <fcl/math/bv/OBBRSS.h>
 #include <fcl/narrowphase/collision_request.h>
 #include <fcl/narrowphase/collision_result.h>
@@ -78,6 +79,9 @@ namespace ompl_manip
         struct Pair
         {
             std::uint32_t a{0}, b{0};
+            /** \brief Test the geometries' oriented boxes before FCL: not for spheres (their own test is cheaper) nor
+                for two boxes (FCL's box-box test is that separating-axis test). */
+            bool obb{false};
             fcl_tables::CollideFunction collide{nullptr};
             fcl_tables::DistanceFunction distance{nullptr};
         };
@@ -251,6 +255,7 @@ namespace ompl_manip
             p.a = a;
             p.b = b;
             const fcl::NODE_TYPE ta = geoms[a].fcl->getNodeType(), tb = geoms[b].fcl->getNodeType();
+            p.obb = ta != fcl::GEOM_SPHERE && tb != fcl::GEOM_SPHERE && !(ta == fcl::GEOM_BOX && tb == fcl::GEOM_BOX);
             p.collide = fcl_tables::collideFunction(ta, tb);
             p.distance = fcl_tables::distanceFunction(ta, tb);
             if (p.collide == nullptr || p.distance == nullptr)
@@ -533,10 +538,25 @@ namespace ompl_manip
                 placeGeom(w.geoms[i], objectPose, d.poses[i], d.boxes[i]);
         }
 
+        /** \brief Whether the oriented boxes around the pair's geometries (their local AABBs at their poses) are
+            disjoint (separating axis test, fcl::obbDisjoint): a cheap exact rejection where the world AABBs of
+            rotated shapes overlap but the shapes are apart, before FCL's GJK (a box against a cylinder costs
+            ~1 us there; MobM: 15 % of the run time was the wrist cylinder against the held frame's bars). */
+        bool orientedBoxesDisjoint(const WorldImpl &w, const DataImpl &d, const Pair &p)
+        {
+            const Geom &ga = w.geoms[p.a], &gb = w.geoms[p.b];
+            const Pose &pa = d.poses[p.a], &pb = d.poses[p.b];
+            // box b in the frame of box a (the convention of fcl::obbDisjoint: rotation and translation of the second
+            // box relative to the first)
+            const Eigen::Matrix3d R = pa.linear().transpose() * pb.linear();
+            const Eigen::Vector3d T = pa.linear().transpose() * (pb * gb.aabbCentre - pa * ga.aabbCentre);
+            return fcl::obbDisjoint<double>(R, T, ga.aabbHalf, gb.aabbHalf);
+        }
+
         /** \brief FCL test of one pair after its boxes; fills \e report on a collision. */
         bool collidePair(const WorldImpl &w, DataImpl &d, const Pair &p, CollisionReport *report)
         {
-            if (!overlap(d.boxes[p.a], d.boxes[p.b]))
+            if (!overlap(d.boxes[p.a], d.boxes[p.b]) || (p.obb && orientedBoxesDisjoint(w, d, p)))
                 return false;
             d.result.clear();
             p.collide(w.geoms[p.a].fcl.get(), d.poses[p.a], w.geoms[p.b].fcl.get(), d.poses[p.b], &d.solver, d.request,

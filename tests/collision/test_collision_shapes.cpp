@@ -6,6 +6,10 @@
 #include <filesystem>
 #include <fstream>
 #include <unistd.h>
+#include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/cylinder.h>
+#include <fcl/narrowphase/collision.h>
+#include <ompl/util/RandomNumbers.h>
 #include "collision/collision_test_models.h"
 #include "ompl_manip/collision/ConvexHull.h"
 #include "ompl_manip/collision/FclTables.h"
@@ -108,6 +112,52 @@ TEST(CollisionShapes, CylinderBox)
     EXPECT_FALSE(w.collides(0.4, 0, 0.76));
     EXPECT_TRUE(w.collides(0.4, 0, 0.74));
     EXPECT_NEAR(w.clearance(0.4, 0, 0.85), 0.1, 1e-4);
+}
+
+// The oriented-box rejection in front of FCL (every pair but spheres and box-box) never changes an answer: random
+// poses of rotated shapes around a rotated fixed body, compared with fcl::collide on the same shapes and poses.
+TEST(CollisionShapes, OrientedBoxRejectionAgreesWithFcl)
+{
+    const std::vector<std::pair<Shape, Shape>> cases = {
+        {Shape::cylinder(0.05, 0.4), Shape::box({0.6, 0.04, 0.04})},
+        {Shape::box({0.07, 0.07, 0.4}), Shape::cylinder(0.03, 0.5)},
+        {Shape::cylinder(0.04, 0.3), Shape::cylinder(0.02, 0.6)},
+        {Shape::box({0.3, 0.05, 0.02}), Shape::box({0.5, 0.03, 0.03})},
+        {Shape::box({0.4, 0.02, 0.02}), Shape::cylinder(0.02, 0.6)}};
+    ompl::RNG rng(23);
+    for (std::size_t c = 0; c < cases.size(); ++c)
+    {
+        Pose fixedPose = Pose::Identity();
+        fixedPose.linear() = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+        fixedPose.translation() = Eigen::Vector3d(0.1, -0.05, 0.2);
+        PairWorld w(cases[c].first, cases[c].second, fixedPose);
+        auto fclShape = [](const Shape &shape) -> std::shared_ptr<fcl::CollisionGeometryd> {
+            if (shape.type == Shape::Type::Box)
+                return std::make_shared<fcl::Boxd>(shape.size);
+            return std::make_shared<fcl::Cylinderd>(shape.radius, shape.length);
+        };
+        const auto moving = fclShape(cases[c].first), fixed = fclShape(cases[c].second);
+        int hits = 0;
+        for (int k = 0; k < 3000; ++k)
+        {
+            const Eigen::Vector3d t = fixedPose.translation() + Eigen::Vector3d(rng.uniformReal(-0.25, 0.25),
+                                                                                rng.uniformReal(-0.25, 0.25),
+                                                                                rng.uniformReal(-0.25, 0.25));
+            const double yaw = rng.uniformReal(-M_PI, M_PI);
+            Pose mover = translation(t.x(), t.y(), t.z());
+            mover.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+            fcl::CollisionObjectd a(moving, mover);
+            fcl::CollisionObjectd b(fixed, fixedPose);
+            fcl::CollisionRequestd request;
+            fcl::CollisionResultd result;
+            fcl::collide(&a, &b, request, result);
+            const bool expected = result.isCollision();
+            hits += expected ? 1 : 0;
+            ASSERT_EQ(w.collides(t.x(), t.y(), t.z(), yaw), expected) << "case " << c << " sample " << k;
+        }
+        EXPECT_GT(hits, 60) << "case " << c << ": too few colliding samples to test anything";
+        EXPECT_LT(hits, 2900) << "case " << c;
+    }
 }
 
 TEST(CollisionShapes, CylinderSphere)
