@@ -2,6 +2,8 @@
 #include "ompl_manip/kinematics/Kinematics.h"
 
 #include <cassert>
+#include <cmath>
+#include <cstdlib>
 #include <string>
 
 #include "ompl_manip/util/Exception.h"
@@ -26,13 +28,17 @@ namespace ompl_manip
             const std::vector<Joint> &joints = model.joints();
             assert(data.linkPoses.size() == model.links().size());
             assert(data.jointFrames.size() == joints.size());
+            assert(data.axisCode.size() == joints.size() && data.originWithoutRotation.size() == joints.size());
             data.linkPoses[0] = rootPose;
             for (std::size_t j = 0; j < joints.size(); ++j)
             {
                 const Joint &joint = joints[j];
                 Pose &frame = data.jointFrames[j];
                 const Pose &parent = data.linkPoses[joint.parentLink];
-                frame.linear().noalias() = parent.linear() * joint.origin.linear();
+                if (data.originWithoutRotation[j] != 0)
+                    frame.linear() = parent.linear();
+                else
+                    frame.linear().noalias() = parent.linear() * joint.origin.linear();
                 frame.translation().noalias() = parent.linear() * joint.origin.translation();
                 frame.translation() += parent.translation();
                 frame.makeAffine();
@@ -44,8 +50,20 @@ namespace ompl_manip
                 {
                     case Joint::Type::Revolute:
                     case Joint::Type::Continuous:
-                        child.linear().noalias() =
-                            frame.linear() * Eigen::AngleAxisd(value, joint.axis).toRotationMatrix();
+                        if (const int code = data.axisCode[j]; code != 0)
+                        {
+                            // rotation by +-value about coordinate axis k: column k stays, the other two turn
+                            const int k = std::abs(code) - 1, i1 = (k + 1) % 3, i2 = (k + 2) % 3;
+                            const double angle = code > 0 ? value : -value;
+                            const double c = std::cos(angle), s = std::sin(angle);
+                            const auto &F = frame.linear();
+                            child.linear().col(k) = F.col(k);
+                            child.linear().col(i1) = c * F.col(i1) + s * F.col(i2);
+                            child.linear().col(i2) = c * F.col(i2) - s * F.col(i1);
+                        }
+                        else
+                            child.linear().noalias() =
+                                frame.linear() * Eigen::AngleAxisd(value, joint.axis).toRotationMatrix();
                         child.translation() = frame.translation();
                         break;
                     case Joint::Type::Prismatic:
@@ -81,6 +99,17 @@ namespace ompl_manip
         , jointValues(model.joints().size(), 0.0)
         , scratch(Eigen::VectorXd::Zero(static_cast<Eigen::Index>(model.numVariables())))
     {
+        for (const Joint &j : model.joints())
+        {
+            signed char code = 0;
+            for (int k = 0; k < 3; ++k)
+                if (j.axis == Eigen::Vector3d::Unit(k))
+                    code = static_cast<signed char>(k + 1);
+                else if (j.axis == -Eigen::Vector3d::Unit(k))
+                    code = static_cast<signed char>(-(k + 1));
+            axisCode.push_back(code);
+            originWithoutRotation.push_back(j.origin.linear() == Eigen::Matrix3d::Identity() ? 1 : 0);
+        }
     }
 
     void forwardKinematics(const RobotModel &model, const Eigen::Ref<const Eigen::VectorXd> &q, const Pose &rootPose,

@@ -21,6 +21,11 @@ namespace ompl_manip
         std::vector<double> jointValues;
         /** \brief Scratch for callers (e.g. group configuration -> full). */
         Eigen::VectorXd scratch;
+        /** \brief Per joint, precomputed from the model: its axis as +-(k + 1) when it is the coordinate axis k (0: any
+            other axis), and whether its origin has no rotation (the usual URDF joint), so that forward kinematics
+            rotates two columns instead of multiplying 3x3 matrices. */
+        std::vector<signed char> axisCode;
+        std::vector<char> originWithoutRotation;
     };
 
     /** \brief World poses of all links for full configuration \e q, root link at \e rootPose. Asserts sizes. */

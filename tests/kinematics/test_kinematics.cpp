@@ -136,6 +136,43 @@ TEST(ForwardKinematics, HandBuiltChainMatchesIndependentComposition)
     }
 }
 
+// Revolute joints about every signed coordinate axis, behind origins with and without rotation (forward kinematics
+// turns two columns for those instead of a 3x3 product), against the composition of the joint transforms.
+TEST(ForwardKinematics, SignedCoordinateAxesMatchIndependentComposition)
+{
+    using T = Joint::Type;
+    const std::vector<Eigen::Vector3d> axes = {Eigen::Vector3d::UnitZ(),  -Eigen::Vector3d::UnitX(),
+                                               -Eigen::Vector3d::UnitY(), -Eigen::Vector3d::UnitZ(),
+                                               Eigen::Vector3d::UnitX(),  Eigen::Vector3d::UnitY()};
+    ModelBuilder b("l0");
+    std::vector<Pose> origins;
+    for (std::size_t k = 0; k < axes.size(); ++k)
+    {
+        origins.push_back(k % 2 == 0 ? xyzRpy(0.1 * k, 0.05, 0.2, 0.0, 0.0, 0.0)
+                                     : xyzRpy(0.0, 0.1, 0.15 * k, 0.3 * k, -0.2, 0.1 * k));
+        b.addJoint("j" + std::to_string(k), T::Revolute, "l" + std::to_string(k), "l" + std::to_string(k + 1),
+                   origins.back(), axes[k], -M_PI, M_PI);
+    }
+    auto model = b.build("signed_axes");
+    KinematicsData data(*model);
+    ompl::RNG rng(5);
+    for (int s = 0; s < 30; ++s)
+    {
+        Eigen::VectorXd q(static_cast<Eigen::Index>(axes.size()));
+        for (Eigen::Index k = 0; k < q.size(); ++k)
+            q[k] = rng.uniformReal(-M_PI, M_PI);
+        forwardKinematics(*model, q, Pose::Identity(), data);
+        Pose expected = Pose::Identity();
+        for (std::size_t k = 0; k < axes.size(); ++k)
+        {
+            const Joint &j = model->joints()[static_cast<std::size_t>(model->jointIndex("j" + std::to_string(k)))];
+            expected = expected * origins[k] * rotation(axes[k], q[j.variable]);
+            expectPoseNear(data.linkPoses[model->linkIndex("l" + std::to_string(k + 1))], expected, 1e-12,
+                           "link " + std::to_string(k + 1));
+        }
+    }
+}
+
 TEST(ForwardKinematics, GroupUsesFixedValuesRootPoseAndTipOffset)
 {
     auto model = handBuiltChain();
