@@ -226,9 +226,11 @@ namespace ompl_manip
         csi_ = std::make_shared<ob::ConstrainedSpaceInformation>(css_);
         const int dim = dim_;
         CGCPSpace *self = this;
+        // the geodesics (discreteGeodesic) check a state only right after the constraint's project() brought it
+        // within tolerance of the manifold, so their checker skips isValid()'s distance test (one FK per step)
         csi_->setStateValidityChecker([self, dim](const ob::State *s) {
             const auto *cs = s->as<ob::ConstrainedStateSpace::StateType>();
-            return self->isValid(Eigen::Map<const Eigen::VectorXd>(cs->data(), dim));
+            return self->isValidProjected(Eigen::Map<const Eigen::VectorXd>(cs->data(), dim));
         });
         csi_->setup();
     }
@@ -277,9 +279,13 @@ namespace ompl_manip
 
     bool CGCPSpace::isValid(const Eigen::Ref<const Eigen::VectorXd> &x) const
     {
+        return withinBounds(x) && constraint_->distance(x) <= 10.0 * constraint_->getTolerance() &&
+               isValidProjected(x);
+    }
+
+    bool CGCPSpace::isValidProjected(const Eigen::Ref<const Eigen::VectorXd> &x) const
+    {
         if (!withinBounds(x))
-            return false;
-        if (constraint_->distance(x) > 10.0 * constraint_->getTolerance())
             return false;
         const int n = static_cast<int>(context_->dimension());
         Placement p;

@@ -112,6 +112,9 @@ namespace ompl_manip
         bool project(Eigen::Ref<Eigen::VectorXd> x) const;
         /** \brief Within ambient bounds, on the manifold, and collision-free with the object at rest. */
         bool isValid(const Eigen::Ref<const Eigen::VectorXd> &x) const;
+        /** \brief isValid() without the manifold test, for a state that projection just put on the manifold (the
+            checker of the geodesics' SpaceInformation). */
+        bool isValidProjected(const Eigen::Ref<const Eigen::VectorXd> &x) const;
         /** \brief Within ambient bounds (joints, grasp intervals, region rectangle). */
         bool withinBounds(const Eigen::Ref<const Eigen::VectorXd> &x) const;
 
