@@ -1417,24 +1417,23 @@ namespace ompl_manip
                                  p->transfer->setTimeLimit(v);
                              },
                              [p] { return p->transit->timeLimit(); }, "0.01:0.01:10.");
-        declarePlannerParam<double>(params(), "subquery_budget_factor",
-                        [p](double v) {
-                            for (SubQueryBudget *b : p->budgets())
-                                b->setFactor(v);
-                        },
-                        [p] { return p->transitBudget->factor(); }, "0.:0.5:100.");
-        declarePlannerParam<double>(params(), "subquery_min_time",
-                        [p](double v) {
-                            for (SubQueryBudget *b : p->budgets())
-                                b->setMinTime(v);
-                        },
-                        [p] { return p->transitBudget->minTime(); }, "0.001:0.001:10.");
-        declarePlannerParam<double>(params(), "subquery_full_ratio",
-                        [p](double v) {
-                            for (SubQueryBudget *b : p->budgets())
-                                b->setFullRatio(v);
-                        },
-                        [p] { return p->transitBudget->fullRatio(); }, "0.:0.05:1.");
+        // the budget parameters set all three budgets (transit, transfer, pooled) and read the transit one
+        auto declareBudgetParam = [this, p](const char *name, void (SubQueryBudget::*set)(double),
+                                            double (SubQueryBudget::*get)() const, const char *range) {
+            declarePlannerParam<double>(
+                params(), name,
+                [p, set](double v) {
+                    for (SubQueryBudget *b : p->budgets())
+                        (b->*set)(v);
+                },
+                [p, get] { return ((*p->transitBudget).*get)(); }, range);
+        };
+        declareBudgetParam("subquery_budget_factor", &SubQueryBudget::setFactor, &SubQueryBudget::factor,
+                           "0.:0.5:100.");
+        declareBudgetParam("subquery_min_time", &SubQueryBudget::setMinTime, &SubQueryBudget::minTime,
+                           "0.001:0.001:10.");
+        declareBudgetParam("subquery_full_ratio", &SubQueryBudget::setFullRatio, &SubQueryBudget::fullRatio,
+                           "0.:0.05:1.");
         declarePlannerParam<double>(params(), "simplify_time", [p](double v) { p->simplifyTime = std::max(0.0, v); },
                              [p] { return p->simplifyTime; }, "0.:0.01:10.");
         declarePlannerParam<double>(params(), "resolution",

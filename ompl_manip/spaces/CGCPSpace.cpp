@@ -280,13 +280,16 @@ namespace ompl_manip
     bool CGCPSpace::isValid(const Eigen::Ref<const Eigen::VectorXd> &x) const
     {
         return withinBounds(x) && constraint_->distance(x) <= 10.0 * constraint_->getTolerance() &&
-               isValidProjected(x);
+               collisionFreeAtRest(x);
     }
 
     bool CGCPSpace::isValidProjected(const Eigen::Ref<const Eigen::VectorXd> &x) const
     {
-        if (!withinBounds(x))
-            return false;
+        return withinBounds(x) && collisionFreeAtRest(x);
+    }
+
+    bool CGCPSpace::collisionFreeAtRest(const Eigen::Ref<const Eigen::VectorXd> &x) const
+    {
         const int n = static_cast<int>(context_->dimension());
         Placement p;
         p.region = region_;

@@ -140,6 +140,9 @@ namespace ompl_manip
         void setLambda(double lambda);
 
     private:
+        /** \brief The robot at x's joints collision-free with the object at rest at x's placement (fingers open). */
+        bool collisionFreeAtRest(const Eigen::Ref<const Eigen::VectorXd> &x) const;
+
         ManipulationContext::ConstPtr context_;
         int cls_, region_;
         int dim_;
