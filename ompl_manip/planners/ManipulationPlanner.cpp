@@ -10,6 +10,9 @@
 #include <mutex>
 #include <numeric>
 #include <set>
+#include <exception>
+#include <thread>
+#include <ompl/base/ScopedState.h>
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/Time.h>
@@ -146,7 +149,8 @@ namespace ompl_manip
         unsigned int queryNodes{4};
         double regraspCost{5.0};
         // collision-checking steps (rad/m): exploration (sub-queries, CG∩CP links) at the coarse one, the solution
-        // (its edges, the refinement, the regrasp removal and the shortcuts) re-checked and repaired at the fine one
+        // (its edges, the refinement, the regrasp removal's result and the shortcuts) re-checked and repaired at the
+        // fine one
         double exploreResolution{0.01};
         double finalResolution{0.001};
         double ikSeedRatio{0.5};
@@ -163,6 +167,9 @@ namespace ompl_manip
         // progress and statistics
         std::atomic<unsigned int> nodes{0}, components{0}, manipulationPaths{0};
         std::atomic<double> timeCGCP{0.0}, timeTransit{0.0}, timeTransfer{0.0};
+        // threads > 1: the other racers (created at the first racing solve(), cleared with this planner)
+        unsigned int threads{1};
+        std::vector<std::unique_ptr<ManipulationSetup>> racers;
         mutable std::mutex statsMutex;
         ManipulationStatistics stats;
         std::vector<ob::State *> dataStates;
@@ -1249,17 +1256,24 @@ namespace ompl_manip
             }
             mergeSegments(segs);
             if (removeUnneededRegrasps)
+            {
+                // its sub-queries search at the exploration step like every other one (most of them fail, and a
+                // failing one burns its budget at either step); the loop below re-checks its result on both grids
+                const ResolutionScope explore(*ctx, std::max(exploreResolution, finalResolution));
                 removeRegrasps(segs);
+            }
             // shortcut each segment inside its own mode; every motion is re-checked (safety net: a segment whose
             // shortcut version fails keeps its original waypoints, and an invalid original fails the query)
             for (std::size_t k = 0; k < segs.size(); ++k)
             {
                 PathSegment &s = segs[k];
-                // the refinement's and regrasp removal's pieces were checked at the fine step only: re-check every
-                // motion on both grids, repairing those that fail (see solutionMotionValid)
+                // the refinement's pieces were checked at the fine step only, the regrasp removal's at the
+                // exploration step: re-check every motion on both grids, repairing those that fail (see
+                // solutionMotionValid)
                 if (!verifyAndRepair(s))
                 {
-                    OMPL_WARN("ManipulationPlanner: segment %zu of the route fails its re-check; route rejected", k);
+                    if (!stop())  // else interrupted (time limit, or another racer won), not rejected
+                        OMPL_WARN("ManipulationPlanner: segment %zu of the route fails its re-check; route rejected", k);
                     return false;
                 }
                 if (stop())
@@ -1482,6 +1496,14 @@ namespace ompl_manip
         declarePlannerParam<bool>(params(), "adaptive_strategy", [p](bool v) { p->adaptiveStrategy = v; },
                       [p] { return p->adaptiveStrategy; }, "0,1");
         declareNonNegativeParam(params(), "regrasp_cost", &p->regraspCost, "0.:0.5:100.");
+        declarePlannerParam<unsigned int>(params(), "threads",
+                                          [p](unsigned int v) {
+                                              if (v < 1 || v > 64)
+                                                  throw Exception("threads must be in [1, 64], got " +
+                                                                  std::to_string(v));
+                                              p->threads = v;
+                                          },
+                                          [p] { return p->threads; }, "1:64");
         I.transit->declarePlannerParameter(*this, "transit_planner");
         I.transfer->declarePlannerParameter(*this, "transfer_planner");
 
@@ -1530,6 +1552,8 @@ namespace ompl_manip
         impl_->resetRng();
         for (SubQueryBudget *b : impl_->budgets())
             b->clear();
+        for (const auto &r : impl_->racers)
+            r->planner()->clear();
         std::lock_guard<std::mutex> lock(impl_->statsMutex);
         impl_->stats = ManipulationStatistics();
     }
@@ -1537,6 +1561,135 @@ namespace ompl_manip
     ob::PlannerStatus ManipulationPlanner::solve(const ob::PlannerTerminationCondition &ptc)
     {
         checkValidity();
+        return impl_->threads > 1 ? solveRace(ptc) : solveHere(ptc);
+    }
+
+    ob::PlannerStatus ManipulationPlanner::solveRace(const ob::PlannerTerminationCondition &ptc)
+    {
+        Impl &I = *impl_;
+        const ompl::time::point t0 = ompl::time::now();
+        // the racers (one thread each): same problem; our parameters, re-applied at every solve() (those that
+        // differ from the racer's, sub-planner names first: selecting one declares its parameters)
+        if (I.racers.size() + 1 > I.threads)
+            I.racers.resize(I.threads - 1);
+        while (I.racers.size() + 1 < I.threads)
+        {
+            I.racers.push_back(std::make_unique<ManipulationSetup>(I.problem));
+            I.racers.back()->planner()->setName(getName() + "[racer " + std::to_string(I.racers.size()) + "]");
+        }
+        for (const auto &r : I.racers)
+        {
+            ob::ParamSet &theirs = r->planner()->params();
+            for (const bool names : {true, false})
+                for (const auto &kv : params().getParams())
+                {
+                    const bool isName = kv.first == "transit_planner" || kv.first == "transfer_planner";
+                    if (isName != names || kv.first == "threads" || !theirs.hasParam(kv.first))
+                        continue;
+                    const std::string v = kv.second->getValue();
+                    if (theirs.getParam(kv.first)->getValue() != v)
+                        theirs.setParam(kv.first, v);
+                }
+        }
+        // this problem definition's start and goal (the racers' spaces are built the same way as ours)
+        const auto *goalState = dynamic_cast<const ob::GoalState *>(pdef_->getGoal().get());
+        for (const auto &r : I.racers)
+        {
+            og::SimpleSetup &ss = r->simpleSetup();
+            const ob::StateSpacePtr &space = ss.getStateSpace();
+            ss.getProblemDefinition()->clearSolutionPaths();
+            if (pdef_->getStartStateCount() > 0 && goalState != nullptr)
+            {
+                ob::ScopedState<> s(space), g(space);
+                ob::copyStateData(space, s.get(), si_->getStateSpace(), pdef_->getStartState(0));
+                ob::copyStateData(space, g.get(), si_->getStateSpace(), goalState->getState());
+                ss.setStartAndGoalStates(s, g);
+            }
+            r->planner()->setProblemDefinition(ss.getProblemDefinition());
+        }
+
+        // the first exact solution ends the race (-1: this planner, k: racer k)
+        std::atomic<int> winner{-2};
+        const ob::PlannerTerminationCondition raceOver([&winner] { return winner.load() != -2; });
+        const ob::PlannerTerminationCondition stop = ob::plannerOrTerminationCondition(ptc, raceOver);
+        std::vector<ob::PlannerStatus> status(I.racers.size(), ob::PlannerStatus::UNKNOWN);
+        std::vector<std::exception_ptr> errors(I.racers.size());
+        std::vector<std::thread> threads;
+        for (std::size_t k = 0; k < I.racers.size(); ++k)
+            threads.emplace_back([&, k] {
+                try
+                {
+                    status[k] = I.racers[k]->planner()->solve(stop);
+                }
+                catch (...)
+                {
+                    errors[k] = std::current_exception();
+                }
+                int none = -2;
+                if (status[k] == ob::PlannerStatus::EXACT_SOLUTION)
+                    winner.compare_exchange_strong(none, static_cast<int>(k));
+            });
+        ob::PlannerStatus own;
+        try
+        {
+            own = solveHere(stop);
+        }
+        catch (...)
+        {
+            int none = -2;
+            winner.compare_exchange_strong(none, -1);
+            for (std::thread &t : threads)
+                t.join();
+            throw;
+        }
+        {
+            int none = -2;
+            // a start or goal this planner rejects is rejected by every racer: stop them too
+            if (own == ob::PlannerStatus::EXACT_SOLUTION || own == ob::PlannerStatus::INVALID_START ||
+                own == ob::PlannerStatus::INVALID_GOAL || own == ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE)
+                winner.compare_exchange_strong(none, -1);
+        }
+        for (std::thread &t : threads)
+            t.join();
+        for (const std::exception_ptr &e : errors)
+            if (e)
+                std::rethrow_exception(e);
+        const int w = winner.load();
+        if (w == -1)
+            return own;
+        if (w >= 0)
+        {
+            // the winner's graph, path and figures become ours
+            const Impl &R = *I.racers[w]->planner()->impl_;
+            I.graph = R.graph;
+            I.startNode = R.startNode;
+            I.goalNode = R.goalNode;
+            I.graphInitialized = R.graphInitialized;
+            I.triedPairs = R.triedPairs;
+            I.strategySuccesses = R.strategySuccesses;
+            I.strategyCost = R.strategyCost;
+            I.solution = R.solution;
+            I.solution.info["planner"] = getName();
+            I.updateProgress();
+            ManipulationStatistics st = I.racers[w]->planner()->statistics();
+            st.timeTotal = ompl::time::seconds(ompl::time::now() - t0);
+            {
+                std::lock_guard<std::mutex> lock(I.statsMutex);
+                I.stats = st;
+            }
+            pdef_->addSolutionPath(toPathGeometric(si_, I.solution), false, 0.0, getName());
+            return ob::PlannerStatus::EXACT_SOLUTION;
+        }
+        // nobody solved it: aborted only if every racer exhausted its graph
+        if (own == ob::PlannerStatus::ABORT)
+            for (const ob::PlannerStatus &st : status)
+                if (st != ob::PlannerStatus::ABORT)
+                    return st;
+        return own;
+    }
+
+    ob::PlannerStatus ManipulationPlanner::solveHere(const ob::PlannerTerminationCondition &ptc)
+    {
         Impl &I = *impl_;
         const ompl::time::point t0 = ompl::time::now();
         I.ptc = &ptc;

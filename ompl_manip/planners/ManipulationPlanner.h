@@ -49,8 +49,14 @@ namespace ompl_manip
         explore_resolution (the exploration's), geodesic_step, use_visibility, expand_in_cgcp, remove_regrasps,
         link_candidates, transfer_candidates, transfer_components, query_nodes, regrasp_cost, adaptive_strategy,
         ik_seed_ratio, near_sample_ratio, near_sample_std, frontier_ratio, keep_frontier_regrasps, axis_walk_ratio,
-        subquery_budget_factor, subquery_min_time, subquery_full_ratio. What each of the
-        additions to the paper does: docs/architecture.md, "The planner loop". */
+        subquery_budget_factor, subquery_min_time, subquery_full_ratio, threads. What each of the
+        additions to the paper does: docs/architecture.md, "The planner loop".
+
+        threads (default 1): with N > 1, solve() races this planner against N - 1 others on their own threads, each
+        with its own ManipulationSetup (context, graph, RNG) of the same problem, these parameters and this
+        problem definition's start and goal; the first exact solution stops the others, and its path, statistics
+        and graph become this planner's (the next solve() continues from that graph). Which racer wins depends on
+        timing, so a seed no longer fixes the run: the default keeps one thread. */
     class ManipulationPlanner : public ompl::base::Planner
     {
     public:
@@ -79,6 +85,11 @@ namespace ompl_manip
         static void postRunEvent(const ompl::base::PlannerPtr &planner, ompl::tools::Benchmark::RunProperties &run);
 
     private:
+        /** \brief solve() on this planner's own graph, on the calling thread. */
+        ompl::base::PlannerStatus solveHere(const ompl::base::PlannerTerminationCondition &ptc);
+        /** \brief solve() with threads > 1: races this planner against threads - 1 others (see "threads"). */
+        ompl::base::PlannerStatus solveRace(const ompl::base::PlannerTerminationCondition &ptc);
+
         struct Impl;
         std::unique_ptr<Impl> impl_;
     };

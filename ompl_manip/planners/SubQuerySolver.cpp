@@ -215,13 +215,15 @@ namespace ompl_manip
     {
         if (factor_ <= 0.0)
             return limit;
-        if (times_.size() < minSamples_)
+        if (times_.empty())
             return pooled_ != nullptr ? pooled_->budget(limit, rng) : limit;
         // drawn before the quantile so that the number of RNG draws does not depend on the recorded times
         if (rng.uniform01() < fullRatio_)
             return limit;
         std::vector<double> t = times_;
-        const auto k = static_cast<std::size_t>(0.9 * static_cast<double>(t.size() - 1));
+        // the 90 % quantile; the largest time while there are fewer than minSamples_
+        const auto k = t.size() < minSamples_ ? t.size() - 1 :
+                                                static_cast<std::size_t>(0.9 * static_cast<double>(t.size() - 1));
         std::nth_element(t.begin(), t.begin() + static_cast<std::ptrdiff_t>(k), t.end());
         return std::min(limit, std::max(minTime_, factor_ * t[k]));
     }

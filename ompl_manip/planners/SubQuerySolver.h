@@ -23,8 +23,9 @@ namespace ompl_manip
     /** \brief Adaptive time budget of planner sub-queries (ManipulationPlanner gives its transit solver one and its
         transfer solver another). Successful queries record their planning time (straight-line successes
         0 s: where nearly every feasible transfer is a straight line, as on MobM, planner transfers mostly fail);
-        once minSamples() of them exist, a query gets min(limit, max(minTime(), factor() * q)) with q the 90 % quantile of
-        the recorded times, except a fraction fullRatio() of queries (drawn with the given RNG, so a seeded run is
+        a query gets min(limit, max(minTime(), factor() * q)) with q the 90 % quantile of the recorded times (their
+        largest while there are fewer than minSamples(); the pooled budget's, or the whole limit, while there is
+        none), except a fraction fullRatio() of queries (drawn with the given RNG, so a seeded run is
         reproducible) that get the whole limit. Rationale: in every problem measured, successful sub-queries take a
         few milliseconds while failing ones (mostly infeasible: a transfer the object cannot make) burn their whole
         budget; the full-budget draws keep hard but feasible queries possible. factor() = 0 disables it. */
@@ -50,8 +51,8 @@ namespace ompl_manip
         {
             return minSamples_;
         }
-        /** \brief Also records into \e pooled, and uses its times while this one has fewer than minSamples() (e.g.
-            transfers that are all straight lines use the transits' times). */
+        /** \brief Also records into \e pooled, and uses its budget while this one has recorded nothing (e.g. the
+            first transfers use the transits' times). */
         void setPooled(std::shared_ptr<SubQueryBudget> pooled)
         {
             pooled_ = std::move(pooled);

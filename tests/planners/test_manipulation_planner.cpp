@@ -446,3 +446,69 @@ TEST_F(PlannerTest, RoadmapSubPlannersSolve)
         expectValidSolution(setup);
     }
 }
+
+// threads = 2: two planners race (each with its own context and graph); whichever solves first, this planner ends up
+// with a valid path, the winner's graph (start and goal connected in it, its node count in the statistics), and
+// the ordinary statuses for bad queries and infeasible problems
+TEST_F(PlannerTest, RacingThreadsGiveAValidPathAndTheWinnersGraph)
+{
+    ManipulationSetup setup(load("regrasp"));
+    setup.applyParameters({{"threads", "2"}, {"regrasp_cost", "4"}});
+    EXPECT_EQ(setup.planner()->params().getParam("threads")->getValue(), "2");
+    for (int run = 0; run < 3; ++run)
+    {
+        setup.simpleSetup().clear();
+        const RunResult r = solve(setup, 20.0);
+        ASSERT_EQ(r.status, ob::PlannerStatus::EXACT_SOLUTION) << "run " << run;
+        expectValidSolution(setup);
+        EXPECT_GE(setup.manipulationPath().numRegrasps(), 1u);
+        const ManipulationGraph &g = setup.planner()->graph();
+        int start = -1, goal = -1;
+        for (std::size_t i = 0; i < g.numNodes(); ++i)
+        {
+            if (g.node(static_cast<int>(i)).kind == ManipulationNode::Kind::Start)
+                start = static_cast<int>(i);
+            if (g.node(static_cast<int>(i)).kind == ManipulationNode::Kind::Goal)
+                goal = static_cast<int>(i);
+        }
+        ASSERT_GE(start, 0);
+        ASSERT_GE(goal, 0);
+        EXPECT_TRUE(g.connected(start, goal)) << "run " << run;
+        EXPECT_EQ(setup.planner()->statistics().nodes, g.numNodes());
+        EXPECT_EQ(setup.manipulationPath().info.at("planner"), "ManipulationPlanner");
+    }
+
+    ob::ParamSet &ps = setup.planner()->params();
+    for (const char *bad : {"0", "65"})
+    {
+        try
+        {
+            ps.setParam("threads", bad);
+            ADD_FAILURE() << bad << " accepted";
+        }
+        catch (const Exception &e)
+        {
+            EXPECT_NE(std::string(e.what()).find("threads must be in [1, 64], got"), std::string::npos) << e.what();
+        }
+    }
+    EXPECT_EQ(ps.getParam("threads")->getValue(), "2");
+
+    // a start in collision: INVALID_START from the race too (the racers get this problem definition's states)
+    const auto *space = setup.spaceInformation()->getStateSpace()->as<ManipulationStateSpace>();
+    const ManipulationProblem &pb = *setup.problem();
+    Eigen::VectorXd q = pb.start.robot;
+    q[2] = 0.30;  // wrist slide fully down: through the table
+    ob::ScopedState<> start(setup.spaceInformation()), goal(setup.spaceInformation());
+    space->setAtRest(start.get(), q, pb.start.object);
+    space->setAtRest(goal.get(), pb.goal.robot, pb.goal.object);
+    ASSERT_FALSE(setup.spaceInformation()->isValid(start.get()));
+    setup.simpleSetup().setStartAndGoalStates(start, goal);
+    EXPECT_EQ(setup.simpleSetup().solve(5.0), ob::PlannerStatus::INVALID_START);
+
+    ManipulationSetup infeasible(load("infeasible"));
+    infeasible.applyParameters({{"threads", "2"}});
+    const RunResult r = solve(infeasible, 2.0);
+    EXPECT_TRUE(r.status == ob::PlannerStatus::TIMEOUT || r.status == ob::PlannerStatus::ABORT) << r.status.asString();
+    EXPECT_LT(r.seconds, 2.0 + 1.0);
+    EXPECT_TRUE(infeasible.manipulationPath().segments.empty());
+}

@@ -20,15 +20,21 @@ namespace
     }
 }  // namespace
 
-TEST(SubQueryBudget, FullLimitUntilEnoughSuccesses)
+TEST(SubQueryBudget, FullLimitWithoutSuccessesThenLargestTimeUntilEnough)
 {
     SubQueryBudget b;
     b.setFullRatio(0.0);
+    b.setMinTime(0.001);
     ompl::RNG rng(7);
-    recordRamp(b, static_cast<int>(b.minSamples()) - 1);
-    EXPECT_DOUBLE_EQ(b.budget(0.1, rng), 0.1);
-    b.record(0.001);
-    EXPECT_LT(b.budget(0.1, rng), 0.1);
+    EXPECT_DOUBLE_EQ(b.budget(0.1, rng), 0.1);  // nothing recorded, no pool: the whole limit
+    b.record(0.003);
+    EXPECT_NEAR(b.budget(0.1, rng), 4.0 * 0.003, 1e-12);  // factor 4 x the only time
+    b.clear();
+    // fewer than minSamples(): factor x the largest time (a quantile of so few would be one of the smallest)
+    recordRamp(b, static_cast<int>(b.minSamples()) - 1);  // 1..4 ms
+    EXPECT_NEAR(b.budget(1.0, rng), 4.0 * 0.004, 1e-12);
+    b.record(0.001);  // 5 samples 1, 1, 2, 3, 4 ms: index floor(0.9 * 4) = 3 of the sorted times is 3 ms
+    EXPECT_NEAR(b.budget(1.0, rng), 4.0 * 0.003, 1e-12);
 }
 
 TEST(SubQueryBudget, FactorTimesNinetyPercentQuantileClamped)
@@ -73,7 +79,7 @@ TEST(SubQueryBudget, FullRatioDrawsTheWholeLimit)
         EXPECT_EQ(b.budget(0.1, r1), b.budget(0.1, r2));
 }
 
-TEST(SubQueryBudget, PooledTimesUntilOwnAreEnough)
+TEST(SubQueryBudget, PooledTimesUntilOwnExist)
 {
     auto pooled = std::make_shared<SubQueryBudget>();
     SubQueryBudget transit, transfer;
@@ -90,7 +96,9 @@ TEST(SubQueryBudget, PooledTimesUntilOwnAreEnough)
         transit.record(0.02);  // also recorded in the pool
     EXPECT_NEAR(transit.budget(1.0, rng), 0.02, 1e-12);
     EXPECT_NEAR(transfer.budget(1.0, rng), 0.02, 1e-12);  // no transfer success yet: the pool's times
-    for (int i = 0; i < 10; ++i)
+    transfer.record(0.004);
+    EXPECT_NEAR(transfer.budget(1.0, rng), 0.004, 1e-12);  // one of its own: no longer the pool's
+    for (int i = 0; i < 9; ++i)
         transfer.record(0.004);
     EXPECT_NEAR(transfer.budget(1.0, rng), 0.004, 1e-12);  // its own
     EXPECT_NEAR(transit.budget(1.0, rng), 0.02, 1e-12);
