@@ -706,9 +706,6 @@ namespace ompl_manip
                 addNodeWithEdges(n2, std::move(e));
                 return true;
             }
-            std::vector<Eigen::VectorXd> path;
-            if (!transitPath(n1.q, n2.q, n1.placement, path))
-                return false;
             // N1's component(s): its own if it is an existing node, else those its links reach
             std::set<int> ownComps;
             if (n1Index >= 0)
@@ -730,6 +727,11 @@ namespace ompl_manip
             // without one too: it extends its component with a grasp that reaches further (in the cage: the end of
             // the bar that came out), from which later expansions continue
             if (links.empty() && !(n1IsFrontier && keepFrontierRegrasps))
+                return false;
+            // the transit (a sub-query, milliseconds to the whole budget) only for a regrasp that is kept; the links
+            // above are CG∩CP geodesics (tens of microseconds each)
+            std::vector<Eigen::VectorXd> path;
+            if (!transitPath(n1.q, n2.q, n1.placement, path))
                 return false;
             const int i1 = n1Index >= 0 ? n1Index : addNodeWithEdges(n1, std::move(n1Links));
             const int i2 = addNodeWithEdges(n2, std::move(links));

@@ -211,21 +211,37 @@ namespace ompl_manip
         fullRatio_ = r;
     }
 
-    double SubQueryBudget::budget(double limit, ompl::RNG &rng) const
+    double SubQueryBudget::fullDrawProbability() const
     {
+        return fullRatio_ * std::min(1.0, 10.0 * (fullWins_ + 1.0) / (fullDraws_ + 10.0));
+    }
+
+    void SubQueryBudget::recordFullDraw(bool won)
+    {
+        ++fullDraws_;
+        if (won)
+            ++fullWins_;
+    }
+
+    double SubQueryBudget::budget(double limit, ompl::RNG &rng, double *adaptive) const
+    {
+        if (adaptive != nullptr)
+            *adaptive = limit;
         if (factor_ <= 0.0)
             return limit;
         if (times_.empty())
-            return pooled_ != nullptr ? pooled_->budget(limit, rng) : limit;
+            return pooled_ != nullptr ? pooled_->budget(limit, rng, adaptive) : limit;
         // drawn before the quantile so that the number of RNG draws does not depend on the recorded times
-        if (rng.uniform01() < fullRatio_)
-            return limit;
+        const bool full = rng.uniform01() < fullDrawProbability();
         std::vector<double> t = times_;
         // the 90 % quantile; the largest time while there are fewer than minSamples_
         const auto k = t.size() < minSamples_ ? t.size() - 1 :
                                                 static_cast<std::size_t>(0.9 * static_cast<double>(t.size() - 1));
         std::nth_element(t.begin(), t.begin() + static_cast<std::ptrdiff_t>(k), t.end());
-        return std::min(limit, std::max(minTime_, factor_ * t[k]));
+        const double b = std::min(limit, std::max(minTime_, factor_ * t[k]));
+        if (adaptive != nullptr)
+            *adaptive = b;
+        return full ? limit : b;
     }
 
     void SubQueryBudget::record(double seconds)
@@ -288,17 +304,23 @@ namespace ompl_manip
         }
         pdef->setStartAndGoalStates(s, g);
         planner->setProblemDefinition(pdef);
-        const double limit =
-            budget_ != nullptr && budgetRng_ != nullptr ? budget_->budget(timeLimit_, *budgetRng_) : timeLimit_;
+        double adaptive = timeLimit_;
+        const double limit = budget_ != nullptr && budgetRng_ != nullptr ?
+                                 budget_->budget(timeLimit_, *budgetRng_, &adaptive) :
+                                 timeLimit_;
         const ompl::time::point start = ompl::time::now();
         planner->setup();
         const ob::PlannerTerminationCondition timed = ob::timedPlannerTerminationCondition(limit);
         const ob::PlannerStatus st =
             planner->solve(outer != nullptr ? ob::plannerOrTerminationCondition(*outer, timed) : timed);
+        const double seconds = ompl::time::seconds(ompl::time::now() - start);
+        // a full-budget draw (the budget is above the adaptive one) wins if the query needed more than the latter
+        if (budget_ != nullptr && limit > adaptive)
+            budget_->recordFullDraw(st == ob::PlannerStatus::EXACT_SOLUTION && seconds > adaptive);
         if (st != ob::PlannerStatus::EXACT_SOLUTION)
             return false;
         if (budget_ != nullptr)
-            budget_->record(ompl::time::seconds(ompl::time::now() - start));
+            budget_->record(seconds);
         const auto *pg = pdef->getSolutionPath()->as<og::PathGeometric>();
         path.reserve(pg->getStateCount());
         for (std::size_t k = 0; k < pg->getStateCount(); ++k)

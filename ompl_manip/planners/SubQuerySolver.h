@@ -57,14 +57,24 @@ namespace ompl_manip
         {
             pooled_ = std::move(pooled);
         }
-        /** \brief The budget of the next query whose fixed limit is \e limit (seconds). */
-        double budget(double limit, ompl::RNG &rng) const;
+        /** \brief The budget of the next query whose fixed limit is \e limit (seconds). With \e adaptive (if
+            not null), the budget the query would have had without a full-budget draw (equal to the result when
+            there was none). */
+        double budget(double limit, ompl::RNG &rng, double *adaptive = nullptr) const;
         /** \brief Records the planning time of a successful query. */
         void record(double seconds);
-        /** \brief Forgets the recorded times (a new problem), also the pooled ones. */
+        /** \brief Records the outcome of a query that had a full-budget draw: \e won if it succeeded after more
+            than the adaptive budget (it needed the draw). The draws become rarer while they keep losing: their
+            probability is fullRatio() * min(1, 10 (wins + 1) / (draws + 10)), so after 40 draws that all lost it
+            is a fifth of fullRatio(); every win raises it again. */
+        void recordFullDraw(bool won);
+        /** \brief The current probability of a full-budget draw (see recordFullDraw()). */
+        double fullDrawProbability() const;
+        /** \brief Forgets the recorded times and draws (a new problem), also the pooled ones. */
         void clear()
         {
             times_.clear();
+            fullDraws_ = fullWins_ = 0;
             if (pooled_ != nullptr)
                 pooled_->clear();
         }
@@ -72,6 +82,7 @@ namespace ompl_manip
     private:
         double factor_{4.0}, minTime_{0.01}, fullRatio_{0.2};
         unsigned int minSamples_{5};
+        unsigned int fullDraws_{0}, fullWins_{0};
         std::vector<double> times_;
         std::shared_ptr<SubQueryBudget> pooled_;
     };
