@@ -1262,7 +1262,13 @@ namespace ompl_manip
                 // its sub-queries search at the exploration step like every other one (most of them fail, and a
                 // failing one burns its budget at either step); the loop below re-checks its result on both grids
                 const ResolutionScope explore(*ctx, std::max(exploreResolution, finalResolution));
+                // and without full-budget draws: a removal that fails costs a regrasp, not the solution (Cage: its
+                // failing transfers, most of them infeasible, were up to 40 % of a run)
+                transit->setFullDraws(false);
+                transfer->setFullDraws(false);
                 removeRegrasps(segs);
+                transit->setFullDraws(true);
+                transfer->setFullDraws(true);
             }
             // shortcut each segment inside its own mode; every motion is re-checked (safety net: a segment whose
             // shortcut version fails keeps its original waypoints, and an invalid original fails the query)

@@ -305,9 +305,11 @@ namespace ompl_manip
         pdef->setStartAndGoalStates(s, g);
         planner->setProblemDefinition(pdef);
         double adaptive = timeLimit_;
-        const double limit = budget_ != nullptr && budgetRng_ != nullptr ?
-                                 budget_->budget(timeLimit_, *budgetRng_, &adaptive) :
-                                 timeLimit_;
+        double limit = budget_ != nullptr && budgetRng_ != nullptr ?
+                           budget_->budget(timeLimit_, *budgetRng_, &adaptive) :
+                           timeLimit_;
+        if (!fullDraws_)
+            limit = adaptive;
         const ompl::time::point start = ompl::time::now();
         planner->setup();
         const ob::PlannerTerminationCondition timed = ob::timedPlannerTerminationCondition(limit);

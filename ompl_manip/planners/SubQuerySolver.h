@@ -116,6 +116,16 @@ namespace ompl_manip
             return timeLimit_;
         }
         /** \brief Uses \e budget (null: none) for the planner's time, drawing with \e rng (must outlive the solver). */
+        /** \brief With false, queries get the adaptive budget even when a full-budget draw comes up (queries whose
+            failure costs little, e.g. ManipulationPlanner's regrasp removal). */
+        void setFullDraws(bool on)
+        {
+            fullDraws_ = on;
+        }
+        bool fullDraws() const
+        {
+            return fullDraws_;
+        }
         void setBudget(std::shared_ptr<SubQueryBudget> budget, ompl::RNG *rng)
         {
             budget_ = std::move(budget);
@@ -162,6 +172,7 @@ namespace ompl_manip
         std::map<std::string, ompl::base::PlannerPtr> prototypes_;
         std::shared_ptr<SubQueryBudget> budget_;
         ompl::RNG *budgetRng_{nullptr};
+        bool fullDraws_{true};
         double timeLimit_{0.5};
         double simplifyTime_{0.05};
         unsigned int plannerCalls_{0}, straightLines_{0};
