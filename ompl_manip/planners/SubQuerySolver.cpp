@@ -225,23 +225,44 @@ namespace ompl_manip
 
     double SubQueryBudget::budget(double limit, ompl::RNG &rng, double *adaptive) const
     {
+        double a = limit;  // the adaptive budget
+        bool full = false;
+        if (factor_ > 0.0 && !times_.empty())
+        {
+            // drawn before the quantile so that the number of RNG draws does not depend on the recorded times
+            full = rng.uniform01() < fullDrawProbability();
+            std::vector<double> t = times_;
+            // the 90 % quantile; the largest time while there are fewer than minSamples_
+            const auto k = t.size() < minSamples_ ? t.size() - 1 :
+                                                    static_cast<std::size_t>(0.9 * static_cast<double>(t.size() - 1));
+            std::nth_element(t.begin(), t.begin() + static_cast<std::ptrdiff_t>(k), t.end());
+            a = std::min(limit, std::max(minTime_, factor_ * t[k]));
+        }
+        else if (factor_ > 0.0)
+        {
+            // no success of this kind yet: the pool's budget (or the whole limit), halved for each failure of this
+            // kind (the first Cage transfers, all infeasible, had the 0.1 s that the first transits had needed)
+            if (pooled_ != nullptr)
+            {
+                const double b = pooled_->budget(limit, rng, &a);
+                full = b > a;
+            }
+            if (failures_ > 0)
+            {
+                if (pooled_ == nullptr)
+                    full = rng.uniform01() < fullDrawProbability();
+                a = std::max(std::min(a, minTime_), a / std::pow(2.0, std::min(failures_, 60u)));
+            }
+        }
         if (adaptive != nullptr)
-            *adaptive = limit;
-        if (factor_ <= 0.0)
-            return limit;
+            *adaptive = a;
+        return full ? limit : a;
+    }
+
+    void SubQueryBudget::recordFailure()
+    {
         if (times_.empty())
-            return pooled_ != nullptr ? pooled_->budget(limit, rng, adaptive) : limit;
-        // drawn before the quantile so that the number of RNG draws does not depend on the recorded times
-        const bool full = rng.uniform01() < fullDrawProbability();
-        std::vector<double> t = times_;
-        // the 90 % quantile; the largest time while there are fewer than minSamples_
-        const auto k = t.size() < minSamples_ ? t.size() - 1 :
-                                                static_cast<std::size_t>(0.9 * static_cast<double>(t.size() - 1));
-        std::nth_element(t.begin(), t.begin() + static_cast<std::ptrdiff_t>(k), t.end());
-        const double b = std::min(limit, std::max(minTime_, factor_ * t[k]));
-        if (adaptive != nullptr)
-            *adaptive = b;
-        return full ? limit : b;
+            ++failures_;
     }
 
     void SubQueryBudget::record(double seconds)
@@ -320,7 +341,11 @@ namespace ompl_manip
         if (budget_ != nullptr && limit > adaptive)
             budget_->recordFullDraw(st == ob::PlannerStatus::EXACT_SOLUTION && seconds > adaptive);
         if (st != ob::PlannerStatus::EXACT_SOLUTION)
+        {
+            if (budget_ != nullptr && !(outer != nullptr && (*outer)()))
+                budget_->recordFailure();
             return false;
+        }
         if (budget_ != nullptr)
             budget_->record(seconds);
         const auto *pg = pdef->getSolutionPath()->as<og::PathGeometric>();

@@ -24,8 +24,8 @@ namespace ompl_manip
         transfer solver another). Successful queries record their planning time (straight-line successes
         0 s: where nearly every feasible transfer is a straight line, as on MobM, planner transfers mostly fail);
         a query gets min(limit, max(minTime(), factor() * q)) with q the 90 % quantile of the recorded times (their
-        largest while there are fewer than minSamples(); the pooled budget's, or the whole limit, while there is
-        none), except a fraction fullRatio() of queries (drawn with the given RNG, so a seeded run is
+        largest while there are fewer than minSamples(); while there is none, the pooled budget, or the whole limit,
+        halved for each failure of this kind), except a fraction fullRatio() of queries (drawn with the given RNG, so a seeded run is
         reproducible) that get the whole limit. Rationale: in every problem measured, successful sub-queries take a
         few milliseconds while failing ones (mostly infeasible: a transfer the object cannot make) burn their whole
         budget; the full-budget draws keep hard but feasible queries possible. factor() = 0 disables it. */
@@ -63,6 +63,9 @@ namespace ompl_manip
         double budget(double limit, ompl::RNG &rng, double *adaptive = nullptr) const;
         /** \brief Records the planning time of a successful query. */
         void record(double seconds);
+        /** \brief Records a query that failed (not one interrupted from outside). While none of this kind has
+            succeeded, each failure halves the budget (not below minTime(); full-budget draws still happen). */
+        void recordFailure();
         /** \brief Records the outcome of a query that had a full-budget draw: \e won if it succeeded after more
             than the adaptive budget (it needed the draw). The draws become rarer while they keep losing: their
             probability is fullRatio() * min(1, 10 (wins + 1) / (draws + 10)), so after 40 draws that all lost it
@@ -74,7 +77,7 @@ namespace ompl_manip
         void clear()
         {
             times_.clear();
-            fullDraws_ = fullWins_ = 0;
+            fullDraws_ = fullWins_ = failures_ = 0;
             if (pooled_ != nullptr)
                 pooled_->clear();
         }
@@ -82,7 +85,7 @@ namespace ompl_manip
     private:
         double factor_{4.0}, minTime_{0.01}, fullRatio_{0.2};
         unsigned int minSamples_{5};
-        unsigned int fullDraws_{0}, fullWins_{0};
+        unsigned int fullDraws_{0}, fullWins_{0}, failures_{0};
         std::vector<double> times_;
         std::shared_ptr<SubQueryBudget> pooled_;
     };
