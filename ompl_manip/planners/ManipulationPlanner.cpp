@@ -142,7 +142,7 @@ namespace ompl_manip
         bool expandInCGCP{true};
         bool removeUnneededRegrasps{true};
         unsigned int linkCandidates{8};
-        unsigned int transferCandidates{3};
+        unsigned int transferCandidates{1};
         unsigned int transferComponents{3};
         // node pairs LINKED_OUT_OF_GnP has tried (a failed pair is not tried again)
         std::set<std::pair<int, int>> triedPairs;
