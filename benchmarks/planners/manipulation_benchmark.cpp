@@ -84,6 +84,8 @@ int main(int argc, char **argv)
             {"Manip-LazyPRM", {{"transit_planner", "LazyPRM"}, {"transfer_planner", "LazyPRM"}}},
             {"Manip-NoVisibility", {{"use_visibility", "0"}}},
             {"Manip-NoCGCPExpansion", {{"expand_in_cgcp", "0"}}},
+            // RRTConnect sub-planners, two racing planners (the "threads" parameter): the machine's two cores
+            {"Manip-2threads", {{"threads", "2"}}},
         };
 #ifdef OMPL_MANIP_HAVE_FINITE_BASELINE
         configs.push_back({"Finite-K4", {}, true, 4});

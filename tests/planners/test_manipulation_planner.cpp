@@ -381,7 +381,7 @@ TEST_F(PlannerTest, RoutingParametersAreCheckedAndDeclared)
     for (const char *name : {"regrasp_cost", "adaptive_strategy", "transfer_components", "explore_resolution",
                              "ik_seed_ratio", "near_sample_ratio", "near_sample_std", "frontier_ratio",
                              "keep_frontier_regrasps", "axis_walk_ratio", "subquery_budget_factor",
-                             "subquery_min_time", "subquery_full_ratio"})
+                             "subquery_min_time", "subquery_full_ratio", "threads"})
         EXPECT_TRUE(ps.hasParam(name)) << name;
     EXPECT_THROW(ps.setParam("explore_resolution", "0"), Exception);
     EXPECT_THROW(ps.setParam("axis_walk_ratio", "-0.5"), Exception);
