@@ -2,7 +2,8 @@
 # Runs the planner benchmark on each problem, builds the databases and the markdown/PNG report.
 #   benchmarks/run_benchmarks.sh [RUNS] [TIME_LIMIT] [PROBLEM.yaml ...]
 # CONFIGS="Manip-RRTConnect Finite-K16" restricts the planner configurations (names as the program prints them);
-# JOBS=2 runs two problems at once (each planner run is single-threaded).
+# JOBS=2 runs two problems at once (each planner run is single-threaded, except Manip-2threads: leave JOBS at 1
+# when it is among the configurations).
 # Output in benchmarks/results/: <name>.log, <name>.db, results.md, images/*.png
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -337,15 +337,18 @@ namespace ompl_manip
         const ob::PlannerStatus st =
             planner->solve(outer != nullptr ? ob::plannerOrTerminationCondition(*outer, timed) : timed);
         const double seconds = ompl::time::seconds(ompl::time::now() - start);
-        // a full-budget draw (the budget is above the adaptive one) wins if the query needed more than the latter
-        if (budget_ != nullptr && limit > adaptive)
-            budget_->recordFullDraw(st == ob::PlannerStatus::EXACT_SOLUTION && seconds > adaptive);
-        if (st != ob::PlannerStatus::EXACT_SOLUTION)
+        const bool solved = st == ob::PlannerStatus::EXACT_SOLUTION;
+        // a query stopped from outside (time limit, another racer) tells nothing about its budget
+        if (budget_ != nullptr && (solved || !(outer != nullptr && (*outer)())))
         {
-            if (budget_ != nullptr && !(outer != nullptr && (*outer)()))
+            // a full-budget draw (the budget is above the adaptive one) wins if it needed more than the latter
+            if (limit > adaptive)
+                budget_->recordFullDraw(solved && seconds > adaptive);
+            if (!solved)
                 budget_->recordFailure();
-            return false;
         }
+        if (!solved)
+            return false;
         if (budget_ != nullptr)
             budget_->record(seconds);
         const auto *pg = pdef->getSolutionPath()->as<og::PathGeometric>();

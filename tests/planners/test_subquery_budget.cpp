@@ -104,6 +104,72 @@ TEST(SubQueryBudget, PooledTimesUntilOwnExist)
     EXPECT_NEAR(transit.budget(1.0, rng), 0.02, 1e-12);
 }
 
+TEST(SubQueryBudget, FullDrawsThinOutWhileTheyLoseAndRecoverWhenTheyWin)
+{
+    SubQueryBudget b;
+    b.setFullRatio(0.2);
+    EXPECT_DOUBLE_EQ(b.fullDrawProbability(), 0.2);
+    for (int i = 0; i < 40; ++i)
+        b.recordFullDraw(false);
+    // 0.2 * min(1, 10 * (0 + 1) / (40 + 10))
+    EXPECT_NEAR(b.fullDrawProbability(), 0.2 * 10.0 / 50.0, 1e-12);
+    b.recordFullDraw(true);
+    EXPECT_NEAR(b.fullDrawProbability(), 0.2 * 20.0 / 51.0, 1e-12);
+    for (int i = 0; i < 10; ++i)
+        b.recordFullDraw(true);
+    EXPECT_DOUBLE_EQ(b.fullDrawProbability(), 0.2);  // capped at the ratio
+    b.clear();
+    EXPECT_DOUBLE_EQ(b.fullDrawProbability(), 0.2);
+
+    // the draws follow the probability: 4000 budgets after 40 lost draws, p = 0.04 (sd 12.4; 6 sigma)
+    b.setMinTime(0.001);
+    recordRamp(b, 20);
+    for (int i = 0; i < 40; ++i)
+        b.recordFullDraw(false);
+    ompl::RNG rng(9);
+    int full = 0;
+    for (int i = 0; i < 4000; ++i)
+    {
+        double adaptive = 0.0;
+        const double got = b.budget(1.0, rng, &adaptive);
+        EXPECT_NEAR(adaptive, 4.0 * 0.018, 1e-12);  // 20 samples 1..20 ms: index floor(0.9 * 19) = 17 -> 18 ms
+        full += got == 1.0 ? 1 : 0;
+    }
+    EXPECT_NEAR(full, 160, 75);
+}
+
+TEST(SubQueryBudget, FailuresWithoutASuccessHalveTheBudget)
+{
+    auto pooled = std::make_shared<SubQueryBudget>();
+    SubQueryBudget transfer;
+    for (SubQueryBudget *b : {pooled.get(), &transfer})
+    {
+        b->setFullRatio(0.0);
+        b->setMinTime(0.01);
+    }
+    transfer.setPooled(pooled);
+    ompl::RNG rng(1);
+    pooled->record(0.05);  // e.g. a transit: factor 4 x 50 ms, capped at the 0.1 s limit
+    EXPECT_DOUBLE_EQ(transfer.budget(0.1, rng), 0.1);
+    transfer.recordFailure();
+    EXPECT_DOUBLE_EQ(transfer.budget(0.1, rng), 0.05);
+    transfer.recordFailure();
+    EXPECT_DOUBLE_EQ(transfer.budget(0.1, rng), 0.025);
+    for (int i = 0; i < 10; ++i)
+        transfer.recordFailure();
+    EXPECT_DOUBLE_EQ(transfer.budget(0.1, rng), 0.01);  // not below the minimum
+    // a success: its own times from then on, failures no longer count
+    transfer.record(0.004);
+    transfer.recordFailure();
+    EXPECT_NEAR(transfer.budget(0.1, rng), 4.0 * 0.004, 1e-12);
+    // without a pool: the whole limit, halved likewise
+    SubQueryBudget alone;
+    alone.setFullRatio(0.0);
+    EXPECT_DOUBLE_EQ(alone.budget(0.1, rng), 0.1);
+    alone.recordFailure();
+    EXPECT_DOUBLE_EQ(alone.budget(0.1, rng), 0.05);
+}
+
 TEST(SubQueryBudget, BadValuesRejectedWithTheirName)
 {
     SubQueryBudget b;
