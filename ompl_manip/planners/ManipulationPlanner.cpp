@@ -151,7 +151,7 @@ namespace ompl_manip
         // collision-checking steps (rad/m): exploration (sub-queries, CG∩CP links) at the coarse one, the solution
         // (its edges, the refinement, the regrasp removal's result and the shortcuts) re-checked and repaired at the
         // fine one
-        double exploreResolution{0.01};
+        double exploreResolution{0.02};
         double finalResolution{0.001};
         double ikSeedRatio{0.5};
         double nearSampleRatio{0.3};

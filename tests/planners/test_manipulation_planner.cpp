@@ -146,6 +146,9 @@ TEST_F(PlannerTest, SameSeedSamePath)
     for (int k = 0; k < 2; ++k)
     {
         ManipulationSetup setup(problem);
+        // fixed sub-query limits: the adaptive budgets come from measured times, so under load (ctest -j) a query
+        // near its budget could end differently; with the whole 0.1 s none of this problem's queries hits its limit
+        setup.applyParameters({{"subquery_budget_factor", "0"}});
         ASSERT_EQ(setup.solve(5.0), ob::PlannerStatus::EXACT_SOLUTION);
         std::vector<Eigen::VectorXd> w;
         for (const PathSegment &s : setup.manipulationPath().segments)
@@ -424,10 +427,10 @@ TEST_F(PlannerTest, RoutingParametersAreCheckedAndDeclared)
     // the paper's non-adaptive strategy and "every component" transfers still solve the problem
     ASSERT_TRUE(ps.setParam("adaptive_strategy", "0"));
     ASSERT_TRUE(ps.setParam("transfer_components", "0"));
-    ASSERT_TRUE(ps.setParam("explore_resolution", "0.02"));
+    ASSERT_TRUE(ps.setParam("explore_resolution", "0.03"));
     const RunResult r = solve(setup, 20.0);
     ASSERT_EQ(r.status, ob::PlannerStatus::EXACT_SOLUTION);
-    // explored at 0.02, but the context is back at the fine resolution the solution was re-checked and repaired at
+    // explored at 0.03, but the context is back at the fine resolution the solution was re-checked and repaired at
     // (that of the SpaceInformation's motion validator used by PathGeometric::check())
     EXPECT_DOUBLE_EQ(setup.context()->resolution(), 0.001);
     expectValidSolution(setup);
