@@ -30,6 +30,12 @@ namespace ompl_manip
 {
     namespace
     {
+        /** Parameters that select a sub-planner (and so declare its "<name>." parameters): set before the others. */
+        bool selectsSubPlanner(const std::string &param)
+        {
+            return param == "transit_planner" || param == "transfer_planner";
+        }
+
         double jointLength(const std::vector<Eigen::VectorXd> &w)
         {
             double l = 0.0;
@@ -1130,6 +1136,25 @@ namespace ompl_manip
             double saved_;
         };
 
+        /** Queries of the two sub-query solvers without full-budget draws for the scope of the object. */
+        class NoFullDrawsScope
+        {
+        public:
+            NoFullDrawsScope(SubQuerySolver &a, SubQuerySolver &b) : a_(a), b_(b)
+            {
+                a_.setFullDraws(false);
+                b_.setFullDraws(false);
+            }
+            ~NoFullDrawsScope()
+            {
+                a_.setFullDraws(true);
+                b_.setFullDraws(true);
+            }
+
+        private:
+            SubQuerySolver &a_, &b_;
+        };
+
         /** Re-checks \e s at the current (fine) resolution and repairs each motion that fails it by a sub-query
             between its two waypoints (the exploration checked it at a coarser step, so a grazing contact may have
             been stepped over). False if a waypoint is out of bounds or in collision, or a repair fails. */
@@ -1264,11 +1289,8 @@ namespace ompl_manip
                 const ResolutionScope explore(*ctx, std::max(exploreResolution, finalResolution));
                 // and without full-budget draws: a removal that fails costs a regrasp, not the solution (Cage: its
                 // failing transfers, most of them infeasible, were up to 40 % of a run)
-                transit->setFullDraws(false);
-                transfer->setFullDraws(false);
+                const NoFullDrawsScope noFullDraws(*transit, *transfer);
                 removeRegrasps(segs);
-                transit->setFullDraws(true);
-                transfer->setFullDraws(true);
             }
             // shortcut each segment inside its own mode; every motion is re-checked (safety net: a segment whose
             // shortcut version fails keeps its original waypoints, and an invalid original fails the query)
@@ -1591,8 +1613,7 @@ namespace ompl_manip
             for (const bool names : {true, false})
                 for (const auto &kv : params().getParams())
                 {
-                    const bool isName = kv.first == "transit_planner" || kv.first == "transfer_planner";
-                    if (isName != names || kv.first == "threads" || !theirs.hasParam(kv.first))
+                    if (selectsSubPlanner(kv.first) != names || kv.first == "threads" || !theirs.hasParam(kv.first))
                         continue;
                     const std::string v = kv.second->getValue();
                     if (theirs.getParam(kv.first)->getValue() != v)
@@ -1618,6 +1639,10 @@ namespace ompl_manip
 
         // the first exact solution ends the race (-1: this planner, k: racer k)
         std::atomic<int> winner{-2};
+        auto claim = [&winner](int who) {
+            int none = -2;
+            winner.compare_exchange_strong(none, who);
+        };
         const ob::PlannerTerminationCondition raceOver([&winner] { return winner.load() != -2; });
         const ob::PlannerTerminationCondition stop = ob::plannerOrTerminationCondition(ptc, raceOver);
         std::vector<ob::PlannerStatus> status(I.racers.size(), ob::PlannerStatus::UNKNOWN);
@@ -1633,9 +1658,8 @@ namespace ompl_manip
                 {
                     errors[k] = std::current_exception();
                 }
-                int none = -2;
                 if (status[k] == ob::PlannerStatus::EXACT_SOLUTION)
-                    winner.compare_exchange_strong(none, static_cast<int>(k));
+                    claim(static_cast<int>(k));
             });
         ob::PlannerStatus own;
         try
@@ -1644,19 +1668,15 @@ namespace ompl_manip
         }
         catch (...)
         {
-            int none = -2;
-            winner.compare_exchange_strong(none, -1);
+            claim(-1);
             for (std::thread &t : threads)
                 t.join();
             throw;
         }
-        {
-            int none = -2;
-            // a start or goal this planner rejects is rejected by every racer: stop them too
-            if (own == ob::PlannerStatus::EXACT_SOLUTION || own == ob::PlannerStatus::INVALID_START ||
-                own == ob::PlannerStatus::INVALID_GOAL || own == ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE)
-                winner.compare_exchange_strong(none, -1);
-        }
+        // a start or goal this planner rejects is rejected by every racer: stop them too
+        if (own == ob::PlannerStatus::EXACT_SOLUTION || own == ob::PlannerStatus::INVALID_START ||
+            own == ob::PlannerStatus::INVALID_GOAL || own == ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE)
+            claim(-1);
         for (std::thread &t : threads)
             t.join();
         for (const std::exception_ptr &e : errors)
@@ -1914,12 +1934,10 @@ namespace ompl_manip
             all[kv.first] = kv.second;
         // planner names first: selecting a sub-planner declares its own parameters
         std::vector<std::pair<std::string, std::string>> ordered;
-        for (const auto &kv : all)
-            if (kv.first == "transit_planner" || kv.first == "transfer_planner")
-                ordered.emplace_back(kv);
-        for (const auto &kv : all)
-            if (kv.first != "transit_planner" && kv.first != "transfer_planner")
-                ordered.emplace_back(kv);
+        for (const bool names : {true, false})
+            for (const auto &kv : all)
+                if (selectsSubPlanner(kv.first) == names)
+                    ordered.emplace_back(kv);
         ob::ParamSet &ps = planner_->params();
         for (const auto &kv : ordered)
         {
