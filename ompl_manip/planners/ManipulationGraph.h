@@ -42,6 +42,11 @@ namespace ompl_manip
         bool verified{false};
         /** \brief Set when refinement of the edge failed: ignored by shortestPath(). */
         bool disabled{false};
+        /** \brief Index in \e segments of a transit not planned yet (lazy_transits; -1: none): its waypoints are only
+            its two ends (both valid at rest), the straight line between them is in collision, and the planner plans
+            it by a transit sub-query when the edge is first on a route (the edge is disabled if that fails). Its
+            length until then is the straight line's, a lower bound. */
+        int lazySegment{-1};
     };
 
     /** \brief The manipulation graph: nodes, undirected edges, connected components (union-find with path

@@ -145,6 +145,8 @@ namespace ompl_manip
         double simplifyTime{0.05};
         double geodesicStep{0.05};
         bool useVisibility{true};
+        bool lazyTransits{true};
+        unsigned int removalQueries{4};
         bool expandInCGCP{true};
         bool removeUnneededRegrasps{true};
         unsigned int linkCandidates{8};
@@ -427,18 +429,74 @@ namespace ompl_manip
             return transfer->solve(a, b, ctx->attached(g), path, ptc);
         }
 
+        /** The transit of an exploration edge from \e a to \e b at \e p (both valid at rest): the straight line if it
+            is collision-free; else with lazy_transits a segment of the two ends only, planned when its edge is first
+            on a route (\e lazy set; most transits of the exploration are feasible but never on the solution's
+            route: MobM, 8 seeds, 380 successful exploration transits of 20 ms on average were 27 % of the run time,
+            1 in 13 failed), else a transit sub-query now. False if the sub-query fails. */
+        bool explorationTransit(const Eigen::VectorXd &a, const Eigen::VectorXd &b, const Placement &p,
+                                PathSegment &segment, bool &lazy)
+        {
+            lazy = false;
+            std::vector<Eigen::VectorXd> w;
+            if (lazyTransits)
+            {
+                ScopedTimer timer(timeTransit);
+                if (!ctx->collision().motionValid(ctx->data(), a, b, ctx->atRest(p), ctx->resolution()))
+                    lazy = true;
+                w = {a, b};
+            }
+            else if (!transitPath(a, b, p, w))
+                return false;
+            segment = transitSegment(p, std::move(w));
+            return true;
+        }
+
+        /** The straight joint-space transfer from \e a to \e b with the object held at \e g, if collision-free. */
+        bool straightTransfer(const Eigen::VectorXd &a, const Eigen::VectorXd &b, const Grasp &g,
+                              std::vector<Eigen::VectorXd> &path)
+        {
+            ScopedTimer timer(timeTransfer);
+            if (!ctx->withinBounds(a) || !ctx->withinBounds(b) ||
+                !ctx->collision().motionValid(ctx->data(), a, b, ctx->attached(g), ctx->resolution()))
+                return false;
+            path = {a, b};
+            return true;
+        }
+
+        /** Plans the lazy transit of edge \e E (explorationTransit) at the exploration step; false if it fails. */
+        bool planLazySegment(ManipulationEdge &E)
+        {
+            if (E.lazySegment < 0)
+                return true;
+            const ResolutionScope explore(*ctx, std::max(exploreResolution, finalResolution));
+            PathSegment &s = E.segments[static_cast<std::size_t>(E.lazySegment)];
+            std::vector<Eigen::VectorXd> w;
+            if (!transitPath(s.waypoints.front(), s.waypoints.back(), s.placement, w))
+                return false;
+            s.waypoints = std::move(w);
+            E.lazySegment = -1;
+            E.length = segmentsLength(E.segments);
+            return true;
+        }
+
         /** LINKED_OUT_OF_GnP (Figure 7) between nodes \e n and \e m through the virtual nodes
             Nv1 = (p_n, g_m) (transit n -> Nv1, transfer Nv1 -> m) and Nv2 = (p_m, g_n) (transfer n -> Nv2, transit
             Nv2 -> m). Same placement: a transit only; same grasp: a transfer only. */
-        bool linkedOutOfGnPPair(const ManipulationNode &n, const ManipulationNode &m, std::vector<PathSegment> &segs)
+        bool linkedOutOfGnPPair(const ManipulationNode &n, const ManipulationNode &m, std::vector<PathSegment> &segs,
+                                int &lazySegment)
         {
             segs.clear();
+            lazySegment = -1;
             std::vector<Eigen::VectorXd> p1, p2;
+            PathSegment t;
+            bool lazy = false;
             if (samePlacement(n.placement, m.placement))
             {
-                if (!transitPath(n.q, m.q, n.placement, p1))
+                if (!explorationTransit(n.q, m.q, n.placement, t, lazy))
                     return false;
-                segs.push_back(transitSegment(n.placement, p1));
+                segs.push_back(std::move(t));
+                lazySegment = lazy ? 0 : -1;
                 return true;
             }
             if (n.kind == ManipulationNode::Kind::CGCP && m.kind == ManipulationNode::Kind::CGCP &&
@@ -457,18 +515,20 @@ namespace ompl_manip
             // sub-query that usually fails (the object cannot be carried across; MobM: 2 of 3 transfers fail, 1 of 5
             // transits), and a transit planned before a failing transfer is wasted.
             if (!stop() && nodeAt(n.placement, m.grasp, m.q, v, &n.q) && transferPath(v.q, m.q, m.grasp, p2) &&
-                transitPath(n.q, v.q, n.placement, p1))
+                explorationTransit(n.q, v.q, n.placement, t, lazy))
             {
-                segs.push_back(transitSegment(n.placement, p1));
+                segs.push_back(std::move(t));
                 segs.push_back(transferSegment(m.grasp, p2));
+                lazySegment = lazy ? 0 : -1;
                 return true;
             }
             // transfer N -> Nv2 then transit Nv2 -> Nij; Nv2 holds N's grasp: seeded by N first
             if (!stop() && nodeAt(m.placement, n.grasp, n.q, v, &m.q) && transferPath(n.q, v.q, n.grasp, p1) &&
-                transitPath(v.q, m.q, m.placement, p2))
+                explorationTransit(v.q, m.q, m.placement, t, lazy))
             {
                 segs.push_back(transferSegment(n.grasp, p1));
-                segs.push_back(transitSegment(m.placement, p2));
+                segs.push_back(std::move(t));
+                lazySegment = lazy ? 1 : -1;
                 return true;
             }
             return false;
@@ -511,7 +571,8 @@ namespace ompl_manip
                     return false;
                 triedPairs.insert(std::minmax(n, m));
                 std::vector<PathSegment> segs;
-                if (linkedOutOfGnPPair(graph.node(n), graph.node(m), segs))
+                int lazySegment = -1;
+                if (linkedOutOfGnPPair(graph.node(n), graph.node(m), segs, lazySegment))
                 {
                     edge = ManipulationEdge();
                     edge.a = n;
@@ -524,6 +585,7 @@ namespace ompl_manip
                     // a transit between two grasping nodes is a regrasp (a transfer alone is not)
                     edge.regrasps = edge.kind == ManipulationEdgeKind::Transfer ? 0 : 1;
                     edge.segments = std::move(segs);
+                    edge.lazySegment = lazySegment;
                     return true;
                 }
             }
@@ -736,8 +798,9 @@ namespace ompl_manip
                 return false;
             // the transit (a sub-query, milliseconds to the whole budget) only for a regrasp that is kept; the links
             // above are CG∩CP geodesics (tens of microseconds each)
-            std::vector<Eigen::VectorXd> path;
-            if (!transitPath(n1.q, n2.q, n1.placement, path))
+            PathSegment transitSeg;
+            bool lazy = false;
+            if (!explorationTransit(n1.q, n2.q, n1.placement, transitSeg, lazy))
                 return false;
             const int i1 = n1Index >= 0 ? n1Index : addNodeWithEdges(n1, std::move(n1Links));
             const int i2 = addNodeWithEdges(n2, std::move(links));
@@ -746,7 +809,8 @@ namespace ompl_manip
             t.b = i2;
             t.kind = ManipulationEdgeKind::Transit;
             t.regrasps = 1;
-            t.segments.push_back(transitSegment(n1.placement, path));
+            t.lazySegment = lazy ? 0 : -1;
+            t.segments.push_back(std::move(transitSeg));
             t.length = segmentsLength(t.segments);
             graph.addEdge(std::move(t));
             updateProgress();
@@ -1080,10 +1144,15 @@ namespace ompl_manip
         }
 
         /** "Unnecessary regrasps removed": for each transfer A (grasp g_A), tries (furthest first; at most
-            4 candidates at which g_A is reachable by IK) to carry the object with g_A directly to the placement of a later release transit T and
-            to move from there to T's end: transfer(g_A) + transit replace every segment from A to T. */
+            4 candidates at which g_A is reachable by IK) to carry the object with g_A directly to the placement of a
+            later release transit T and to move from there to T's end: transfer(g_A) + transit replace every segment
+            from A to T. The carry is the straight joint-space motion, and a transfer sub-query only for the first
+            removal_queries carries of the solution whose straight line is blocked (on Cage such sub-queries nearly
+            always failed, each burning its budget: 8 seeds, 8 of 322 succeeded, 10 % of the run time; the UR5's
+            carries around the obstacles need them); the release is a transit sub-query. */
         void removeRegrasps(std::vector<PathSegment> &segs)
         {
+            unsigned int plannedCarries = 0;
             for (std::size_t a = 0; a < segs.size(); ++a)
             {
                 if (segs[a].kind != PathSegment::Kind::Transfer)
@@ -1104,8 +1173,10 @@ namespace ompl_manip
                     if (!nodeAt(pt, gA, segs[t].waypoints.front(), v))
                         continue;
                     ++tries;
-                    if (!transferPath(segs[a].waypoints.front(), v.q, gA, carry) ||
-                        !transitPath(v.q, segs[t].waypoints.back(), pt, release))
+                    const bool carried =
+                        straightTransfer(segs[a].waypoints.front(), v.q, gA, carry) ||
+                        (plannedCarries++ < removalQueries && transferPath(segs[a].waypoints.front(), v.q, gA, carry));
+                    if (!carried || !transitPath(v.q, segs[t].waypoints.back(), pt, release))
                         continue;
                     std::vector<PathSegment> out(segs.begin(), segs.begin() + static_cast<long>(a));
                     out.push_back(transferSegment(gA, std::move(carry)));
@@ -1230,6 +1301,12 @@ namespace ompl_manip
                 {
                     if (!E.verified)
                     {
+                        if (!planLazySegment(E))
+                        {
+                            if (!stop())
+                                badEdge = edges[k];
+                            return false;
+                        }
                         for (PathSegment &seg : E.segments)
                             if (!verifyAndRepair(seg))
                             {
@@ -1507,6 +1584,10 @@ namespace ompl_manip
                              [p] { return p->geodesicStep; }, "0.005:0.005:1.");
         declarePlannerParam<bool>(params(), "use_visibility", [p](bool v) { p->useVisibility = v; },
                            [p] { return p->useVisibility; }, "0,1");
+        declarePlannerParam<unsigned int>(params(), "removal_queries", [p](unsigned int v) { p->removalQueries = v; },
+                                          [p] { return p->removalQueries; }, "0:1000");
+        declarePlannerParam<bool>(params(), "lazy_transits", [p](bool v) { p->lazyTransits = v; },
+                                  [p] { return p->lazyTransits; }, "0,1");
         declarePlannerParam<bool>(params(), "expand_in_cgcp", [p](bool v) { p->expandInCGCP = v; },
                            [p] { return p->expandInCGCP; }, "0,1");
         declarePlannerParam<bool>(params(), "remove_regrasps", [p](bool v) { p->removeUnneededRegrasps = v; },

@@ -118,7 +118,6 @@ namespace ompl_manip
         {
             return timeLimit_;
         }
-        /** \brief Uses \e budget (null: none) for the planner's time, drawing with \e rng (must outlive the solver). */
         /** \brief With false, queries get the adaptive budget even when a full-budget draw comes up (queries whose
             failure costs little, e.g. ManipulationPlanner's regrasp removal). */
         void setFullDraws(bool on)
@@ -129,6 +128,7 @@ namespace ompl_manip
         {
             return fullDraws_;
         }
+        /** \brief Uses \e budget (null: none) for the planner's time, drawing with \e rng (must outlive the solver). */
         void setBudget(std::shared_ptr<SubQueryBudget> budget, ompl::RNG *rng)
         {
             budget_ = std::move(budget);

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdlib>
+#include <iostream>
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/PathSimplifier.h>
@@ -384,7 +385,8 @@ TEST_F(PlannerTest, RoutingParametersAreCheckedAndDeclared)
     for (const char *name : {"regrasp_cost", "adaptive_strategy", "transfer_components", "explore_resolution",
                              "ik_seed_ratio", "near_sample_ratio", "near_sample_std", "frontier_ratio",
                              "keep_frontier_regrasps", "axis_walk_ratio", "subquery_budget_factor",
-                             "subquery_min_time", "subquery_full_ratio", "threads"})
+                             "subquery_min_time", "subquery_full_ratio", "threads", "lazy_transits",
+                             "removal_queries"})
         EXPECT_TRUE(ps.hasParam(name)) << name;
     EXPECT_THROW(ps.setParam("explore_resolution", "0"), Exception);
     EXPECT_THROW(ps.setParam("axis_walk_ratio", "-0.5"), Exception);
@@ -434,6 +436,55 @@ TEST_F(PlannerTest, RoutingParametersAreCheckedAndDeclared)
     // (that of the SpaceInformation's motion validator used by PathGeometric::check())
     EXPECT_DOUBLE_EQ(setup.context()->resolution(), 0.001);
     expectValidSolution(setup);
+}
+
+// lazy_transits: an exploration transit whose straight line is blocked is stored with its two ends only and planned
+// when its edge is first on a route. Every such edge still unplanned after solving is a transit of exactly two valid
+// ends whose straight line is in collision at the exploration step (else it would have been a plain edge), no
+// edge verified for a route is unplanned, and the solutions stay valid; with lazy_transits=0 no edge is lazy.
+TEST_F(PlannerTest, LazyTransitsArePlannedOnlyOnTheRoute)
+{
+    unsigned int lazyEdges = 0, plannedOnRoute = 0;
+    for (const char *lazy : {"1", "0"})
+        for (int run = 1; run <= (std::string(lazy) == "1" ? 2 : 1); ++run)
+        {
+            ManipulationSetup setup(loadProblem(std::string(OMPL_MANIP_SOURCE_DIR) + "/problems/mobm/mobm.yaml"));
+            setup.applyParameters({{"lazy_transits", lazy}});
+            ASSERT_EQ(setup.planner()->params().getParam("lazy_transits")->getValue(), lazy);
+            ASSERT_EQ(solve(setup, 30.0).status, ob::PlannerStatus::EXACT_SOLUTION) << "run " << run;
+            expectValidSolution(setup);
+            const ManipulationGraph &G = setup.planner()->graph();
+            const ManipulationContext &ctx = *setup.context();
+            for (std::size_t e = 0; e < G.numEdges(); ++e)
+            {
+                const ManipulationEdge &E = G.edge(static_cast<int>(e));
+                if (E.lazySegment < 0)
+                {
+                    if (E.verified && std::string(lazy) == "1" && E.kind != ManipulationEdgeKind::CGCP)
+                        for (const PathSegment &seg : E.segments)
+                            plannedOnRoute += seg.waypoints.size() > 2 ? 1 : 0;
+                    continue;
+                }
+                ++lazyEdges;
+                EXPECT_EQ(std::string(lazy), "1");
+                EXPECT_FALSE(E.verified) << "edge " << e;
+                ASSERT_LT(static_cast<std::size_t>(E.lazySegment), E.segments.size());
+                const PathSegment &seg = E.segments[static_cast<std::size_t>(E.lazySegment)];
+                EXPECT_EQ(seg.kind, PathSegment::Kind::Transit);
+                ASSERT_EQ(seg.waypoints.size(), 2u);
+                const ObjectState rest = ctx.atRest(seg.placement);
+                EXPECT_FALSE(ctx.collision().inCollision(ctx.data(), seg.waypoints.front(), rest));
+                EXPECT_FALSE(ctx.collision().inCollision(ctx.data(), seg.waypoints.back(), rest));
+                EXPECT_FALSE(ctx.collision().motionValid(ctx.data(), seg.waypoints.front(), seg.waypoints.back(),
+                                                         rest, 0.02))
+                    << "edge " << e << ": a collision-free straight line is not left unplanned";
+            }
+        }
+    // MobM (the project's own problem, no shared data): the 9-DOF robot's transits between grasps around the frame
+    // and across the wall are mostly blocked on the straight line (RoBr's and the test problems' never are)
+    EXPECT_GT(lazyEdges, 0u);
+    std::cout << "lazy edges left unplanned: " << lazyEdges << ", planned segments on routes: " << plannedOnRoute
+              << "\n";
 }
 
 // Roadmap sub-planners: every sub-query used to fail with PRM and LazyPRM (their max_nearest_neighbors read before
