@@ -43,7 +43,7 @@ namespace
 
     const char *const EXIT_CODES_HELP =
         "Exit codes:\n"
-        "  0  plan: solved (exact solution, path written); validate: the path is valid; info: ok\n"
+        "  0  plan: solved (exact solution, path written); validate: the path is valid; info, params: ok\n"
         "  1  plan: not solved within the time limit (or only an approximate solution); no path written\n"
         "  2  bad input: unreadable/malformed problem or path file, bad option or parameter (message names the "
         "file and key)\n"
@@ -224,20 +224,47 @@ namespace
         return line;
     }
 
-    /** ompl_manip plan PROBLEM.yaml ... */
-    int runPlan(const PlanOptions &opt)
+    /** "name=value" options -> map (InputError for anything else). */
+    std::map<std::string, std::string> parseOverrides(const std::vector<std::string> &params)
     {
-        ompl::msg::setLogLevel(opt.verbose ? ompl::msg::LOG_INFO
-                                           : (opt.quiet ? ompl::msg::LOG_ERROR : ompl::msg::LOG_WARN));
-        // Check every option before the (possibly long) planning run.
         std::map<std::string, std::string> overrides;
-        for (const auto &kv : opt.params)
+        for (const auto &kv : params)
         {
             const auto eq = kv.find('=');
             if (eq == std::string::npos || eq == 0)
                 throw InputError("command line", "--param", "expected name=value, got '" + kv + "'");
             overrides[kv.substr(0, eq)] = kv.substr(eq + 1);
         }
+        return overrides;
+    }
+
+    /** ompl_manip params PROBLEM.yaml [--param name=value ...]: every planner parameter with the value the planner
+        would use (its default, then the problem's planner.params, then the overrides) and its range. */
+    int runParams(const std::string &problemFile, const std::vector<std::string> &params)
+    {
+        ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+        const std::map<std::string, std::string> overrides = parseOverrides(params);
+        ManipulationSetup setup(loadProblem(problemFile));
+        setup.applyParameters(overrides);
+        std::cout << "planner parameters of " << setup.planner()->getName() << " for '" << setup.problem()->name
+                  << "' (name = value  [range]):\n";
+        for (const auto &kv : setup.planner()->params().getParams())
+        {
+            std::cout << "  " << kv.first << " = " << kv.second->getValue();
+            if (!kv.second->getRangeSuggestion().empty())
+                std::cout << "  [" << kv.second->getRangeSuggestion() << "]";
+            std::cout << "\n";
+        }
+        return EXIT_OK;
+    }
+
+    /** ompl_manip plan PROBLEM.yaml ... */
+    int runPlan(const PlanOptions &opt)
+    {
+        ompl::msg::setLogLevel(opt.verbose ? ompl::msg::LOG_INFO
+                                           : (opt.quiet ? ompl::msg::LOG_ERROR : ompl::msg::LOG_WARN));
+        // Check every option before the (possibly long) planning run.
+        std::map<std::string, std::string> overrides = parseOverrides(opt.params);
         std::string graphFormat;
         if (!opt.graph.empty())
         {
@@ -405,6 +432,15 @@ int main(int argc, char **argv)
     infoCmd->add_option("problem", iProblem, "problem file (YAML)")->required();
     infoCmd->footer(EXIT_CODES_HELP);
 
+    std::string pProblem;
+    std::vector<std::string> pParams;
+    CLI::App *paramsCmd =
+        app.add_subcommand("params", "list the planner parameters with the values a plan would use, and their ranges");
+    paramsCmd->add_option("problem", pProblem, "problem file (YAML)")->required();
+    paramsCmd->add_option("--param", pParams, "planner parameter name=value (repeatable; overrides the problem's)")
+        ->allow_extra_args(false);
+    paramsCmd->footer(EXIT_CODES_HELP);
+
     try
     {
         app.parse(argc, argv);
@@ -423,6 +459,8 @@ int main(int argc, char **argv)
             return runValidate(vProblem, vPath, vOptions);
         if (*infoCmd)
             return runInfo(iProblem);
+        if (*paramsCmd)
+            return runParams(pProblem, pParams);
     }
     catch (const ompl_manip::Exception &e)
     {

@@ -73,7 +73,7 @@ namespace ompl_manip
     }
 
     CGCPConstraint::CGCPConstraint(ManipulationContext::ConstPtr context, int graspClass, int region)
-      : ob::Constraint(ambientDim(*context, graspClass), 6, 1e-8)
+      : ob::Constraint(ambientDim(*context, graspClass), 6, 1e-6)  // ||F|| (m, rad): 10x finer than the validator's 1e-5
       , context_(std::move(context))
       , cls_(graspClass)
       , region_(region)

@@ -63,3 +63,11 @@ ompl_manip_cli_test(plan_bad_graph_extension CODE 2 REGEX "^error: command line:
   ARGS plan ${_problems}/pick_place.yaml --graph out.txt --quiet)
 ompl_manip_cli_test(plan_unknown_subplanner CODE 2 REGEX "^error: .*unknown planner 'NoSuchPlanner'"
   ARGS plan ${_problems}/pick_place.yaml --planner NoSuchPlanner --quiet)
+
+# params: every planner parameter with the value a plan would use (default < problem's planner.params < --param)
+ompl_manip_cli_test(params_lists_defaults_and_overrides CODE 0
+  REGEX "^planner parameters of ManipulationPlanner for 'pick_place'" "^  lazy_transits = 1  \\[0,1\\]$"
+        "^  removal_queries = 4  \\[0:1000\\]$" "^  max_nodes = 77  " "^  transit_planner = RRTConnect"
+  ARGS params ${_problems}/pick_place.yaml --param max_nodes=77)
+ompl_manip_cli_test(params_bad_value CODE 2 REGEX "^error: .*regrasp_cost must be finite and >= 0"
+  ARGS params ${_problems}/pick_place.yaml --param regrasp_cost=-1)

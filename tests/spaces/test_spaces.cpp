@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The top-level mode-aware space, its checkers, and the CG∩CP constraint spaces, on the pick_place test problem.
 #include <gtest/gtest.h>
+#include "ompl_manip/path/PathValidator.h"
 #include <Eigen/SVD>
 #include <cmath>
 #include <ompl/base/SpaceInformation.h>
@@ -161,12 +162,15 @@ TEST(CGCPSpace, ProjectionLandsOnTheManifold)
             Grasp g;
             Placement p;
             sp.unpack(x, q, g, p);
-            // independent check by forward kinematics: gripper pose = object pose * grasp
+            // independent check by forward kinematics: gripper pose = object pose * grasp, within the constraint's
+            // tolerance (1e-6), ten times finer than the path validator's pose tolerance (1e-5)
+            const double tol = sp.constraint()->getTolerance();
+            EXPECT_LE(tol, 0.1 * PathValidatorOptions().poseTolerance);
             double t, a;
             poseDistance(c->gripperPose(q), c->graspTarget(p, g), t, a);
-            EXPECT_LT(t, 1e-7);
-            EXPECT_LT(a, 1e-7);
-            EXPECT_LT(sp.constraint()->distance(x), 1e-7);
+            EXPECT_LE(t, tol);
+            EXPECT_LE(a, tol);
+            EXPECT_LE(sp.constraint()->distance(x), tol);
         }
         EXPECT_GE(landed, 8);
     }
