@@ -430,6 +430,9 @@ TEST_F(PlannerTest, RoutingParametersAreCheckedAndDeclared)
     ASSERT_TRUE(ps.setParam("adaptive_strategy", "0"));
     ASSERT_TRUE(ps.setParam("transfer_components", "0"));
     ASSERT_TRUE(ps.setParam("explore_resolution", "0.03"));
+    // and the regrasp removal with straight carries only
+    ASSERT_TRUE(ps.setParam("removal_queries", "0"));
+    EXPECT_EQ(ps.getParam("removal_queries")->getValue(), "0");
     const RunResult r = solve(setup, 20.0);
     ASSERT_EQ(r.status, ob::PlannerStatus::EXACT_SOLUTION);
     // explored at 0.03, but the context is back at the fine resolution the solution was re-checked and repaired at
