@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "ompl_manip/io/GraphExport.h"
+#include <algorithm>
 #include <spawn.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
@@ -31,6 +32,7 @@ namespace ompl_manip
             unsigned int a, b;
             std::string kind;
             double weight;
+            bool planned;  // false: a lazy transit not planned yet (ManipulationGraphEdge::planned)
         };
 
         /** Everything the writers need, read once from the PlannerData. */
@@ -73,7 +75,8 @@ namespace ompl_manip
                         continue;
                     ompl::base::Cost w;
                     double weight = data.getEdgeWeight(i, j, &w) ? w.value() : 1.0;
-                    g.edges.push_back({i, j, edgeKindName(data.getEdge(i, j)), weight});
+                    const auto *me = dynamic_cast<const ManipulationGraphEdge *>(&data.getEdge(i, j));
+                    g.edges.push_back({i, j, edgeKindName(data.getEdge(i, j)), weight, me == nullptr || me->planned});
                 }
             }
             return g;
@@ -159,6 +162,8 @@ namespace ompl_manip
              "  <key id=\"kind\" for=\"edge\" attr.name=\"kind\" attr.type=\"string\"/>\n"
              "  <key id=\"ecolor\" for=\"edge\" attr.name=\"color\" attr.type=\"string\"/>\n"
              "  <key id=\"weight\" for=\"edge\" attr.name=\"weight\" attr.type=\"double\"/>\n"
+             "  <key id=\"planned\" for=\"edge\" attr.name=\"planned\" attr.type=\"boolean\"><default>true</default>"
+             "</key>\n"
              "  <graph id=\"manipulation_graph\" edgedefault=\"undirected\">\n";
         for (std::size_t i = 0; i < g.tags.size(); ++i)
         {
@@ -175,7 +180,8 @@ namespace ompl_manip
             const ExportEdge &e = g.edges[k];
             s << "    <edge id=\"e" << k << "\" source=\"n" << e.a << "\" target=\"n" << e.b << "\"><data key=\"kind\">"
               << xmlEscape(e.kind) << "</data><data key=\"ecolor\">" << edgeKindColor(e.kind)
-              << "</data><data key=\"weight\">" << e.weight << "</data></edge>\n";
+              << "</data><data key=\"weight\">" << e.weight << "</data>"
+              << (e.planned ? "" : "<data key=\"planned\">false</data>") << "</edge>\n";
         }
         s << "  </graph>\n</graphml>\n";
         return s.str();
@@ -206,7 +212,7 @@ namespace ompl_manip
         }
         for (const ExportEdge &e : g.edges)
             s << "  n" << e.a << " -- n" << e.b << " [color=\"" << edgeKindColor(e.kind) << "\", kind=\"" << e.kind
-              << "\"];\n";
+              << "\"" << (e.planned ? "" : ", style=dashed") << "];\n";
         // Legend: one row per edge kind, then one swatch per component (at most 12, the palette's size).
         s << "  subgraph cluster_legend {\n    label=\"legend\"; fontname=\"Helvetica\"; style=rounded;\n"
              "    legend [shape=plaintext, style=\"\", fixedsize=false, fontsize=10, label=<<table border=\"0\" "
@@ -214,6 +220,8 @@ namespace ompl_manip
         for (const char *kind : kKinds)
             s << "<tr><td><font color=\"" << edgeKindColor(kind) << "\">&#9472;&#9472;&#9472;</font></td><td align=\"left\">"
               << kind << " edge</td></tr>";
+        if (std::any_of(g.edges.begin(), g.edges.end(), [](const ExportEdge &e) { return !e.planned; }))
+            s << "<tr><td>- - -</td><td align=\"left\">dashed: transit not planned yet (lazy)</td></tr>";
         const std::size_t shown = std::min<std::size_t>(g.rankTags.size(), 12);
         for (std::size_t r = 0; r < shown; ++r)
             s << "<tr><td bgcolor=\"" << componentColor(static_cast<unsigned int>(r))

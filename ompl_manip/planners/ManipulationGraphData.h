@@ -36,11 +36,13 @@ namespace ompl_manip
     }
 
     /** \brief Edge of the exported manipulation graph, tagged by kind. PlannerData vertices carry the component id
-        as their tag (PlannerDataVertex::getTag()). */
+        as their tag (PlannerDataVertex::getTag()). \e planned is false for an edge whose transit has not been planned
+        yet (lazy_transits: its straight line is blocked, and the planner plans it when a route needs the edge). */
     class ManipulationGraphEdge : public ompl::base::PlannerDataEdge
     {
     public:
-        explicit ManipulationGraphEdge(ManipulationEdgeKind kind = ManipulationEdgeKind::CGCP) : kind(kind)
+        explicit ManipulationGraphEdge(ManipulationEdgeKind kind = ManipulationEdgeKind::CGCP, bool planned = true)
+          : kind(kind), planned(planned)
         {
         }
         PlannerDataEdge *clone() const override
@@ -48,5 +50,6 @@ namespace ompl_manip
             return new ManipulationGraphEdge(*this);
         }
         ManipulationEdgeKind kind;
+        bool planned;
     };
 }  // namespace ompl_manip

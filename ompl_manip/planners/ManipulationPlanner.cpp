@@ -1934,7 +1934,7 @@ namespace ompl_manip
         {
             const ManipulationEdge &E = G.edge(static_cast<int>(e));
             const ob::PlannerDataVertex va(states[E.a], G.component(E.a)), vb(states[E.b], G.component(E.b));
-            data.addEdge(va, vb, ManipulationGraphEdge(E.kind), ob::Cost(E.length));
+            data.addEdge(va, vb, ManipulationGraphEdge(E.kind, E.lazySegment < 0), ob::Cost(E.length));
         }
     }
 

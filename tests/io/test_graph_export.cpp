@@ -17,7 +17,8 @@ using namespace ompl_manip;
 namespace
 {
     /** 5 vertices in 3 components (tags 4, 4, 9, 9, 2); 5 undirected edges, one of each kind plus a plain
-        PlannerDataEdge ("unknown"); the cgcp edge is stored in both directions, as undirected planners do. */
+        PlannerDataEdge ("unknown"); the cgcp edge is stored in both directions, as undirected planners do; the
+        transit is not planned yet (lazy). */
     struct TestGraph
     {
         TestGraph()
@@ -45,7 +46,7 @@ namespace
             }
             data->addEdge(0, 1, ManipulationGraphEdge(ManipulationEdgeKind::CGCP), ob::Cost(0.5));
             data->addEdge(1, 0, ManipulationGraphEdge(ManipulationEdgeKind::CGCP), ob::Cost(0.5));
-            data->addEdge(1, 2, ManipulationGraphEdge(ManipulationEdgeKind::Transit), ob::Cost(1.5));
+            data->addEdge(1, 2, ManipulationGraphEdge(ManipulationEdgeKind::Transit, false), ob::Cost(1.5));
             data->addEdge(2, 3, ManipulationGraphEdge(ManipulationEdgeKind::Transfer), ob::Cost(2.5));
             data->addEdge(4, 3, ManipulationGraphEdge(ManipulationEdgeKind::TransitTransfer), ob::Cost(3.5));
             data->addEdge(0, 4, ob::PlannerDataEdge(), ob::Cost(4.5));
@@ -143,6 +144,11 @@ TEST(GraphExport, GraphMLHasNodesEdgesColoursAndKinds)
         kindOf[a + "-" + b] = kind;
         weightOf[a + "-" + b] = std::stod(dataWithKey(e, "weight")->GetText());
         EXPECT_EQ(dataWithKey(e, "ecolor")->GetText(), edgeKindColor(kind));
+        // only the lazy transit says planned = false (the key's default is true)
+        const auto *planned = dataWithKey(e, "planned");
+        EXPECT_EQ(planned != nullptr, kind == "transit") << a << "-" << b;
+        if (planned != nullptr)
+            EXPECT_STREQ(planned->GetText(), "false");
     }
     EXPECT_EQ(edges, 5) << "the cgcp edge stored in both directions must be written once";
     EXPECT_EQ(kindOf["n0-n1"], "cgcp");
@@ -167,13 +173,15 @@ TEST(GraphExport, GraphvizHasNodesEdgesAndLegend)
     EXPECT_EQ(fill[1], componentColor(0));
     EXPECT_EQ(fill[3], componentColor(1));
     EXPECT_EQ(fill[4], componentColor(2));
-    const std::regex edge(R"re(\n  n(\d+) -- n(\d+) \[color="(#[0-9a-f]{6})", kind="(\w+)"\])re");
+    const std::regex edge(R"re(\n  n(\d+) -- n(\d+) \[color="(#[0-9a-f]{6})", kind="(\w+)"(, style=dashed)?\])re");
     std::map<std::string, int> kinds;
     for (auto it = std::sregex_iterator(dot.begin(), dot.end(), edge); it != std::sregex_iterator(); ++it)
     {
         ++kinds[(*it)[4]];
         EXPECT_EQ((*it)[3], edgeKindColor((*it)[4]));
+        EXPECT_EQ((*it)[5].matched, (*it)[4] == "transit") << "only the lazy transit is dashed";
     }
+    EXPECT_NE(dot.find("dashed: transit not planned yet"), std::string::npos);
     EXPECT_EQ(kinds, (std::map<std::string, int>{
                          {"cgcp", 1}, {"transit", 1}, {"transfer", 1}, {"transit_transfer", 1}, {"unknown", 1}}));
     EXPECT_NE(dot.find("cluster_legend"), std::string::npos);

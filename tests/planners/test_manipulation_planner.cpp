@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cstdlib>
 #include <iostream>
+#include <ompl/base/PlannerData.h>
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/PathSimplifier.h>
@@ -458,6 +459,23 @@ TEST_F(PlannerTest, LazyTransitsArePlannedOnlyOnTheRoute)
             expectValidSolution(setup);
             const ManipulationGraph &G = setup.planner()->graph();
             const ManipulationContext &ctx = *setup.context();
+            // the exported graph marks exactly these edges as not planned
+            ob::PlannerData data(setup.spaceInformation());
+            setup.planner()->getPlannerData(data);
+            std::size_t unplannedExported = 0, unplanned = 0;
+            for (unsigned int i = 0; i < data.numVertices(); ++i)
+            {
+                std::vector<unsigned int> out;
+                data.getEdges(i, out);
+                for (unsigned int j : out)
+                {
+                    const auto *me = dynamic_cast<const ManipulationGraphEdge *>(&data.getEdge(i, j));
+                    unplannedExported += me != nullptr && !me->planned ? 1 : 0;
+                }
+            }
+            for (std::size_t e = 0; e < G.numEdges(); ++e)
+                unplanned += G.edge(static_cast<int>(e)).lazySegment >= 0 ? 1 : 0;
+            EXPECT_EQ(unplannedExported, unplanned);
             for (std::size_t e = 0; e < G.numEdges(); ++e)
             {
                 const ManipulationEdge &E = G.edge(static_cast<int>(e));
