@@ -75,8 +75,9 @@ namespace ompl_manip
                         continue;
                     ompl::base::Cost w;
                     double weight = data.getEdgeWeight(i, j, &w) ? w.value() : 1.0;
-                    const auto *me = dynamic_cast<const ManipulationGraphEdge *>(&data.getEdge(i, j));
-                    g.edges.push_back({i, j, edgeKindName(data.getEdge(i, j)), weight, me == nullptr || me->planned});
+                    const ompl::base::PlannerDataEdge &edge = data.getEdge(i, j);
+                    const auto *me = dynamic_cast<const ManipulationGraphEdge *>(&edge);
+                    g.edges.push_back({i, j, edgeKindName(edge), weight, me == nullptr || me->planned});
                 }
             }
             return g;

@@ -442,9 +442,9 @@ namespace ompl_manip
             if (lazyTransits)
             {
                 ScopedTimer timer(timeTransit);
-                if (!ctx->collision().motionValid(ctx->data(), a, b, ctx->atRest(p), ctx->resolution()))
-                    lazy = true;
-                w = {a, b};
+                lazy = !transit->straightLine(a, b, ctx->atRest(p), w);
+                if (lazy)
+                    w = {a, b};
             }
             else if (!transitPath(a, b, p, w))
                 return false;
@@ -457,11 +457,7 @@ namespace ompl_manip
                               std::vector<Eigen::VectorXd> &path)
         {
             ScopedTimer timer(timeTransfer);
-            if (!ctx->withinBounds(a) || !ctx->withinBounds(b) ||
-                !ctx->collision().motionValid(ctx->data(), a, b, ctx->attached(g), ctx->resolution()))
-                return false;
-            path = {a, b};
-            return true;
+            return transfer->straightLine(a, b, ctx->attached(g), path);
         }
 
         /** Plans the lazy transit of edge \e E (explorationTransit) at the exploration step; false if it fails. */

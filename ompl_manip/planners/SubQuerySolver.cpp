@@ -294,12 +294,11 @@ namespace ompl_manip
             return false;
         if (c.collision().inCollision(c.data(), a, object) || c.collision().inCollision(c.data(), b, object))
             return false;
-        if (c.collision().motionValid(c.data(), a, b, object, c.resolution()))
+        if (straightLine(a, b, object, path))
         {
             ++straightLines_;
             if (budget_ != nullptr)
                 budget_->record(0.0);  // a success that needed no planning time
-            path = {a, b};
             return true;
         }
         if (outer != nullptr && (*outer)())
@@ -359,6 +358,17 @@ namespace ompl_manip
         path.front() = a;
         path.back() = b;
         simplify(path, object, simplifyTime_);
+        return true;
+    }
+
+    bool SubQuerySolver::straightLine(const Eigen::VectorXd &a, const Eigen::VectorXd &b, const ObjectState &object,
+                                      std::vector<Eigen::VectorXd> &path) const
+    {
+        const ManipulationContext &c = *context_;
+        if (!c.withinBounds(a) || !c.withinBounds(b) ||
+            !c.collision().motionValid(c.data(), a, b, object, c.resolution()))
+            return false;
+        path = {a, b};
         return true;
     }
 

@@ -25,10 +25,11 @@ namespace ompl_manip
         0 s: where nearly every feasible transfer is a straight line, as on MobM, planner transfers mostly fail);
         a query gets min(limit, max(minTime(), factor() * q)) with q the 90 % quantile of the recorded times (their
         largest while there are fewer than minSamples(); while there is none, the pooled budget, or the whole limit,
-        halved for each failure of this kind), except a fraction fullRatio() of queries (drawn with the given RNG, so a seeded run is
-        reproducible) that get the whole limit. Rationale: in every problem measured, successful sub-queries take a
-        few milliseconds while failing ones (mostly infeasible: a transfer the object cannot make) burn their whole
-        budget; the full-budget draws keep hard but feasible queries possible. factor() = 0 disables it. */
+        halved for each failure of this kind), except a fraction fullRatio() of queries (drawn with the given RNG, so
+        a seeded run is reproducible) that get the whole limit. Rationale: in every problem measured, successful
+        sub-queries take a few milliseconds while failing ones (mostly infeasible: a transfer the object cannot make)
+        burn their whole budget; the full-budget draws keep hard but feasible queries possible. factor() = 0 disables
+        it. */
     class SubQueryBudget
     {
     public:
@@ -148,6 +149,11 @@ namespace ompl_manip
             context's resolution. The planner stops after timeLimit() (or the budget's share of it) or when \e outer (if not null) becomes true. */
         bool solve(const Eigen::VectorXd &a, const Eigen::VectorXd &b, const ObjectState &object,
                    std::vector<Eigen::VectorXd> &path, const ompl::base::PlannerTerminationCondition *outer = nullptr);
+        /** \brief The straight joint-space motion from \e a to \e b (both within bounds, every state collision-free
+            with \e object at the context's resolution): \e path = {a, b}. No planner, no budget record; solve() tries
+            it first. */
+        bool straightLine(const Eigen::VectorXd &a, const Eigen::VectorXd &b, const ObjectState &object,
+                          std::vector<Eigen::VectorXd> &path) const;
         /** \brief Shortcuts \e path (endpoints kept) for at most \e seconds with \e object. */
         void simplify(std::vector<Eigen::VectorXd> &path, const ObjectState &object, double seconds);
 
