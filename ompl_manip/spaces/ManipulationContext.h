@@ -13,8 +13,12 @@ namespace ompl_manip
     /** \brief Tolerances shared by the mode-aware spaces, checkers and the planner. */
     struct ModeTolerances
     {
-        /** \brief Two object poses (or two gripper-to-object poses) closer than this are "the same" (m and rad). */
-        double sameObject{1e-6};
+        /** \brief Two object poses (or two gripper-to-object poses) closer than this are "the same" (m and rad): the
+            path validator's pose tolerance. A state at a grasp or release has the object where the placement puts it
+            and where the gripper holds it only up to the CG∩CP projection's residual (1e-6 in the gripper frame),
+            which the grasp's lever arm amplifies at the object's origin (MobM: 0.68 m; 1e-6 here rejected such
+            transitions once in a while). */
+        double sameObject{1e-5};
         /** \brief A world pose is a placement of a region if it projects onto it within this (m and rad). */
         double placement{1e-6};
         /** \brief A gripper-to-object pose belongs to a grasp class if the grasp fit leaves less than this (m, rad). */

@@ -87,7 +87,7 @@ namespace
         EXPECT_TRUE(simplified.check()) << describe(si, simplified);
         EXPECT_LE(simplified.length(), path.length() + 1e-9);
         simplified.interpolate();
-        EXPECT_TRUE(simplified.check());
+        EXPECT_TRUE(simplified.check()) << describe(si, simplified);
         // interpolation states keep the modes: each consecutive pair is a transit or a transfer
         const auto *space = si->getStateSpace()->as<ManipulationStateSpace>();
         for (std::size_t i = 1; i < simplified.getStateCount(); ++i)

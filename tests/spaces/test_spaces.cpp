@@ -307,6 +307,21 @@ TEST_F(ModeTest, TransferKeepsTheGrasp)
     EXPECT_TRUE(si->checkMotion(a.get(), b.get()));
 }
 
+// At a grasp or release the object pose from the placement and the one from the gripper differ by the CG∩CP
+// projection's residual (up to 1e-6 in the gripper frame) times the grasp's lever arm: such a pair is still one
+// mode (a transit here), while a real jump (MixedMotionIsRejected) is not.
+TEST_F(ModeTest, ProjectionResidualAtAGraspIsTheSameObject)
+{
+    ob::ScopedState<> a(si), b(si);
+    space->setAtRest(a.get(), qGrasp, placement);
+    space->setAtRest(b.get(), qGrasp, placement);
+    Pose off = space->objectPose(a.get());
+    off.translation() += Eigen::Vector3d(2e-6, -1e-6, 1e-6);  // 1e-6 residual on a 1.5 m lever
+    space->setObjectPose(b.get(), off);
+    EXPECT_EQ(space->classify(a.get(), b.get()), ManipulationStateSpace::Motion::Transit);
+    EXPECT_GE(ctx->tolerances().sameObject, sp->constraint()->getTolerance() * 5.0);
+}
+
 TEST_F(ModeTest, MixedMotionIsRejected)
 {
     ob::ScopedState<> a(si), b(si);
