@@ -1551,6 +1551,8 @@ namespace ompl_manip
                            "0.001:0.001:10.");
         declareBudgetParam("subquery_full_ratio", &SubQueryBudget::setFullRatio, &SubQueryBudget::fullRatio,
                            "0.:0.05:1.");
+        declareBudgetParam("subquery_full_share", &SubQueryBudget::setFullShare, &SubQueryBudget::fullShare,
+                           "0.:0.05:1.");
         declarePlannerParam<double>(params(), "simplify_time", [p](double v) { p->simplifyTime = std::max(0.0, v); },
                              [p] { return p->simplifyTime; }, "0.:0.01:10.");
         declarePlannerParam<double>(params(), "resolution",

@@ -211,16 +211,30 @@ namespace ompl_manip
         fullRatio_ = r;
     }
 
+    void SubQueryBudget::setFullShare(double share)
+    {
+        if (!(share >= 0.0 && share <= 1.0))
+            throw Exception("SubQueryBudget: full-budget time share must be in [0, 1], got " + std::to_string(share));
+        fullShare_ = share;
+    }
+
     double SubQueryBudget::fullDrawProbability() const
     {
         return fullRatio_ * std::min(1.0, 10.0 * (fullWins_ + 1.0) / (fullDraws_ + 10.0));
     }
 
-    void SubQueryBudget::recordFullDraw(bool won)
+    void SubQueryBudget::recordFullDraw(bool won, double seconds)
     {
         ++fullDraws_;
         if (won)
             ++fullWins_;
+        else
+            lostFullSeconds_ += std::max(0.0, seconds);
+    }
+
+    void SubQueryBudget::recordPlanningTime(double seconds)
+    {
+        plannedSeconds_ += std::max(0.0, seconds);
     }
 
     double SubQueryBudget::budget(double limit, ompl::RNG &rng, double *adaptive) const
@@ -256,7 +270,7 @@ namespace ompl_manip
         }
         if (adaptive != nullptr)
             *adaptive = a;
-        return full ? limit : a;
+        return full && fullDrawAffordable() ? limit : a;
     }
 
     void SubQueryBudget::recordFailure()
@@ -341,8 +355,9 @@ namespace ompl_manip
         if (budget_ != nullptr && (solved || !(outer != nullptr && (*outer)())))
         {
             // a full-budget draw (the budget is above the adaptive one) wins if it needed more than the latter
+            budget_->recordPlanningTime(seconds);
             if (limit > adaptive)
-                budget_->recordFullDraw(solved && seconds > adaptive);
+                budget_->recordFullDraw(solved && seconds > adaptive, seconds);
             if (!solved)
                 budget_->recordFailure();
         }

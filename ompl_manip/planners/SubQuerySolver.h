@@ -26,7 +26,8 @@ namespace ompl_manip
         a query gets min(limit, max(minTime(), factor() * q)) with q the 90 % quantile of the recorded times (their
         largest while there are fewer than minSamples(); while there is none, the pooled budget, or the whole limit,
         halved for each failure of this kind), except a fraction fullRatio() of queries (drawn with the given RNG, so
-        a seeded run is reproducible) that get the whole limit. Rationale: in every problem measured, successful
+        a seeded run is reproducible) that get the whole limit, as long as the lost ones of those took at most
+        fullShare() of the planning time of this kind. Rationale: in every problem measured, successful
         sub-queries take a few milliseconds while failing ones (mostly infeasible: a transfer the object cannot make)
         burn their whole budget; the full-budget draws keep hard but feasible queries possible. factor() = 0 disables
         it. */
@@ -48,6 +49,13 @@ namespace ompl_manip
         {
             return fullRatio_;
         }
+        /** \brief Caps the time of lost full-budget draws: a draw happens only while the lost ones took at most
+            \e share of this kind's planner time (recordPlanningTime()); in [0, 1]. */
+        void setFullShare(double share);
+        double fullShare() const
+        {
+            return fullShare_;
+        }
         unsigned int minSamples() const
         {
             return minSamples_;
@@ -67,24 +75,36 @@ namespace ompl_manip
         /** \brief Records a query that failed (not one interrupted from outside). While none of this kind has
             succeeded, each failure halves the budget (not below minTime(); full-budget draws still happen). */
         void recordFailure();
-        /** \brief Records the outcome of a query that had a full-budget draw: \e won if it succeeded after more
-            than the adaptive budget (it needed the draw). The draws become rarer while they keep losing: their
-            probability is fullRatio() * min(1, 10 (wins + 1) / (draws + 10)), so after 40 draws that all lost it
-            is a fifth of fullRatio(); every win raises it again. */
-        void recordFullDraw(bool won);
+        /** \brief Records the outcome of a query that had a full-budget draw and took \e seconds: \e won if it
+            succeeded after more than the adaptive budget (it needed the draw). The draws become rarer while they
+            keep losing: their probability is fullRatio() * min(1, 10 (wins + 1) / (draws + 10)), so after 40 draws
+            that all lost it is a fifth of fullRatio(); every win raises it again. The seconds of lost draws count
+            against fullShare(). */
+        void recordFullDraw(bool won, double seconds);
+        /** \brief Records the planning time of a planner query of this kind that ran to its end (solved or not;
+            not a straight line): the time that fullShare() is a share of. */
+        void recordPlanningTime(double seconds);
         /** \brief The current probability of a full-budget draw (see recordFullDraw()). */
         double fullDrawProbability() const;
+        /** \brief Whether the lost full-budget draws leave room for another: their seconds <= fullShare() x the
+            recorded planning time (true before the first lost draw). */
+        bool fullDrawAffordable() const
+        {
+            return lostFullSeconds_ <= fullShare_ * plannedSeconds_;
+        }
         /** \brief Forgets the recorded times and draws (a new problem), also the pooled ones. */
         void clear()
         {
             times_.clear();
             fullDraws_ = fullWins_ = failures_ = 0;
+            lostFullSeconds_ = plannedSeconds_ = 0.0;
             if (pooled_ != nullptr)
                 pooled_->clear();
         }
 
     private:
-        double factor_{4.0}, minTime_{0.01}, fullRatio_{0.2};
+        double factor_{4.0}, minTime_{0.01}, fullRatio_{0.2}, fullShare_{0.1};
+        double lostFullSeconds_{0.0}, plannedSeconds_{0.0};
         unsigned int minSamples_{5};
         unsigned int fullDraws_{0}, fullWins_{0}, failures_{0};
         std::vector<double> times_;

@@ -396,14 +396,15 @@ TEST_F(PlannerTest, RoutingParametersAreCheckedAndDeclared)
     for (const char *name : {"regrasp_cost", "adaptive_strategy", "transfer_components", "explore_resolution",
                              "ik_seed_ratio", "near_sample_ratio", "near_sample_std", "frontier_ratio",
                              "keep_frontier_regrasps", "axis_walk_ratio", "subquery_budget_factor",
-                             "subquery_min_time", "subquery_full_ratio", "threads", "lazy_transits",
-                             "removal_queries"})
+                             "subquery_min_time", "subquery_full_ratio", "subquery_full_share", "threads",
+                             "lazy_transits", "removal_queries"})
         EXPECT_TRUE(ps.hasParam(name)) << name;
     EXPECT_THROW(ps.setParam("explore_resolution", "0"), Exception);
     EXPECT_THROW(ps.setParam("axis_walk_ratio", "-0.5"), Exception);
     EXPECT_THROW(ps.setParam("subquery_budget_factor", "-1"), Exception);
     EXPECT_THROW(ps.setParam("subquery_min_time", "0"), Exception);
     EXPECT_THROW(ps.setParam("subquery_full_ratio", "2"), Exception);
+    EXPECT_THROW(ps.setParam("subquery_full_share", "-1"), Exception);
     ASSERT_TRUE(ps.setParam("subquery_budget_factor", "0"));
     EXPECT_EQ(ps.getParam("subquery_budget_factor")->getValue(), "0");
     EXPECT_THROW(ps.setParam("near_sample_std", "-0.1"), Exception);

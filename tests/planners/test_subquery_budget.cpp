@@ -110,13 +110,13 @@ TEST(SubQueryBudget, FullDrawsThinOutWhileTheyLoseAndRecoverWhenTheyWin)
     b.setFullRatio(0.2);
     EXPECT_DOUBLE_EQ(b.fullDrawProbability(), 0.2);
     for (int i = 0; i < 40; ++i)
-        b.recordFullDraw(false);
+        b.recordFullDraw(false, 0.0);
     // 0.2 * min(1, 10 * (0 + 1) / (40 + 10))
     EXPECT_NEAR(b.fullDrawProbability(), 0.2 * 10.0 / 50.0, 1e-12);
-    b.recordFullDraw(true);
+    b.recordFullDraw(true, 0.0);
     EXPECT_NEAR(b.fullDrawProbability(), 0.2 * 20.0 / 51.0, 1e-12);
     for (int i = 0; i < 10; ++i)
-        b.recordFullDraw(true);
+        b.recordFullDraw(true, 0.0);
     EXPECT_DOUBLE_EQ(b.fullDrawProbability(), 0.2);  // capped at the ratio
     b.clear();
     EXPECT_DOUBLE_EQ(b.fullDrawProbability(), 0.2);
@@ -125,7 +125,7 @@ TEST(SubQueryBudget, FullDrawsThinOutWhileTheyLoseAndRecoverWhenTheyWin)
     b.setMinTime(0.001);
     recordRamp(b, 20);
     for (int i = 0; i < 40; ++i)
-        b.recordFullDraw(false);
+        b.recordFullDraw(false, 0.0);
     ompl::RNG rng(9);
     int full = 0;
     for (int i = 0; i < 4000; ++i)
@@ -136,6 +136,38 @@ TEST(SubQueryBudget, FullDrawsThinOutWhileTheyLoseAndRecoverWhenTheyWin)
         full += got == 1.0 ? 1 : 0;
     }
     EXPECT_NEAR(full, 160, 75);
+}
+
+TEST(SubQueryBudget, LostFullDrawsTakeAtMostTheirShareOfThePlanningTime)
+{
+    SubQueryBudget b;
+    b.setFullRatio(1.0);  // every query would be a full draw
+    b.setFullShare(0.25);  // (binary fractions: the comparisons below are exact)
+    b.setMinTime(0.001);
+    b.record(0.002);  // adaptive budget 4 x 2 ms
+    ompl::RNG rng(3);
+    double adaptive = 0.0;
+    EXPECT_DOUBLE_EQ(b.budget(0.5, rng, &adaptive), 0.5);  // nothing lost yet
+    EXPECT_DOUBLE_EQ(adaptive, 0.008);
+    b.recordPlanningTime(0.25);
+    b.recordFullDraw(false, 0.25);  // lost 0.25 s of 0.25 s planned: over the share
+    EXPECT_FALSE(b.fullDrawAffordable());
+    EXPECT_DOUBLE_EQ(b.budget(0.5, rng, &adaptive), 0.008);
+    b.recordPlanningTime(0.5);  // 0.25 <= 0.25 x 0.75? no
+    EXPECT_DOUBLE_EQ(b.budget(0.5, rng), 0.008);
+    b.recordPlanningTime(0.25);  // 0.25 <= 0.25 x 1: room for one more
+    EXPECT_TRUE(b.fullDrawAffordable());
+    EXPECT_DOUBLE_EQ(b.budget(0.5, rng), 0.5);
+    b.recordFullDraw(true, 0.05);  // a win costs nothing against the share
+    EXPECT_TRUE(b.fullDrawAffordable());
+    b.clear();
+    b.recordFullDraw(false, 1.0);
+    b.setFullShare(1.0);
+    EXPECT_FALSE(b.fullDrawAffordable());  // cleared: nothing planned, 1 s lost
+    b.recordPlanningTime(1.0);
+    EXPECT_TRUE(b.fullDrawAffordable());
+    b.setFullShare(0.0);  // no full draw after a lost one
+    EXPECT_FALSE(b.fullDrawAffordable());
 }
 
 TEST(SubQueryBudget, FailuresWithoutASuccessHalveTheBudget)
@@ -188,5 +220,7 @@ TEST(SubQueryBudget, BadValuesRejectedWithTheirName)
     EXPECT_THROW(b.setMinTime(std::numeric_limits<double>::infinity()), ompl_manip::Exception);
     EXPECT_THROW(b.setFullRatio(1.5), ompl_manip::Exception);
     EXPECT_THROW(b.setFullRatio(std::numeric_limits<double>::quiet_NaN()), ompl_manip::Exception);
+    EXPECT_THROW(b.setFullShare(-0.1), ompl_manip::Exception);
+    EXPECT_THROW(b.setFullShare(std::numeric_limits<double>::quiet_NaN()), ompl_manip::Exception);
     EXPECT_DOUBLE_EQ(b.factor(), 4.0);  // unchanged by the rejected values
 }
