@@ -149,7 +149,7 @@ namespace ompl_manip
         unsigned int removalQueries{4};
         bool expandInCGCP{true};
         bool removeUnneededRegrasps{true};
-        unsigned int linkCandidates{8};
+        unsigned int linkCandidates{4};
         unsigned int transferCandidates{1};
         unsigned int transferComponents{3};
         // node pairs LINKED_OUT_OF_GnP has tried (a failed pair is not tried again)
