@@ -354,8 +354,8 @@ namespace ompl_manip
         // a query stopped from outside (time limit, another racer) tells nothing about its budget
         if (budget_ != nullptr && (solved || !(outer != nullptr && (*outer)())))
         {
-            // a full-budget draw (the budget is above the adaptive one) wins if it needed more than the latter
             budget_->recordPlanningTime(seconds);
+            // a full-budget draw (the budget is above the adaptive one) wins if it needed more than the latter
             if (limit > adaptive)
                 budget_->recordFullDraw(solved && seconds > adaptive, seconds);
             if (!solved)
