@@ -50,8 +50,8 @@ namespace ompl_manip
         link_candidates, transfer_candidates, transfer_components, query_nodes, regrasp_cost, adaptive_strategy,
         ik_seed_ratio, near_sample_ratio, near_sample_std, frontier_ratio, keep_frontier_regrasps, axis_walk_ratio,
         subquery_budget_factor, subquery_min_time, subquery_full_ratio, subquery_full_share, lazy_transits,
-        removal_queries, threads (`ompl_manip params PROBLEM.yaml` lists them with their values and ranges). What each of the additions to the
-        paper does: docs/architecture.md, "The planner loop".
+        removal_queries, threads (`ompl_manip params PROBLEM.yaml` lists them with their values and ranges). What
+        each of the additions to the paper does: docs/architecture.md, "The planner loop".
 
         threads (default 1): with N > 1, solve() races this planner against N - 1 others on their own threads, each
         with its own ManipulationSetup (context, graph, RNG) of the same problem, these parameters and this

@@ -166,7 +166,8 @@ namespace ompl_manip
         }
 
         /** \brief Joint-space path from \e a to \e b (both included) collision-free with \e object, checked at the
-            context's resolution. The planner stops after timeLimit() (or the budget's share of it) or when \e outer (if not null) becomes true. */
+            context's resolution. The planner stops after timeLimit() (or the budget's share of it) or when \e outer
+            (if not null) becomes true. */
         bool solve(const Eigen::VectorXd &a, const Eigen::VectorXd &b, const ObjectState &object,
                    std::vector<Eigen::VectorXd> &path, const ompl::base::PlannerTerminationCondition *outer = nullptr);
         /** \brief The straight joint-space motion from \e a to \e b (both within bounds, every state collision-free
