@@ -4,6 +4,10 @@
 // the paper's Figure 10 (Sahbani, Cortes, Simeon, IROS 2002) and writes the path JSON, an HTML replay and a
 // picture of the manipulation graph.
 #pragma once
+#include <ompl/base/PlannerData.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
@@ -11,9 +15,7 @@
 #include <iostream>
 #include <map>
 #include <string>
-#include <ompl/base/PlannerData.h>
-#include <ompl/util/Console.h>
-#include <ompl/util/RandomNumbers.h>
+
 #include "ompl_manip/path/ManipulationPath.h"
 #include "ompl_manip/path/PathValidator.h"
 #include "ompl_manip/planners/ManipulationPlanner.h"
@@ -69,7 +71,8 @@ namespace ompl_manip
             std::printf("  %-26s %9u\n", "manipulation paths", st.manipulationPaths);
             std::printf("  %-26s %9u\n", "regrasps (solution)", st.regrasps);
             std::printf("  %-26s %9u\n", "path segments", st.pathSegments);
-            std::printf("\n| problem | total (s) | CG∩CP (s) | transit+transfer (s) | nodes | manip. paths | regrasps |\n");
+            std::printf(
+                "\n| problem | total (s) | CG∩CP (s) | transit+transfer (s) | nodes | manip. paths | regrasps |\n");
             std::printf("| %s | %.2f | %.2f | %.2f | %u | %u | %u |\n", problem.name.c_str(), st.timeTotal, st.timeCGCP,
                         st.timeTransit + st.timeTransfer, st.nodes, st.manipulationPaths, st.regrasps);
         }
@@ -77,8 +80,10 @@ namespace ompl_manip
         inline void printProblem(const ManipulationProblem &problem)
         {
             std::printf("problem '%s' (%s)\n", problem.name.c_str(), problem.sourceFile.c_str());
-            std::printf("  robot '%s': %zu planning variables;", problem.robot->name().c_str(), problem.group->dimension());
-            std::printf(" object '%s'; %zu static bodies\n", problem.object->name.c_str(), problem.scene->bodies.size());
+            std::printf("  robot '%s': %zu planning variables;", problem.robot->name().c_str(),
+                        problem.group->dimension());
+            std::printf(" object '%s'; %zu static bodies\n", problem.object->name.c_str(),
+                        problem.scene->bodies.size());
             std::printf("  %zu grasp classes:", problem.grasps.size());
             for (const GraspClass &g : problem.grasps)
                 std::printf(" %s(%zu)", g.name.c_str(), g.dimension());
@@ -94,7 +99,8 @@ namespace ompl_manip
         {
             DemoOptions o;
             o.problem = defaultProblem(name);
-            CLI::App app{"Plans the '" + name + "' manipulation problem with a fixed seed and prints the paper's "
+            CLI::App app{"Plans the '" + name +
+                         "' manipulation problem with a fixed seed and prints the paper's "
                          "Figure 10 figures; writes NAME_path.json, NAME_replay.html and NAME_graph.{dot,png}."};
             app.add_option("problem", o.problem, "problem file (default: " + o.problem + ")");
             app.add_option("--out-dir,-o", o.outDir, "directory for the outputs (default: .)");
@@ -158,8 +164,8 @@ namespace ompl_manip
 #endif
                 if (status != ompl::base::PlannerStatus::EXACT_SOLUTION)
                 {
-                    std::printf("no solution (status %s after %.1f s of at most %.1f s)\n", ompl_manip::statusString(status).c_str(),
-                                st.timeTotal, timeLimit);
+                    std::printf("no solution (status %s after %.1f s of at most %.1f s)\n",
+                                ompl_manip::statusString(status).c_str(), st.timeTotal, timeLimit);
                     return 1;
                 }
                 const ManipulationPath &path = setup.manipulationPath();

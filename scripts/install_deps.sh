@@ -8,7 +8,7 @@ pkgs=(build-essential cmake pkg-config
       libeigen3-dev libboost-filesystem-dev libboost-system-dev libboost-serialization-dev
       libboost-program-options-dev libboost-thread-dev
       libassimp-dev libqhull-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
-      libgtest-dev libbenchmark-dev graphviz python3 python3-matplotlib
+      libgtest-dev libbenchmark-dev clang-format graphviz python3 python3-matplotlib
       nodejs chromium)
 # Debian's npm, unless an npm is already there (a nodejs from another source ships its own and conflicts with it).
 command -v npm >/dev/null 2>&1 || pkgs+=(npm)

@@ -2,6 +2,7 @@
 // Helpers shared by the tests: where the resources and the shared robot models are.
 #pragma once
 #include <gtest/gtest.h>
+
 #include <cstdlib>
 #include <filesystem>
 #include <string>
@@ -26,10 +27,10 @@ namespace ompl_manip_test
 }  // namespace ompl_manip_test
 
 /** \brief Skips the current test, with a message, when ../shared/data is absent. */
-#define OMPL_MANIP_REQUIRE_SHARED_DATA()                                                                                \
-    do                                                                                                                 \
-    {                                                                                                                  \
-        if (!ompl_manip_test::haveSharedData())                                                                        \
-            GTEST_SKIP() << "shared robot data not found at " << ompl_manip_test::sharedData()                         \
-                         << " (set OMPL_MANIP_SHARED_DATA); skipping";                                                 \
+#define OMPL_MANIP_REQUIRE_SHARED_DATA()                                                       \
+    do                                                                                         \
+    {                                                                                          \
+        if (!ompl_manip_test::haveSharedData())                                                \
+            GTEST_SKIP() << "shared robot data not found at " << ompl_manip_test::sharedData() \
+                         << " (set OMPL_MANIP_SHARED_DATA); skipping";                         \
     } while (0)

@@ -8,6 +8,7 @@
 // Run: bench_collision [--benchmark_filter=UR5] ; the CPU model is printed first.
 #include <benchmark/benchmark.h>
 #include <ompl/util/RandomNumbers.h>
+
 #include <cmath>
 #include <fstream>
 #include <iostream>
@@ -15,6 +16,7 @@
 #include <memory>
 #include <string>
 #include <vector>
+
 #include "ompl_manip/collision/CollisionWorld.h"
 #include "ompl_manip/model/BodyLoader.h"
 #include "ompl_manip/model/RobotModel.h"
@@ -68,7 +70,8 @@ namespace
             CollisionGeometry g;
             g.shape = Shape::box({0.06 + 0.01 * (i % 4), 0.08 + 0.01 * ((i + 1) % 5), 0.1 + 0.02 * (i % 3)});
             g.origin = Pose::Identity();
-            g.origin.translation() = Eigen::Vector3d(r * std::cos(angle), r * std::sin(angle), 0.1 + 0.07 * ((i * 5) % 12));
+            g.origin.translation() =
+                Eigen::Vector3d(r * std::cos(angle), r * std::sin(angle), 0.1 + 0.07 * ((i * 5) % 12));
             g.origin.linear() = Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ()).toRotationMatrix();
             b.body.geometries.push_back(g);
             scene->bodies.push_back(b);
@@ -78,7 +81,8 @@ namespace
 
     Case &primitiveArm()
     {
-        static Case c = [] {
+        static Case c = []
+        {
             Case k;
             try
             {
@@ -111,7 +115,8 @@ namespace
             ResourceResolver resolver;
             resolver.addPackage("example-robot-data", robots + "/ur5");
             const std::string ur = robots + "/ur5/robots/ur_description";
-            auto model = RobotModel::loadUrdfFile(ur + "/urdf/ur5_gripper.urdf", resolver, ur + "/srdf/ur5_gripper.srdf");
+            auto model =
+                RobotModel::loadUrdfFile(ur + "/urdf/ur5_gripper.urdf", resolver, ur + "/srdf/ur5_gripper.srdf");
             auto group = std::make_shared<PlanningGroup>(model, "base_link", "tool0");
             auto scene = std::make_shared<Scene>();
             for (const char *name : {"ground", "table", "wall", "obstacles", "obstacle_sphere"})
@@ -179,7 +184,8 @@ namespace
         }
         state.counters["pairs"] = static_cast<double>(c.world->numPairs(c.object.mode));
         state.counters["states"] = static_cast<double>(qs.size());
-        state.counters["hit_rate"] = static_cast<double>(hits) / static_cast<double>(std::max<std::size_t>(1, state.iterations()));
+        state.counters["hit_rate"] =
+            static_cast<double>(hits) / static_cast<double>(std::max<std::size_t>(1, state.iterations()));
     }
 
     void runClearance(benchmark::State &state, Case &c)

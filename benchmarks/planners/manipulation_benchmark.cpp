@@ -7,15 +7,17 @@
 //
 // Writes an OMPL benchmark log (first line fixed to "OMPL version <version>", see docs) that
 // `ompl_benchmark_statistics LOG -d DB` turns into a database for Planner Arena and benchmarks/scripts/report.py.
-#include <CLI/CLI.hpp>
-#include <atomic>
-#include <fstream>
-#include <iostream>
 #include <ompl/config.h>
 #include <ompl/tools/benchmark/Benchmark.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
+
+#include <CLI/CLI.hpp>
+#include <atomic>
+#include <fstream>
+#include <iostream>
 #include <sstream>
+
 #include "ompl_manip/planners/ManipulationPlanner.h"
 #include "ompl_manip/util/Exception.h"
 #if __has_include("ompl_manip/planners/FiniteManipulationPlanner.h")
@@ -119,19 +121,22 @@ int main(int argc, char **argv)
             b.addPlanner(p);
         }
         std::atomic<unsigned int> done{0};
-        b.setPreRunEvent([&](const ompl::base::PlannerPtr &p) {
-            std::cerr << "[benchmark] " << p->getName() << " run " << (done % runs) + 1 << "/" << runs << std::endl;
-        });
-        b.setPostRunEvent([&](const ompl::base::PlannerPtr &p, ompl::tools::Benchmark::RunProperties &run) {
-            // each fills the run's manipulation figures for its own class and ignores the other
-            ompl_manip::ManipulationPlanner::postRunEvent(p, run);
+        b.setPreRunEvent(
+            [&](const ompl::base::PlannerPtr &p) {
+                std::cerr << "[benchmark] " << p->getName() << " run " << (done % runs) + 1 << "/" << runs << std::endl;
+            });
+        b.setPostRunEvent(
+            [&](const ompl::base::PlannerPtr &p, ompl::tools::Benchmark::RunProperties &run)
+            {
+                // each fills the run's manipulation figures for its own class and ignores the other
+                ompl_manip::ManipulationPlanner::postRunEvent(p, run);
 #ifdef OMPL_MANIP_HAVE_FINITE_BASELINE
-            ompl_manip::FiniteManipulationPlanner::postRunEvent(p, run);
+                ompl_manip::FiniteManipulationPlanner::postRunEvent(p, run);
 #endif
-            ++done;
-            std::cerr << "[benchmark] " << p->getName() << " solved=" << run["solved BOOLEAN"]
-                      << " time=" << run["time REAL"] << " s" << std::endl;
-        });
+                ++done;
+                std::cerr << "[benchmark] " << p->getName() << " solved=" << run["solved BOOLEAN"]
+                          << " time=" << run["time REAL"] << " s" << std::endl;
+            });
         ompl::tools::Benchmark::Request req(timeLimit, 8192.0, runs, 0.5, true, false, false);
         b.benchmark(req);
         b.saveResultsToFile(logFile.c_str());

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "ompl_manip/collision/CollisionWorld.h"
+
 #include <fcl/geometry/bvh/BVH_model.h>
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/convex.h>
@@ -11,11 +12,13 @@
 #include <fcl/narrowphase/collision_result.h>
 #include <fcl/narrowphase/distance_request.h>
 #include <fcl/narrowphase/distance_result.h>
+
 #include <cmath>
 #include <cstdint>
 #include <limits>
 #include <map>
 #include <sstream>
+
 #include "ompl_manip/collision/ConvexHull.h"
 #include "ompl_manip/collision/FclTables.h"
 #include "ompl_manip/util/Exception.h"
@@ -204,8 +207,8 @@ namespace ompl_manip
                     std::string why;
                     if (computeConvexHull(m.vertices, hull, &why))
                     {
-                        auto vertices = std::make_shared<std::vector<fcl::Vector3d>>(hull.vertices.begin(),
-                                                                                     hull.vertices.end());
+                        auto vertices =
+                            std::make_shared<std::vector<fcl::Vector3d>>(hull.vertices.begin(), hull.vertices.end());
                         auto faces = std::make_shared<std::vector<int>>();
                         faces->reserve(4 * hull.triangles.size());
                         for (const auto &t : hull.triangles)
@@ -308,8 +311,11 @@ namespace ompl_manip
 
     CollisionWorld::CollisionWorld(PlanningGroup::ConstPtr group, RigidBodyPtr object, ScenePtr scene,
                                    CollisionOptions options)
-      : group_(std::move(group)), object_(std::move(object)), scene_(std::move(scene)), options_(options),
-        impl_(std::make_unique<Impl>())
+        : group_(std::move(group))
+        , object_(std::move(object))
+        , scene_(std::move(scene))
+        , options_(options)
+        , impl_(std::make_unique<Impl>())
     {
         if (!group_)
             throw Exception("CollisionWorld: the planning group is null");
@@ -366,9 +372,9 @@ namespace ompl_manip
                     g.body = static_cast<int>(s);
                     g.origin = body.pose * cg.origin;
                     g.bodyName = body.body.name;
-                    g.label = cg.label.empty() ?
-                                  "scene body " + quote(body.body.name) + " collision " + std::to_string(c) :
-                                  cg.label;
+                    g.label = cg.label.empty()
+                                  ? "scene body " + quote(body.body.name) + " collision " + std::to_string(c)
+                                  : cg.label;
                     g.fcl = factory.make(cg.shape, false, g.label);
                     w.geoms.push_back(std::move(g));
                 }
@@ -387,8 +393,8 @@ namespace ompl_manip
                 g.owner = Owner::Object;
                 g.origin = cg.origin;
                 g.bodyName = object_->name;
-                g.label = cg.label.empty() ? "object " + quote(object_->name) + " collision " + std::to_string(c) :
-                                             cg.label;
+                g.label =
+                    cg.label.empty() ? "object " + quote(object_->name) + " collision " + std::to_string(c) : cg.label;
                 g.fcl = factory.make(cg.shape, false, g.label);
                 w.geoms.push_back(std::move(g));
             }
@@ -453,7 +459,7 @@ namespace ompl_manip
     }
 
     CollisionData::CollisionData(const CollisionWorld &world)
-      : kinematics(world.group().model()), impl_(std::make_unique<Impl>())
+        : kinematics(world.group().model()), impl_(std::make_unique<Impl>())
     {
         const CollisionWorld::Impl &w = world.impl();
         Impl &d = *impl_;
@@ -527,13 +533,13 @@ namespace ompl_manip
             DataImpl &d = data.impl();
             forwardKinematics(group, q, data.kinematics);
             for (std::uint32_t i : w.movingRobot)
-                placeGeom(w.geoms[i], data.kinematics.linkPoses[static_cast<std::size_t>(w.geoms[i].body)],
-                          d.poses[i], d.boxes[i]);
+                placeGeom(w.geoms[i], data.kinematics.linkPoses[static_cast<std::size_t>(w.geoms[i].body)], d.poses[i],
+                          d.boxes[i]);
             if (object.mode == ObjectState::Mode::Absent)
                 return;
-            const Pose objectPose = object.mode == ObjectState::Mode::AtRest ?
-                                        object.pose :
-                                        Pose(gripperPose(group, data.kinematics) * object.grasp);
+            const Pose objectPose = object.mode == ObjectState::Mode::AtRest
+                                        ? object.pose
+                                        : Pose(gripperPose(group, data.kinematics) * object.grasp);
             for (std::size_t i = w.objectBegin; i < w.geoms.size(); ++i)
                 placeGeom(w.geoms[i], objectPose, d.poses[i], d.boxes[i]);
         }
@@ -619,8 +625,8 @@ namespace ompl_manip
             if (boxDistance(d.boxes[p.a], d.boxes[p.b]) >= best)
                 continue;
             d.distanceResult.clear();
-            const double dist = p.distance(w.geoms[p.a].fcl.get(), d.poses[p.a], w.geoms[p.b].fcl.get(),
-                                           d.poses[p.b], &d.solver, d.distanceRequest, d.distanceResult);
+            const double dist = p.distance(w.geoms[p.a].fcl.get(), d.poses[p.a], w.geoms[p.b].fcl.get(), d.poses[p.b],
+                                           &d.solver, d.distanceRequest, d.distanceResult);
             best = std::min(best, std::max(0.0, dist));
         }
         return best;
@@ -638,7 +644,8 @@ namespace ompl_manip
             throw Exception("motionValid: resolution must be positive and finite, got " + std::to_string(resolution));
         clearReport(report);
         CollisionData::Impl &d = data.impl();
-        auto collides = [&](const Eigen::VectorXd &q) {
+        auto collides = [&](const Eigen::VectorXd &q)
+        {
             place(*group_, *impl_, data, q, object);
             return anyCollision(*impl_, d, object.mode, report);
         };

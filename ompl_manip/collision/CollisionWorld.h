@@ -5,6 +5,7 @@
 #include <string>
 #include <utility>
 #include <vector>
+
 #include "ompl_manip/kinematics/Kinematics.h"
 #include "ompl_manip/model/Geometry.h"
 #include "ompl_manip/model/PlanningGroup.h"
@@ -79,8 +80,8 @@ namespace ompl_manip
         group variable moves belong, with the scene, to the fixed world: pairs among them are never checked (they
         cannot change during planning), each of them is checked against every moving link and the object.
         Each pair is culled by a world-AABB overlap test before FCL's narrow phase; a check stops at the first
-        collision. At construction every checked pair is verified to be supported by FCL's collision and distance tables;
-        an unsupported pair throws Exception naming both geometries (never reported as "no collision"). */
+        collision. At construction every checked pair is verified to be supported by FCL's collision and distance
+       tables; an unsupported pair throws Exception naming both geometries (never reported as "no collision"). */
     class CollisionWorld
     {
     public:
@@ -136,7 +137,8 @@ namespace ompl_manip
 
         /** \brief World pose of the object for a group configuration (FK for attached objects). Throws Exception
             for ObjectState::Mode::Absent. */
-        Pose objectPose(CollisionData &data, const Eigen::Ref<const Eigen::VectorXd> &q, const ObjectState &object) const;
+        Pose objectPose(CollisionData &data, const Eigen::Ref<const Eigen::VectorXd> &q,
+                        const ObjectState &object) const;
 
         /** \brief Number of geometry pairs checked in \e mode (after removing disabled, adjacent, gripper-object
             and fixed-world pairs). */

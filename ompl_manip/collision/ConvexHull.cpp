@@ -1,10 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "ompl_manip/collision/ConvexHull.h"
+
+#include <libqhull_r/qhull_ra.h>
+
 #include <cstdio>
 #include <memory>
 #include <unordered_map>
-
-#include <libqhull_r/qhull_ra.h>
 
 namespace ompl_manip
 {
@@ -41,13 +42,14 @@ namespace ompl_manip
         qhT *qh = &qhStorage;
         qh_zero(qh, err.get());
         char options[] = "qhull Qt";
-        const int exitCode = qh_new_qhull(qh, 3, static_cast<int>(points.size()), coords.data(), False, options,
-                                          nullptr, err.get());
+        const int exitCode =
+            qh_new_qhull(qh, 3, static_cast<int>(points.size()), coords.data(), False, options, nullptr, err.get());
         bool ok = exitCode == 0;
         if (ok)
         {
             std::unordered_map<int, int> remap;
-            auto index = [&](vertexT *v) {
+            auto index = [&](vertexT *v)
+            {
                 const int id = qh_pointid(qh, v->point);
                 auto it = remap.find(id);
                 if (it != remap.end())
@@ -72,7 +74,8 @@ namespace ompl_manip
                 {
                     ids[k++] = index(vertex);
                 }
-                const Eigen::Vector3d &a = hull.vertices[ids[0]], &b = hull.vertices[ids[1]], &c = hull.vertices[ids[2]];
+                const Eigen::Vector3d &a = hull.vertices[ids[0]], &b = hull.vertices[ids[1]],
+                                      &c = hull.vertices[ids[2]];
                 const Eigen::Vector3d normal(facet->normal[0], facet->normal[1], facet->normal[2]);
                 if ((b - a).cross(c - a).dot(normal) < 0.0)
                     std::swap(ids[1], ids[2]);

@@ -3,6 +3,7 @@
 #include <Eigen/Core>
 #include <string>
 #include <vector>
+
 #include "ompl_manip/model/Geometry.h"
 
 namespace ompl_manip

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The one translation unit that instantiates FCL's dispatch tables (slow to compile, so kept apart).
 #include "ompl_manip/collision/FclTables.h"
+
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/distance.h>
 

@@ -1,10 +1,12 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "ompl_manip/io/GraphExport.h"
-#include <algorithm>
+
 #include <spawn.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
+
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
@@ -14,6 +16,7 @@
 #include <map>
 #include <sstream>
 #include <vector>
+
 #include "ompl_manip/util/Exception.h"
 
 extern char **environ;
@@ -158,7 +161,8 @@ namespace ompl_manip
              "http://graphml.graphdrawing.org/xmlns/1.0/graphml.xsd\">\n"
              "  <key id=\"component\" for=\"node\" attr.name=\"component\" attr.type=\"int\"/>\n"
              "  <key id=\"ncolor\" for=\"node\" attr.name=\"color\" attr.type=\"string\"/>\n"
-             "  <key id=\"start\" for=\"node\" attr.name=\"start\" attr.type=\"boolean\"><default>false</default></key>\n"
+             "  <key id=\"start\" for=\"node\" attr.name=\"start\" "
+             "attr.type=\"boolean\"><default>false</default></key>\n"
              "  <key id=\"goal\" for=\"node\" attr.name=\"goal\" attr.type=\"boolean\"><default>false</default></key>\n"
              "  <key id=\"kind\" for=\"edge\" attr.name=\"kind\" attr.type=\"string\"/>\n"
              "  <key id=\"ecolor\" for=\"edge\" attr.name=\"color\" attr.type=\"string\"/>\n"
@@ -205,8 +209,8 @@ namespace ompl_manip
              "  edge [penwidth=1.5];\n";
         for (std::size_t i = 0; i < g.tags.size(); ++i)
         {
-            s << "  n" << i << " [label=\"" << i << "\", fillcolor=\"" << componentColor(g.rank[i]) << "\", component="
-              << g.tags[i];
+            s << "  n" << i << " [label=\"" << i << "\", fillcolor=\"" << componentColor(g.rank[i])
+              << "\", component=" << g.tags[i];
             if (g.start[i] || g.goal[i])
                 s << ", shape=doublecircle, xlabel=\"" << (g.start[i] ? "start" : "goal") << "\"";
             s << "];\n";
@@ -219,8 +223,8 @@ namespace ompl_manip
              "    legend [shape=plaintext, style=\"\", fixedsize=false, fontsize=10, label=<<table border=\"0\" "
              "cellspacing=\"2\">";
         for (const char *kind : kKinds)
-            s << "<tr><td><font color=\"" << edgeKindColor(kind) << "\">&#9472;&#9472;&#9472;</font></td><td align=\"left\">"
-              << kind << " edge</td></tr>";
+            s << "<tr><td><font color=\"" << edgeKindColor(kind)
+              << "\">&#9472;&#9472;&#9472;</font></td><td align=\"left\">" << kind << " edge</td></tr>";
         if (std::any_of(g.edges.begin(), g.edges.end(), [](const ExportEdge &e) { return !e.planned; }))
             s << "<tr><td>- - -</td><td align=\"left\">dashed: transit not planned yet (lazy)</td></tr>";
         const std::size_t shown = std::min<std::size_t>(g.rankTags.size(), 12);
@@ -228,8 +232,7 @@ namespace ompl_manip
             s << "<tr><td bgcolor=\"" << componentColor(static_cast<unsigned int>(r))
               << "\"> </td><td align=\"left\">component " << g.rankTags[r] << "</td></tr>";
         if (g.rankTags.size() > shown)
-            s << "<tr><td></td><td align=\"left\">(" << g.rankTags.size() - shown
-              << " more, colours repeat)</td></tr>";
+            s << "<tr><td></td><td align=\"left\">(" << g.rankTags.size() - shown << " more, colours repeat)</td></tr>";
         s << "</table>>];\n  }\n}\n";
         return s.str();
     }
@@ -260,9 +263,10 @@ namespace ompl_manip
     {
         const std::string dot = findDotProgram();
         if (dot.empty())
-            throw Exception("writeGraphPng: graphviz 'dot' not found on the PATH; install graphviz "
-                            "(scripts/install_deps.sh) to render '" +
-                            file + "'");
+            throw Exception(
+                "writeGraphPng: graphviz 'dot' not found on the PATH; install graphviz "
+                "(scripts/install_deps.sh) to render '" +
+                file + "'");
         const std::string dotFile = file + ".tmp.dot";
         writeGraphviz(data, dotFile);
         std::vector<std::string> args = {dot, "-Tpng", "-o", file, dotFile};

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
-#include <string>
 #include <ompl/base/PlannerData.h>
+
+#include <string>
+
 #include "ompl_manip/planners/ManipulationGraphData.h"
 
 namespace ompl_manip

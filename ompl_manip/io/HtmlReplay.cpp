@@ -1,5 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "ompl_manip/io/HtmlReplay.h"
+
+#include <ompl/base/StateSpace.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/base/spaces/SE3StateSpace.h>
+
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -7,10 +12,8 @@
 #include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
-#include <ompl/base/StateSpace.h>
-#include <ompl/base/spaces/RealVectorStateSpace.h>
-#include <ompl/base/spaces/SE3StateSpace.h>
 #include <sstream>
+
 #include "ompl_manip/collision/ConvexHull.h"
 #include "ompl_manip/io/GraphExport.h"
 #include "ompl_manip/io/ViewerAssets.h"
@@ -81,7 +84,9 @@ namespace ompl_manip
                     for (int k = 0; k < 3; ++k)
                         triangles.push_back(t[k]);
                 const int id = static_cast<int>(meshes_.size());
-                meshes_.push_back({{"source", mesh->source}, {"convexHull", isHull}, {"vertices", std::move(vertices)},
+                meshes_.push_back({{"source", mesh->source},
+                                   {"convexHull", isHull},
+                                   {"vertices", std::move(vertices)},
                                    {"triangles", std::move(triangles)}});
                 index_.emplace(key, id);
                 return id;
@@ -140,7 +145,8 @@ namespace ompl_manip
             if (!problem.robot || !problem.group || !problem.object)
                 throw Exception("writeHtmlReplay: problem '" + problem.name + "' has no robot, group or object");
             if (!(options.maxStep > 0.0) || !std::isfinite(options.maxStep))
-                throw Exception("writeHtmlReplay: ReplayOptions::maxStep must be > 0, got " + std::to_string(options.maxStep));
+                throw Exception("writeHtmlReplay: ReplayOptions::maxStep must be > 0, got " +
+                                std::to_string(options.maxStep));
             if (!(options.samplesPerSecond > 0.0) || !std::isfinite(options.samplesPerSecond))
                 throw Exception("writeHtmlReplay: ReplayOptions::samplesPerSecond must be > 0, got " +
                                 std::to_string(options.samplesPerSecond));
@@ -165,13 +171,15 @@ namespace ompl_manip
                 }
                 if (seg.kind == PathSegment::Kind::Transit)
                 {
-                    if (seg.placement.region < 0 || static_cast<std::size_t>(seg.placement.region) >= problem.placements.size())
+                    if (seg.placement.region < 0 ||
+                        static_cast<std::size_t>(seg.placement.region) >= problem.placements.size())
                         throw Exception(where + " (transit): placement region " + std::to_string(seg.placement.region) +
                                         " out of range, the problem has " + std::to_string(problem.placements.size()));
                 }
                 else
                 {
-                    if (seg.grasp.graspClass < 0 || static_cast<std::size_t>(seg.grasp.graspClass) >= problem.grasps.size())
+                    if (seg.grasp.graspClass < 0 ||
+                        static_cast<std::size_t>(seg.grasp.graspClass) >= problem.grasps.size())
                         throw Exception(where + " (transfer): grasp class " + std::to_string(seg.grasp.graspClass) +
                                         " out of range, the problem has " + std::to_string(problem.grasps.size()));
                     const GraspClass &gc = problem.grasps[static_cast<std::size_t>(seg.grasp.graspClass)];
@@ -184,13 +192,14 @@ namespace ompl_manip
 
         /** Default vertex position: object pose origin (compound state, 2nd component SE3) or gripper position
             (RealVector state of the group's dimension, or the first component of a compound state). */
-        std::function<bool(const ompl::base::State *, Eigen::Vector3d &)>
-        defaultNodePosition(const ManipulationProblem &problem, const ompl::base::PlannerData &graph)
+        std::function<bool(const ompl::base::State *, Eigen::Vector3d &)> defaultNodePosition(
+            const ManipulationProblem &problem, const ompl::base::PlannerData &graph)
         {
             const ompl::base::SpaceInformationPtr &si = graph.getSpaceInformation();
             if (!si)
-                throw Exception("writeHtmlReplay: the graph's PlannerData has no SpaceInformation; set "
-                                "ReplayOptions::nodePosition");
+                throw Exception(
+                    "writeHtmlReplay: the graph's PlannerData has no SpaceInformation; set "
+                    "ReplayOptions::nodePosition");
             const ompl::base::StateSpacePtr &space = si->getStateSpace();
             const std::size_t dim = problem.group->dimension();
             if (space->isCompound())
@@ -198,31 +207,34 @@ namespace ompl_manip
                 const auto *compound = space->as<ompl::base::CompoundStateSpace>();
                 if (compound->getSubspaceCount() >= 2 &&
                     compound->getSubspace(1)->getType() == ompl::base::STATE_SPACE_SE3)
-                    return [](const ompl::base::State *st, Eigen::Vector3d &p) {
-                        const auto *se3 = st->as<ompl::base::CompoundState>()->as<ompl::base::SE3StateSpace::StateType>(1);
+                    return [](const ompl::base::State *st, Eigen::Vector3d &p)
+                    {
+                        const auto *se3 =
+                            st->as<ompl::base::CompoundState>()->as<ompl::base::SE3StateSpace::StateType>(1);
                         p = Eigen::Vector3d(se3->getX(), se3->getY(), se3->getZ());
                         return true;
                     };
             }
             auto kd = std::make_shared<KinematicsData>(*problem.robot);
             auto group = problem.group;
-            auto fromReal = [kd, group, dim](const double *values, Eigen::Vector3d &p) {
+            auto fromReal = [kd, group, dim](const double *values, Eigen::Vector3d &p)
+            {
                 Eigen::Map<const Eigen::VectorXd> q(values, static_cast<Eigen::Index>(dim));
                 forwardKinematics(*group, q, *kd);
                 p = gripperPose(*group, *kd).translation();
                 return true;
             };
             if (space->getType() == ompl::base::STATE_SPACE_REAL_VECTOR && space->getDimension() == dim)
-                return [fromReal](const ompl::base::State *st, Eigen::Vector3d &p) {
-                    return fromReal(st->as<ompl::base::RealVectorStateSpace::StateType>()->values, p);
-                };
+                return [fromReal](const ompl::base::State *st, Eigen::Vector3d &p)
+                { return fromReal(st->as<ompl::base::RealVectorStateSpace::StateType>()->values, p); };
             if (space->isCompound())
             {
                 const auto *compound = space->as<ompl::base::CompoundStateSpace>();
                 if (compound->getSubspaceCount() >= 1 &&
                     compound->getSubspace(0)->getType() == ompl::base::STATE_SPACE_REAL_VECTOR &&
                     compound->getSubspace(0)->getDimension() == dim)
-                    return [fromReal](const ompl::base::State *st, Eigen::Vector3d &p) {
+                    return [fromReal](const ompl::base::State *st, Eigen::Vector3d &p)
+                    {
                         return fromReal(st->as<ompl::base::CompoundState>()
                                             ->as<ompl::base::RealVectorStateSpace::StateType>(0)
                                             ->values,
@@ -319,8 +331,11 @@ namespace ompl_manip
                 json geoms = json::array();
                 for (const CollisionGeometry &g : sb.body.geometries)
                     geoms.push_back(geometryJson(g, meshes, false));
-                bodies.push_back(
-                    {{"name", sb.body.name}, {"kind", "scene"}, {"link", -1}, {"pose", poseJson(sb.pose)}, {"geometries", geoms}});
+                bodies.push_back({{"name", sb.body.name},
+                                  {"kind", "scene"},
+                                  {"link", -1},
+                                  {"pose", poseJson(sb.pose)},
+                                  {"geometries", geoms}});
             }
 
         // Frames: every segment's waypoints joined by straight joint-space motions cut at options.maxStep.
@@ -330,7 +345,8 @@ namespace ompl_manip
         unsigned int transfersSoFar = 0;
         const std::size_t numTransfers = path.numTransfers();
         auto addFrame = [&](const Eigen::VectorXd &q, const PathSegment &seg, const Pose &objectAtRest,
-                            const Pose &objectInGripper, std::size_t s) {
+                            const Pose &objectInGripper, std::size_t s)
+        {
             forwardKinematics(group, q, kd);
             json f = json::array();
             for (int l : movingLinks)
@@ -354,13 +370,13 @@ namespace ompl_manip
             {
                 objectAtRest = problem.objectPose(seg.placement);
                 const PlacementRegion &r = problem.placements[static_cast<std::size_t>(seg.placement.region)];
-                j["placement"] = {{"region", r.name}, {"x", seg.placement.x}, {"y", seg.placement.y},
-                                  {"theta", seg.placement.theta}};
+                j["placement"] = {
+                    {"region", r.name}, {"x", seg.placement.x}, {"y", seg.placement.y}, {"theta", seg.placement.theta}};
                 // A transit between two transfers is a release + regrasp.
                 const bool regrasp = transfersSoFar > 0 && transfersSoFar < numTransfers;
                 j["regrasp"] = regrasp;
-                label = "object on '" + r.name + "' at (" +
-                        fmt(seg.placement.x) + ", " + fmt(seg.placement.y) + ", " + fmt(seg.placement.theta) + ")";
+                label = "object on '" + r.name + "' at (" + fmt(seg.placement.x) + ", " + fmt(seg.placement.y) + ", " +
+                        fmt(seg.placement.theta) + ")";
             }
             else
             {
@@ -435,7 +451,8 @@ namespace ompl_manip
         return data.dump();
     }
 
-    std::string htmlReplay(const ManipulationProblem &problem, const ManipulationPath &path, const ReplayOptions &options)
+    std::string htmlReplay(const ManipulationProblem &problem, const ManipulationPath &path,
+                           const ReplayOptions &options)
     {
         std::string data = replayDataJson(problem, path, options);
         // Inside <script> nothing may read "</": JSON allows "\/" for "/" and "<" only occurs inside strings.
@@ -461,7 +478,8 @@ namespace ompl_manip
                 safeTitle += c;
         }
         std::string html(viewer_assets::templateHtml, viewer_assets::templateHtmlSize);
-        auto replace = [&html](const std::string &placeholder, const std::string &value) {
+        auto replace = [&html](const std::string &placeholder, const std::string &value)
+        {
             const std::size_t at = html.find(placeholder);
             if (at == std::string::npos)
                 throw Exception("htmlReplay: the viewer template has no placeholder " + placeholder);

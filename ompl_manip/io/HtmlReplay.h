@@ -1,10 +1,12 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
+#include <ompl/base/PlannerData.h>
+#include <ompl/base/State.h>
+
 #include <Eigen/Core>
 #include <functional>
 #include <string>
-#include <ompl/base/PlannerData.h>
-#include <ompl/base/State.h>
+
 #include "ompl_manip/path/ManipulationPath.h"
 #include "ompl_manip/problem/ManipulationProblem.h"
 

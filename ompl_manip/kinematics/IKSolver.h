@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
+#include <ompl/util/RandomNumbers.h>
+
 #include <Eigen/Core>
 #include <memory>
 #include <vector>
-#include <ompl/util/RandomNumbers.h>
+
 #include "ompl_manip/kinematics/Kinematics.h"
 
 namespace ompl_manip

@@ -2,6 +2,7 @@
 #pragma once
 #include <Eigen/Core>
 #include <vector>
+
 #include "ompl_manip/model/PlanningGroup.h"
 #include "ompl_manip/model/RobotModel.h"
 
@@ -32,8 +33,10 @@ namespace ompl_manip
     void forwardKinematics(const RobotModel &model, const Eigen::Ref<const Eigen::VectorXd> &q, const Pose &rootPose,
                            KinematicsData &data);
 
-    /** \brief Forward kinematics for a group configuration (non-group variables fixed, root at the group's root pose). */
-    void forwardKinematics(const PlanningGroup &group, const Eigen::Ref<const Eigen::VectorXd> &q, KinematicsData &data);
+    /** \brief Forward kinematics for a group configuration (non-group variables fixed, root at the group's root pose).
+     */
+    void forwardKinematics(const PlanningGroup &group, const Eigen::Ref<const Eigen::VectorXd> &q,
+                           KinematicsData &data);
 
     /** \brief World pose of the group's gripper frame; requires forwardKinematics first. */
     Pose gripperPose(const PlanningGroup &group, const KinematicsData &data);

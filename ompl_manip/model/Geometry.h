@@ -4,11 +4,13 @@
 #include <memory>
 #include <string>
 #include <vector>
+
 #include "ompl_manip/util/Pose.h"
 
 namespace ompl_manip
 {
-    /** \brief A triangle mesh, already scaled, in the frame of the geometry that holds it (metres). Immutable once loaded. */
+    /** \brief A triangle mesh, already scaled, in the frame of the geometry that holds it (metres). Immutable once
+     * loaded. */
     struct TriangleMesh
     {
         std::vector<Eigen::Vector3d> vertices;
@@ -44,7 +46,8 @@ namespace ompl_manip
         const char *typeName() const;
     };
 
-    /** \brief A shape placed in a frame: \e origin is the pose of the shape in that frame (URDF <collision><origin>). */
+    /** \brief A shape placed in a frame: \e origin is the pose of the shape in that frame (URDF <collision><origin>).
+     */
     struct CollisionGeometry
     {
         Shape shape;

@@ -2,6 +2,7 @@
 #pragma once
 #include <Eigen/Core>
 #include <string>
+
 #include "ompl_manip/model/Geometry.h"
 
 namespace ompl_manip

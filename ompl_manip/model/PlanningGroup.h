@@ -4,6 +4,7 @@
 #include <memory>
 #include <string>
 #include <vector>
+
 #include "ompl_manip/model/RobotModel.h"
 
 namespace ompl_manip

@@ -6,6 +6,7 @@
 #include <string>
 #include <utility>
 #include <vector>
+
 #include "ompl_manip/model/Geometry.h"
 #include "ompl_manip/model/ResourceResolver.h"
 
@@ -84,8 +85,8 @@ namespace ompl_manip
 
         /** \brief Builds a model from parts; validates the tree (indices, topological order, unit axes, finite
             values, limits lower <= upper) and throws Exception saying what is wrong. Computes adjacency. */
-        RobotModel(std::string name, std::vector<Link> links, std::vector<Joint> joints, std::vector<Variable> variables,
-                   std::string sourceFile = "");
+        RobotModel(std::string name, std::vector<Link> links, std::vector<Joint> joints,
+                   std::vector<Variable> variables, std::string sourceFile = "");
 
         /** \brief Loads \e urdfPath; meshes resolved through \e resolver (the URDF's directory is always searched).
             Links are numbered depth-first from the root, children in document order; variables follow the joints.
@@ -98,7 +99,8 @@ namespace ompl_manip
         static ConstPtr loadUrdfFile(const std::string &urdfPath, const ResourceResolver &resolver = ResourceResolver(),
                                      const std::string &srdfPath = "");
         /** \brief Same from a string; \e sourceName is used in messages and \e baseDir to resolve relative URIs. */
-        static ConstPtr loadUrdfString(const std::string &xml, const std::string &sourceName, const std::string &baseDir,
+        static ConstPtr loadUrdfString(const std::string &xml, const std::string &sourceName,
+                                       const std::string &baseDir,
                                        const ResourceResolver &resolver = ResourceResolver(),
                                        const std::string &srdfPath = "");
 

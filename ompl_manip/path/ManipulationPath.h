@@ -4,6 +4,7 @@
 #include <map>
 #include <string>
 #include <vector>
+
 #include "ompl_manip/problem/ManipulationProblem.h"
 
 namespace ompl_manip

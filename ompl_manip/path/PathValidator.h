@@ -2,6 +2,7 @@
 #pragma once
 #include <string>
 #include <vector>
+
 #include "ompl_manip/path/ManipulationPath.h"
 
 namespace ompl_manip

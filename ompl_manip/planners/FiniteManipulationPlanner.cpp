@@ -1,5 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "ompl_manip/planners/FiniteManipulationPlanner.h"
+
+#include <ompl/base/goals/GoalState.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/Time.h>
+
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -9,10 +15,7 @@
 #include <mutex>
 #include <numeric>
 #include <queue>
-#include <ompl/base/goals/GoalState.h>
-#include <ompl/geometric/PathGeometric.h>
-#include <ompl/util/Console.h>
-#include <ompl/util/Time.h>
+
 #include "ompl_manip/planners/ManipulationGraphData.h"
 #include "ompl_manip/planners/PlannerParams.h"
 #include "ompl_manip/planners/SubQuerySolver.h"
@@ -170,7 +173,8 @@ namespace ompl_manip
         {
             std::vector<int> parent(nodes.size());
             std::iota(parent.begin(), parent.end(), 0);
-            auto find = [&parent](int x) {
+            auto find = [&parent](int x)
+            {
                 while (parent[x] != x)
                 {
                     parent[x] = parent[parent[x]];
@@ -367,17 +371,19 @@ namespace ompl_manip
                 done[u] = 1;
                 if (u == 1)
                     break;
-                forEachNeighbour(u, [&](int v) {
-                    if (done[v])
-                        return;
-                    const double d = dist[u] + edgeCost(u, v);
-                    if (d < dist[v])
-                    {
-                        dist[v] = d;
-                        pred[v] = u;
-                        open.emplace(d, v);
-                    }
-                });
+                forEachNeighbour(u,
+                                 [&](int v)
+                                 {
+                                     if (done[v])
+                                         return;
+                                     const double d = dist[u] + edgeCost(u, v);
+                                     if (d < dist[v])
+                                     {
+                                         dist[v] = d;
+                                         pred[v] = u;
+                                         open.emplace(d, v);
+                                     }
+                                 });
             }
             std::vector<int> route;
             if (!done[1])
@@ -390,8 +396,8 @@ namespace ompl_manip
 
         ObjectState edgeObject(int a, int b) const
         {
-            return isTransit(a, b) ? ctx->atRest(placements[nodes[a].placement]) :
-                                     ctx->attached(grasps[nodes[a].grasp]);
+            return isTransit(a, b) ? ctx->atRest(placements[nodes[a].placement])
+                                   : ctx->attached(grasps[nodes[a].grasp]);
         }
 
         /** The cached state of edge u-v (Unknown if never evaluated). */
@@ -545,15 +551,16 @@ namespace ompl_manip
 
     FiniteManipulationPlanner::FiniteManipulationPlanner(const ob::SpaceInformationPtr &si,
                                                          ManipulationProblem::ConstPtr problem)
-      : ob::Planner(si, "FiniteManipulationPlanner"), impl_(std::make_unique<Impl>())
+        : ob::Planner(si, "FiniteManipulationPlanner"), impl_(std::make_unique<Impl>())
     {
         Impl &I = *impl_;
         I.owner = this;
         I.problem = std::move(problem);
         I.space = dynamic_cast<const ManipulationStateSpace *>(si->getStateSpace().get());
         if (I.space == nullptr)
-            throw Exception("FiniteManipulationPlanner: the SpaceInformation must be built on a "
-                            "ManipulationStateSpace (use ManipulationSetup or createManipulationSpaceInformation)");
+            throw Exception(
+                "FiniteManipulationPlanner: the SpaceInformation must be built on a "
+                "ManipulationStateSpace (use ManipulationSetup or createManipulationSpaceInformation)");
         I.ctx = I.space->contextPtr();
         if (I.problem == nullptr)
             I.problem = I.ctx->problemPtr();
@@ -575,34 +582,40 @@ namespace ompl_manip
         specs_.directed = false;
 
         Impl *p = impl_.get();
-        declarePlannerParam<int>(params(), "k",
-                              [p](int v) {
-                                  if (v < 1)
-                                      throw Exception("FiniteManipulationPlanner: k must be >= 1, got " +
-                                                      std::to_string(v));
-                                  if (v != p->k)
-                                  {
-                                      p->k = v;
-                                      p->resetGraph();
-                                  }
-                              },
-                              [p] { return p->k; }, "1:1:64");
-        declarePlannerParam<int>(params(), "ik_retries",
-                              [p](int v) {
-                                  if (v < 1)
-                                      throw Exception("FiniteManipulationPlanner: ik_retries must be >= 1, got " +
-                                                      std::to_string(v));
-                                  p->ikRetries = v;
-                              },
-                              [p] { return p->ikRetries; }, "1:1:100");
-        declarePlannerParam<double>(params(), "subquery_time",
-                                 [p](double v) {
-                                     p->transit->setTimeLimit(v);
-                                     p->transfer->setTimeLimit(v);
-                                 },
-                                 [p] { return p->transit->timeLimit(); }, "0.01:0.01:10.");
-        declareNonNegativeParam(params(), "simplify_time", &p->simplifyTime, "0.:0.01:10.", "FiniteManipulationPlanner: ");
-        declareNonNegativeParam(params(), "regrasp_cost", &p->regraspCost, "0.:0.5:100.", "FiniteManipulationPlanner: ");
+        declarePlannerParam<int>(
+            params(), "k",
+            [p](int v)
+            {
+                if (v < 1)
+                    throw Exception("FiniteManipulationPlanner: k must be >= 1, got " + std::to_string(v));
+                if (v != p->k)
+                {
+                    p->k = v;
+                    p->resetGraph();
+                }
+            },
+            [p] { return p->k; }, "1:1:64");
+        declarePlannerParam<int>(
+            params(), "ik_retries",
+            [p](int v)
+            {
+                if (v < 1)
+                    throw Exception("FiniteManipulationPlanner: ik_retries must be >= 1, got " + std::to_string(v));
+                p->ikRetries = v;
+            },
+            [p] { return p->ikRetries; }, "1:1:100");
+        declarePlannerParam<double>(
+            params(), "subquery_time",
+            [p](double v)
+            {
+                p->transit->setTimeLimit(v);
+                p->transfer->setTimeLimit(v);
+            },
+            [p] { return p->transit->timeLimit(); }, "0.01:0.01:10.");
+        declareNonNegativeParam(params(), "simplify_time", &p->simplifyTime, "0.:0.01:10.",
+                                "FiniteManipulationPlanner: ");
+        declareNonNegativeParam(params(), "regrasp_cost", &p->regraspCost, "0.:0.5:100.",
+                                "FiniteManipulationPlanner: ");
         I.transit->declarePlannerParameter(*this, "transit_planner");
         I.transfer->declarePlannerParameter(*this, "transfer_planner");
 
@@ -680,8 +693,8 @@ namespace ompl_manip
             return ob::PlannerStatus::TIMEOUT;
 
         // the samples include the query's placements: another query needs another graph
-        if (I.sampled && (I.startQ != qs || I.goalQ != qg || !identicalPlacement(I.startP, ps) ||
-                          !identicalPlacement(I.goalP, pg)))
+        if (I.sampled &&
+            (I.startQ != qs || I.goalQ != qg || !identicalPlacement(I.startP, ps) || !identicalPlacement(I.goalP, pg)))
             I.resetGraph();
         if (!I.sampled)
             I.sample(qs, ps, qg, pg);

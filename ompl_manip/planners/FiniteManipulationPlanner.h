@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
-#include <memory>
 #include <ompl/base/Planner.h>
 #include <ompl/tools/benchmark/Benchmark.h>
+
+#include <memory>
+
 #include "ompl_manip/path/ManipulationPath.h"
 #include "ompl_manip/planners/ManipulationPlanner.h"
 #include "ompl_manip/problem/ManipulationProblem.h"

@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "ompl_manip/planners/ManipulationGraph.h"
+
 #include <algorithm>
 #include <functional>
 #include <queue>
 #include <string>
+
 #include "ompl_manip/util/Exception.h"
 
 namespace ompl_manip

@@ -3,6 +3,7 @@
 #include <Eigen/Core>
 #include <limits>
 #include <vector>
+
 #include "ompl_manip/path/ManipulationPath.h"
 #include "ompl_manip/planners/ManipulationGraphData.h"
 

@@ -42,7 +42,7 @@ namespace ompl_manip
     {
     public:
         explicit ManipulationGraphEdge(ManipulationEdgeKind kind = ManipulationEdgeKind::CGCP, bool planned = true)
-          : kind(kind), planned(planned)
+            : kind(kind), planned(planned)
         {
         }
         PlannerDataEdge *clone() const override

@@ -1,21 +1,24 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "ompl_manip/planners/ManipulationPlanner.h"
+
+#include <ompl/base/ScopedState.h>
+#include <ompl/base/goals/GoalState.h>
+#include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/Console.h>
+#include <ompl/util/Time.h>
+
 #include <algorithm>
 #include <array>
 #include <atomic>
 #include <cmath>
+#include <exception>
 #include <limits>
 #include <map>
 #include <mutex>
 #include <numeric>
 #include <set>
-#include <exception>
 #include <thread>
-#include <ompl/base/ScopedState.h>
-#include <ompl/base/goals/GoalState.h>
-#include <ompl/geometric/PathGeometric.h>
-#include <ompl/util/Time.h>
+
 #include "ompl_manip/path/PathValidator.h"
 #include "ompl_manip/planners/PlannerParams.h"
 #include "ompl_manip/planners/SubQuerySolver.h"
@@ -334,8 +337,9 @@ namespace ompl_manip
             Eigen::VectorXd q;
             for (unsigned int attempt = 0; attempt < std::max(1u, ikRetries / 2) && !stop(); ++attempt)
             {
-                const Eigen::VectorXd s = attempt == 0 ? seed :
-                                          (attempt == 1 && seed2 != nullptr) ? *seed2 : ctx->sampleConfiguration(*rng);
+                const Eigen::VectorXd s = attempt == 0                         ? seed
+                                          : (attempt == 1 && seed2 != nullptr) ? *seed2
+                                                                               : ctx->sampleConfiguration(*rng);
                 if (!ctx->ik().solve(ctx->graspTarget(p, g), s, *rng, kd, q))
                     continue;
                 Eigen::VectorXd x = sp->pack(q, g, p);
@@ -573,10 +577,10 @@ namespace ompl_manip
                     edge = ManipulationEdge();
                     edge.a = n;
                     edge.b = m;
-                    edge.kind = segs.size() == 1 ? (segs[0].kind == PathSegment::Kind::Transit ?
-                                                        ManipulationEdgeKind::Transit :
-                                                        ManipulationEdgeKind::Transfer) :
-                                                   ManipulationEdgeKind::TransitTransfer;
+                    edge.kind = segs.size() == 1
+                                    ? (segs[0].kind == PathSegment::Kind::Transit ? ManipulationEdgeKind::Transit
+                                                                                  : ManipulationEdgeKind::Transfer)
+                                    : ManipulationEdgeKind::TransitTransfer;
                     edge.length = segmentsLength(segs);
                     // a transit between two grasping nodes is a regrasp (a transfer alone is not)
                     edge.regrasps = edge.kind == ManipulationEdgeKind::Transfer ? 0 : 1;
@@ -741,8 +745,7 @@ namespace ompl_manip
                 return false;
             ScopedTimer timer(timeCGCP);
             const CGCPSpace *sp = pairSpace(n1.grasp.graspClass, n1.placement.region);
-            return sp->connect(sp->pack(n1.q, n1.grasp, n1.placement), sp->pack(n2.q, n2.grasp, n2.placement),
-                               path);
+            return sp->connect(sp->pack(n1.q, n1.grasp, n1.placement), sp->pack(n2.q, n2.grasp, n2.placement), path);
         }
 
         /** EXPAND_USING_REGRASPING (Figure 6). */
@@ -974,8 +977,8 @@ namespace ompl_manip
             const CollisionWorld &cw = ctx->collision();
             const double res = ctx->resolution();
             const int nq = static_cast<int>(ctx->dimension());
-            auto fixJoints = [&](const Eigen::VectorXd &seed, const Grasp &gg, const Placement &pp,
-                                 Eigen::VectorXd &qq) {
+            auto fixJoints = [&](const Eigen::VectorXd &seed, const Grasp &gg, const Placement &pp, Eigen::VectorXd &qq)
+            {
                 Eigen::VectorXd x = sp.pack(seed, gg, pp);
                 if (!sp.constraint()->projectJoints(x))
                     return false;
@@ -988,7 +991,8 @@ namespace ompl_manip
                 Grasp g;
                 Placement p;
             };
-            auto at = [&](std::size_t k) {
+            auto at = [&](std::size_t k)
+            {
                 Sample s;
                 sp.unpack(X[k], s.q, s.g, s.p);
                 return s;
@@ -1015,8 +1019,8 @@ namespace ompl_manip
                     }
                     if (!ctx->validAttached(qn, si.g))
                     {
-                        OMPL_DEBUG("refine: transfer stops at %zu/%zu: invalid held state (bounds %d)", j + 1,
-                                   X.size(), int(ctx->withinBounds(qn)));
+                        OMPL_DEBUG("refine: transfer stops at %zu/%zu: invalid held state (bounds %d)", j + 1, X.size(),
+                                   int(ctx->withinBounds(qn)));
                         break;
                     }
                     if (!cw.motionValid(ctx->data(), W.back(), qn, held, res))
@@ -1034,8 +1038,8 @@ namespace ompl_manip
                     // sub-query (straight line, then the transit planner), for shorter ones the straight line only
                     const Sample sk = at(k);
                     std::vector<Eigen::VectorXd> release;
-                    const bool ok = k == j ? transitPath(W[k - i], sk.q, sk.p, release) :
-                                             cw.motionValid(ctx->data(), W[k - i], sk.q, ctx->atRest(sk.p), res);
+                    const bool ok = k == j ? transitPath(W[k - i], sk.q, sk.p, release)
+                                           : cw.motionValid(ctx->data(), W[k - i], sk.q, ctx->atRest(sk.p), res);
                     if (ok)
                     {
                         if (release.empty())
@@ -1087,11 +1091,12 @@ namespace ompl_manip
             whose neighbours then merge (or that begin or end the path). */
         static void mergeSegments(std::vector<PathSegment> &segs)
         {
-            auto mergeable = [](const PathSegment &a, const PathSegment &b) {
+            auto mergeable = [](const PathSegment &a, const PathSegment &b)
+            {
                 if (a.kind != b.kind)
                     return false;
-                return a.kind == PathSegment::Kind::Transit ? samePlacement(a.placement, b.placement) :
-                                                              sameGrasp(a.grasp, b.grasp);
+                return a.kind == PathSegment::Kind::Transit ? samePlacement(a.placement, b.placement)
+                                                            : sameGrasp(a.grasp, b.grasp);
             };
             bool changed = true;
             while (changed)
@@ -1242,8 +1247,8 @@ namespace ompl_manip
                     continue;
                 }
                 std::vector<Eigen::VectorXd> detour;
-                const bool ok = transitMode ? transitPath(out.back(), s.waypoints[i], s.placement, detour) :
-                                              transferPath(out.back(), s.waypoints[i], s.grasp, detour);
+                const bool ok = transitMode ? transitPath(out.back(), s.waypoints[i], s.placement, detour)
+                                            : transferPath(out.back(), s.waypoints[i], s.grasp, detour);
                 if (!ok)
                     return false;
                 for (std::size_t k = 1; k < detour.size(); ++k)
@@ -1376,7 +1381,8 @@ namespace ompl_manip
                 if (!verifyAndRepair(s))
                 {
                     if (!stop())  // else interrupted (time limit, or another racer won), not rejected
-                        OMPL_WARN("ManipulationPlanner: segment %zu of the route fails its re-check; route rejected", k);
+                        OMPL_WARN("ManipulationPlanner: segment %zu of the route fails its re-check; route rejected",
+                                  k);
                     return false;
                 }
                 if (stop())
@@ -1463,15 +1469,16 @@ namespace ompl_manip
     };
 
     ManipulationPlanner::ManipulationPlanner(const ob::SpaceInformationPtr &si, ManipulationProblem::ConstPtr problem)
-      : ob::Planner(si, "ManipulationPlanner"), impl_(std::make_unique<Impl>())
+        : ob::Planner(si, "ManipulationPlanner"), impl_(std::make_unique<Impl>())
     {
         Impl &I = *impl_;
         I.owner = this;
         I.problem = std::move(problem);
         I.space = dynamic_cast<const ManipulationStateSpace *>(si->getStateSpace().get());
         if (I.space == nullptr)
-            throw Exception("ManipulationPlanner: the SpaceInformation must be built on a ManipulationStateSpace "
-                            "(use ManipulationSetup or createManipulationSpaceInformation)");
+            throw Exception(
+                "ManipulationPlanner: the SpaceInformation must be built on a ManipulationStateSpace "
+                "(use ManipulationSetup or createManipulationSpaceInformation)");
         I.ctx = I.space->contextPtr();
         if (I.problem == nullptr)
             I.problem = I.ctx->problemPtr();
@@ -1497,19 +1504,24 @@ namespace ompl_manip
         specs_.directed = false;
 
         Impl *p = impl_.get();
-        declarePlannerParam<unsigned int>(params(), "max_ntry", [p](unsigned int v) { p->maxNtry = std::max(1u, v); },
-                                   [p] { return p->maxNtry; }, "1:10000");
-        declarePlannerParam<unsigned int>(params(), "max_nodes", [p](unsigned int v) { p->maxNodes = std::max(3u, v); },
-                                   [p] { return p->maxNodes; }, "3:100000");
+        declarePlannerParam<unsigned int>(
+            params(), "max_ntry", [p](unsigned int v) { p->maxNtry = std::max(1u, v); }, [p] { return p->maxNtry; },
+            "1:10000");
+        declarePlannerParam<unsigned int>(
+            params(), "max_nodes", [p](unsigned int v) { p->maxNodes = std::max(3u, v); }, [p] { return p->maxNodes; },
+            "3:100000");
         // probabilities in [0, 1]: the strategy bias and the two choices of SAME_PLACEMENT_NODES
-        auto declareRatio = [this](const std::string &name, double *value) {
-            declarePlannerParam<double>(params(), name,
-                            [name, value](double v) {
-                                if (!(v >= 0.0 && v <= 1.0))
-                                    throw Exception(name + " must be in [0, 1], got " + std::to_string(v));
-                                *value = v;
-                            },
-                            [value] { return *value; }, "0.:0.05:1.");
+        auto declareRatio = [this](const std::string &name, double *value)
+        {
+            declarePlannerParam<double>(
+                params(), name,
+                [name, value](double v)
+                {
+                    if (!(v >= 0.0 && v <= 1.0))
+                        throw Exception(name + " must be in [0, 1], got " + std::to_string(v));
+                    *value = v;
+                },
+                [value] { return *value; }, "0.:0.05:1.");
         };
         declareRatio("in_gnp_bias", &p->inGnPBias);
         declareRatio("regrasp_ratio", &p->regraspRatio);
@@ -1518,28 +1530,34 @@ namespace ompl_manip
         declareRatio("near_sample_ratio", &p->nearSampleRatio);
         declareRatio("frontier_ratio", &p->frontierRatio);
         declareRatio("axis_walk_ratio", &p->axisWalkRatio);
-        declarePlannerParam<double>(params(), "near_sample_std",
-                        [p](double v) {
-                            if (!(v > 0.0) || !std::isfinite(v))
-                                throw Exception("near_sample_std must be a positive number (m, rad), got " +
-                                                std::to_string(v));
-                            p->nearSampleStd = v;
-                        },
-                        [p] { return p->nearSampleStd; }, "0.001:0.01:1.");
-        declarePlannerParam<unsigned int>(params(), "ik_retries", [p](unsigned int v) { p->ikRetries = std::max(1u, v); },
-                                   [p] { return p->ikRetries; }, "1:1000");
-        declarePlannerParam<double>(params(), "subquery_time",
-                             [p](double v) {
-                                 p->transit->setTimeLimit(v);
-                                 p->transfer->setTimeLimit(v);
-                             },
-                             [p] { return p->transit->timeLimit(); }, "0.01:0.01:10.");
+        declarePlannerParam<double>(
+            params(), "near_sample_std",
+            [p](double v)
+            {
+                if (!(v > 0.0) || !std::isfinite(v))
+                    throw Exception("near_sample_std must be a positive number (m, rad), got " + std::to_string(v));
+                p->nearSampleStd = v;
+            },
+            [p] { return p->nearSampleStd; }, "0.001:0.01:1.");
+        declarePlannerParam<unsigned int>(
+            params(), "ik_retries", [p](unsigned int v) { p->ikRetries = std::max(1u, v); },
+            [p] { return p->ikRetries; }, "1:1000");
+        declarePlannerParam<double>(
+            params(), "subquery_time",
+            [p](double v)
+            {
+                p->transit->setTimeLimit(v);
+                p->transfer->setTimeLimit(v);
+            },
+            [p] { return p->transit->timeLimit(); }, "0.01:0.01:10.");
         // the budget parameters set all three budgets (transit, transfer, pooled) and read the transit one
         auto declareBudgetParam = [this, p](const char *name, void (SubQueryBudget::*set)(double),
-                                            double (SubQueryBudget::*get)() const, const char *range) {
+                                            double (SubQueryBudget::*get)() const, const char *range)
+        {
             declarePlannerParam<double>(
                 params(), name,
-                [p, set](double v) {
+                [p, set](double v)
+                {
                     for (SubQueryBudget *b : p->budgets())
                         (b->*set)(v);
                 },
@@ -1553,66 +1571,79 @@ namespace ompl_manip
                            "0.:0.05:1.");
         declareBudgetParam("subquery_full_share", &SubQueryBudget::setFullShare, &SubQueryBudget::fullShare,
                            "0.:0.05:1.");
-        declarePlannerParam<double>(params(), "simplify_time", [p](double v) { p->simplifyTime = std::max(0.0, v); },
-                             [p] { return p->simplifyTime; }, "0.:0.01:10.");
-        declarePlannerParam<double>(params(), "resolution",
-                        [p](double v) {
-                            p->ctx->setResolution(v);
-                            p->finalResolution = v;
-                        },
-                        [p] { return p->finalResolution; }, "0.001:0.001:1.");
-        declarePlannerParam<double>(params(), "explore_resolution",
-                        [p](double v) {
-                            if (!(v > 0.0) || !std::isfinite(v))
-                                throw Exception("explore_resolution must be a positive number (rad/m), got " +
-                                                std::to_string(v));
-                            p->exploreResolution = v;
-                        },
-                        [p] { return p->exploreResolution; }, "0.001:0.001:1.");
-        declarePlannerParam<double>(params(), "geodesic_step",
-                             [p](double v) {
-                                 if (!(v > 0.0))
-                                     throw Exception("geodesic_step must be positive, got " + std::to_string(v));
-                                 p->geodesicStep = v;
-                                 for (auto &row : p->pairSpaces)
-                                     for (auto &s : row)
-                                         if (s)
-                                             s->setDelta(v);
-                             },
-                             [p] { return p->geodesicStep; }, "0.005:0.005:1.");
-        declarePlannerParam<bool>(params(), "use_visibility", [p](bool v) { p->useVisibility = v; },
-                           [p] { return p->useVisibility; }, "0,1");
-        declarePlannerParam<unsigned int>(params(), "removal_queries", [p](unsigned int v) { p->removalQueries = v; },
-                                          [p] { return p->removalQueries; }, "0:1000");
-        declarePlannerParam<bool>(params(), "lazy_transits", [p](bool v) { p->lazyTransits = v; },
-                                  [p] { return p->lazyTransits; }, "0,1");
-        declarePlannerParam<bool>(params(), "expand_in_cgcp", [p](bool v) { p->expandInCGCP = v; },
-                           [p] { return p->expandInCGCP; }, "0,1");
-        declarePlannerParam<bool>(params(), "remove_regrasps", [p](bool v) { p->removeUnneededRegrasps = v; },
-                      [p] { return p->removeUnneededRegrasps; }, "0,1");
-        declarePlannerParam<unsigned int>(params(), "link_candidates",
-                                   [p](unsigned int v) { p->linkCandidates = std::max(1u, v); },
-                                   [p] { return p->linkCandidates; }, "1:1000");
-        declarePlannerParam<unsigned int>(params(), "transfer_candidates",
-                                   [p](unsigned int v) { p->transferCandidates = std::max(1u, v); },
-                                   [p] { return p->transferCandidates; }, "1:1000");
-        declarePlannerParam<unsigned int>(params(), "transfer_components", [p](unsigned int v) { p->transferComponents = v; },
-                              [p] { return p->transferComponents; }, "0:1000");
-        declarePlannerParam<unsigned int>(params(), "query_nodes", [p](unsigned int v) { p->queryNodes = std::max(1u, v); },
-                                   [p] { return p->queryNodes; }, "1:1000");
-        declarePlannerParam<bool>(params(), "keep_frontier_regrasps", [p](bool v) { p->keepFrontierRegrasps = v; },
-                      [p] { return p->keepFrontierRegrasps; }, "0,1");
-        declarePlannerParam<bool>(params(), "adaptive_strategy", [p](bool v) { p->adaptiveStrategy = v; },
-                      [p] { return p->adaptiveStrategy; }, "0,1");
+        declarePlannerParam<double>(
+            params(), "simplify_time", [p](double v) { p->simplifyTime = std::max(0.0, v); },
+            [p] { return p->simplifyTime; }, "0.:0.01:10.");
+        declarePlannerParam<double>(
+            params(), "resolution",
+            [p](double v)
+            {
+                p->ctx->setResolution(v);
+                p->finalResolution = v;
+            },
+            [p] { return p->finalResolution; }, "0.001:0.001:1.");
+        declarePlannerParam<double>(
+            params(), "explore_resolution",
+            [p](double v)
+            {
+                if (!(v > 0.0) || !std::isfinite(v))
+                    throw Exception("explore_resolution must be a positive number (rad/m), got " + std::to_string(v));
+                p->exploreResolution = v;
+            },
+            [p] { return p->exploreResolution; }, "0.001:0.001:1.");
+        declarePlannerParam<double>(
+            params(), "geodesic_step",
+            [p](double v)
+            {
+                if (!(v > 0.0))
+                    throw Exception("geodesic_step must be positive, got " + std::to_string(v));
+                p->geodesicStep = v;
+                for (auto &row : p->pairSpaces)
+                    for (auto &s : row)
+                        if (s)
+                            s->setDelta(v);
+            },
+            [p] { return p->geodesicStep; }, "0.005:0.005:1.");
+        declarePlannerParam<bool>(
+            params(), "use_visibility", [p](bool v) { p->useVisibility = v; }, [p] { return p->useVisibility; }, "0,1");
+        declarePlannerParam<unsigned int>(
+            params(), "removal_queries", [p](unsigned int v) { p->removalQueries = v; },
+            [p] { return p->removalQueries; }, "0:1000");
+        declarePlannerParam<bool>(
+            params(), "lazy_transits", [p](bool v) { p->lazyTransits = v; }, [p] { return p->lazyTransits; }, "0,1");
+        declarePlannerParam<bool>(
+            params(), "expand_in_cgcp", [p](bool v) { p->expandInCGCP = v; }, [p] { return p->expandInCGCP; }, "0,1");
+        declarePlannerParam<bool>(
+            params(), "remove_regrasps", [p](bool v) { p->removeUnneededRegrasps = v; },
+            [p] { return p->removeUnneededRegrasps; }, "0,1");
+        declarePlannerParam<unsigned int>(
+            params(), "link_candidates", [p](unsigned int v) { p->linkCandidates = std::max(1u, v); },
+            [p] { return p->linkCandidates; }, "1:1000");
+        declarePlannerParam<unsigned int>(
+            params(), "transfer_candidates", [p](unsigned int v) { p->transferCandidates = std::max(1u, v); },
+            [p] { return p->transferCandidates; }, "1:1000");
+        declarePlannerParam<unsigned int>(
+            params(), "transfer_components", [p](unsigned int v) { p->transferComponents = v; },
+            [p] { return p->transferComponents; }, "0:1000");
+        declarePlannerParam<unsigned int>(
+            params(), "query_nodes", [p](unsigned int v) { p->queryNodes = std::max(1u, v); },
+            [p] { return p->queryNodes; }, "1:1000");
+        declarePlannerParam<bool>(
+            params(), "keep_frontier_regrasps", [p](bool v) { p->keepFrontierRegrasps = v; },
+            [p] { return p->keepFrontierRegrasps; }, "0,1");
+        declarePlannerParam<bool>(
+            params(), "adaptive_strategy", [p](bool v) { p->adaptiveStrategy = v; },
+            [p] { return p->adaptiveStrategy; }, "0,1");
         declareNonNegativeParam(params(), "regrasp_cost", &p->regraspCost, "0.:0.5:100.");
-        declarePlannerParam<unsigned int>(params(), "threads",
-                                          [p](unsigned int v) {
-                                              if (v < 1 || v > 64)
-                                                  throw Exception("threads must be in [1, 64], got " +
-                                                                  std::to_string(v));
-                                              p->threads = v;
-                                          },
-                                          [p] { return p->threads; }, "1:64");
+        declarePlannerParam<unsigned int>(
+            params(), "threads",
+            [p](unsigned int v)
+            {
+                if (v < 1 || v > 64)
+                    throw Exception("threads must be in [1, 64], got " + std::to_string(v));
+                p->threads = v;
+            },
+            [p] { return p->threads; }, "1:64");
         I.transit->declarePlannerParameter(*this, "transit_planner");
         I.transfer->declarePlannerParameter(*this, "transfer_planner");
 
@@ -1718,7 +1749,8 @@ namespace ompl_manip
 
         // the first exact solution ends the race (-1: this planner, k: racer k)
         std::atomic<int> winner{-2};
-        auto claim = [&winner](int who) {
+        auto claim = [&winner](int who)
+        {
             int none = -2;
             winner.compare_exchange_strong(none, who);
         };
@@ -1728,18 +1760,20 @@ namespace ompl_manip
         std::vector<std::exception_ptr> errors(I.racers.size());
         std::vector<std::thread> threads;
         for (std::size_t k = 0; k < I.racers.size(); ++k)
-            threads.emplace_back([&, k] {
-                try
+            threads.emplace_back(
+                [&, k]
                 {
-                    status[k] = I.racers[k]->planner()->solve(stop);
-                }
-                catch (...)
-                {
-                    errors[k] = std::current_exception();
-                }
-                if (status[k] == ob::PlannerStatus::EXACT_SOLUTION)
-                    claim(static_cast<int>(k));
-            });
+                    try
+                    {
+                        status[k] = I.racers[k]->planner()->solve(stop);
+                    }
+                    catch (...)
+                    {
+                        errors[k] = std::current_exception();
+                    }
+                    if (status[k] == ob::PlannerStatus::EXACT_SOLUTION)
+                        claim(static_cast<int>(k));
+                });
         ob::PlannerStatus own;
         try
         {
@@ -1838,9 +1872,8 @@ namespace ompl_manip
         if (ptc())
             return ob::PlannerStatus::TIMEOUT;
 
-        auto sameQuery = [](const ManipulationNode &a, const ManipulationNode &b) {
-            return a.q.size() == b.q.size() && (a.q - b.q).norm() == 0.0 && samePlacement(a.placement, b.placement);
-        };
+        auto sameQuery = [](const ManipulationNode &a, const ManipulationNode &b)
+        { return a.q.size() == b.q.size() && (a.q - b.q).norm() == 0.0 && samePlacement(a.placement, b.placement); };
         if (!I.graphInitialized || !sameQuery(I.graph.node(I.startNode), s))
         {
             if (!I.graphInitialized && I.graph.numNodes() == 0)

@@ -1,10 +1,12 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Interface sketch agreed between modules; the planner module owns and completes this header.
-#include <memory>
 #include <ompl/base/Planner.h>
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/tools/benchmark/Benchmark.h>
+
+#include <memory>
+
 #include "ompl_manip/path/ManipulationPath.h"
 #include "ompl_manip/planners/ManipulationGraph.h"
 #include "ompl_manip/problem/ManipulationProblem.h"

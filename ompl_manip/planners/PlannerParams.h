@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
+#include <ompl/base/GenericParam.h>
+
 #include <cmath>
 #include <string>
-#include <ompl/base/GenericParam.h>
+
 #include "ompl_manip/util/Exception.h"
 
 namespace ompl_manip
@@ -25,7 +27,8 @@ namespace ompl_manip
     {
         declarePlannerParam<double>(
             ps, name,
-            [name, value, prefix](double v) {
+            [name, value, prefix](double v)
+            {
                 if (!(v >= 0.0) || !std::isfinite(v))
                     throw Exception(prefix + name + " must be finite and >= 0, got " + std::to_string(v));
                 *value = v;

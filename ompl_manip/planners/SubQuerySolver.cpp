@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "ompl_manip/planners/SubQuerySolver.h"
-#include <algorithm>
-#include <cmath>
+
 #include <ompl/base/MotionValidator.h>
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
@@ -28,6 +27,10 @@
 #include <ompl/geometric/planners/sbl/SBL.h>
 #include <ompl/geometric/planners/stride/STRIDE.h>
 #include <ompl/util/Time.h>
+
+#include <algorithm>
+#include <cmath>
+
 #include "ompl_manip/util/Exception.h"
 
 namespace ob = ompl::base;
@@ -37,10 +40,10 @@ namespace ompl_manip
 {
     const std::vector<std::string> &geometricPlannerNames()
     {
-        static const std::vector<std::string> names{"RRTConnect", "RRT",     "RRTstar",   "LazyRRT",  "TRRT",
-                                                    "BiTRRT",     "PRM",     "PRMstar",   "LazyPRM",  "LazyPRMstar",
-                                                    "SPARS",      "SPARStwo", "KPIECE1",  "BKPIECE1", "LBKPIECE1",
-                                                    "EST",        "BiEST",   "SBL",       "STRIDE",   "PDST"};
+        static const std::vector<std::string> names{"RRTConnect", "RRT",      "RRTstar", "LazyRRT",  "TRRT",
+                                                    "BiTRRT",     "PRM",      "PRMstar", "LazyPRM",  "LazyPRMstar",
+                                                    "SPARS",      "SPARStwo", "KPIECE1", "BKPIECE1", "LBKPIECE1",
+                                                    "EST",        "BiEST",    "SBL",     "STRIDE",   "PDST"};
         return names;
     }
 
@@ -100,7 +103,7 @@ namespace ompl_manip
         public:
             JointMotionValidator(const ob::SpaceInformationPtr &si, ManipulationContext::ConstPtr context,
                                  std::shared_ptr<ObjectState> object)
-              : ob::MotionValidator(si), context_(std::move(context)), object_(std::move(object))
+                : ob::MotionValidator(si), context_(std::move(context)), object_(std::move(object))
             {
             }
             bool checkMotion(const ob::State *s1, const ob::State *s2) const override
@@ -108,9 +111,9 @@ namespace ompl_manip
                 const unsigned int n = si_->getStateDimension();
                 Eigen::Map<const Eigen::VectorXd> a(s1->as<ob::RealVectorStateSpace::StateType>()->values, n);
                 Eigen::Map<const Eigen::VectorXd> b(s2->as<ob::RealVectorStateSpace::StateType>()->values, n);
-                const bool ok = context_->withinBounds(b) &&
-                                context_->collision().motionValid(context_->data(), a, b, *object_,
-                                                                  context_->resolution());
+                const bool ok =
+                    context_->withinBounds(b) &&
+                    context_->collision().motionValid(context_->data(), a, b, *object_, context_->resolution());
                 ok ? valid_++ : invalid_++;
                 return ok;
             }
@@ -146,7 +149,7 @@ namespace ompl_manip
     }  // namespace
 
     SubQuerySolver::SubQuerySolver(ManipulationContext::ConstPtr context, const std::string &plannerName)
-      : context_(std::move(context)), object_(std::make_shared<ObjectState>())
+        : context_(std::move(context)), object_(std::make_shared<ObjectState>())
     {
         const unsigned int n = static_cast<unsigned int>(context_->dimension());
         auto space = std::make_shared<ob::RealVectorStateSpace>(n);
@@ -160,10 +163,12 @@ namespace ompl_manip
         si_ = std::make_shared<ob::SpaceInformation>(space);
         const ManipulationContext *ctx = context_.get();
         std::shared_ptr<ObjectState> object = object_;
-        si_->setStateValidityChecker([ctx, object, n](const ob::State *s) {
-            Eigen::Map<const Eigen::VectorXd> q(s->as<ob::RealVectorStateSpace::StateType>()->values, n);
-            return ctx->withinBounds(q) && !ctx->collision().inCollision(ctx->data(), q, *object);
-        });
+        si_->setStateValidityChecker(
+            [ctx, object, n](const ob::State *s)
+            {
+                Eigen::Map<const Eigen::VectorXd> q(s->as<ob::RealVectorStateSpace::StateType>()->values, n);
+                return ctx->withinBounds(q) && !ctx->collision().inCollision(ctx->data(), q, *object);
+            });
         si_->setMotionValidator(std::make_shared<JointMotionValidator>(si_, context_, object_));
         si_->setup();
         setPlannerName(plannerName);
@@ -181,7 +186,8 @@ namespace ompl_manip
         ob::ParamSet &ps = owner.params();
         ps.declareParam<std::string>(
             name,
-            [this, &ps, name](const std::string &v) {
+            [this, &ps, name](const std::string &v)
+            {
                 setPlannerName(v);
                 ps.include(prototype()->params(), name);
             },
@@ -247,8 +253,8 @@ namespace ompl_manip
             full = rng.uniform01() < fullDrawProbability();
             std::vector<double> t = times_;
             // the 90 % quantile; the largest time while there are fewer than minSamples_
-            const auto k = t.size() < minSamples_ ? t.size() - 1 :
-                                                    static_cast<std::size_t>(0.9 * static_cast<double>(t.size() - 1));
+            const auto k = t.size() < minSamples_ ? t.size() - 1
+                                                  : static_cast<std::size_t>(0.9 * static_cast<double>(t.size() - 1));
             std::nth_element(t.begin(), t.begin() + static_cast<std::ptrdiff_t>(k), t.end());
             a = std::min(limit, std::max(minTime_, factor_ * t[k]));
         }
@@ -339,9 +345,8 @@ namespace ompl_manip
         pdef->setStartAndGoalStates(s, g);
         planner->setProblemDefinition(pdef);
         double adaptive = timeLimit_;
-        double limit = budget_ != nullptr && budgetRng_ != nullptr ?
-                           budget_->budget(timeLimit_, *budgetRng_, &adaptive) :
-                           timeLimit_;
+        double limit = budget_ != nullptr && budgetRng_ != nullptr ? budget_->budget(timeLimit_, *budgetRng_, &adaptive)
+                                                                   : timeLimit_;
         if (!fullDraws_)
             limit = adaptive;
         const ompl::time::point start = ompl::time::now();

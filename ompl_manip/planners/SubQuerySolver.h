@@ -1,13 +1,15 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
+#include <ompl/base/Planner.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/util/RandomNumbers.h>
+
 #include <Eigen/Core>
 #include <map>
 #include <memory>
 #include <string>
 #include <vector>
-#include <ompl/base/Planner.h>
-#include <ompl/base/SpaceInformation.h>
-#include <ompl/util/RandomNumbers.h>
+
 #include "ompl_manip/spaces/ManipulationContext.h"
 
 namespace ompl_manip

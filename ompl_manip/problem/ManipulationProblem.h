@@ -5,6 +5,7 @@
 #include <memory>
 #include <string>
 #include <vector>
+
 #include "ompl_manip/collision/CollisionWorld.h"
 #include "ompl_manip/model/Geometry.h"
 #include "ompl_manip/model/PlanningGroup.h"
@@ -91,7 +92,8 @@ namespace ompl_manip
         Eigen::VectorXd params;
     };
 
-    /** \brief A start or goal of the manipulation problem: robot configuration (group variables) and object placement. */
+    /** \brief A start or goal of the manipulation problem: robot configuration (group variables) and object placement.
+     */
     struct ProblemState
     {
         Eigen::VectorXd robot;

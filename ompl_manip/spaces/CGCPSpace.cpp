@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "ompl_manip/spaces/CGCPSpace.h"
+
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+
 #include "ompl_manip/util/Exception.h"
 
 namespace ob = ompl::base;
@@ -73,12 +75,13 @@ namespace ompl_manip
     }
 
     CGCPConstraint::CGCPConstraint(ManipulationContext::ConstPtr context, int graspClass, int region)
-      : ob::Constraint(ambientDim(*context, graspClass), 6, 1e-6)  // ||F|| (m, rad): 10x finer than the validator's 1e-5
-      , context_(std::move(context))
-      , cls_(graspClass)
-      , region_(region)
-      , nq_(static_cast<int>(context_->dimension()))
-      , nk_(static_cast<int>(context_->problem().grasps.at(graspClass).dimension()))
+        : ob::Constraint(ambientDim(*context, graspClass), 6,
+                         1e-6)  // ||F|| (m, rad): 10x finer than the validator's 1e-5
+        , context_(std::move(context))
+        , cls_(graspClass)
+        , region_(region)
+        , nq_(static_cast<int>(context_->dimension()))
+        , nk_(static_cast<int>(context_->problem().grasps.at(graspClass).dimension()))
     {
         if (region < 0 || region >= static_cast<int>(context_->problem().placements.size()))
             throw Exception("CGCPConstraint: no placement region " + std::to_string(region));
@@ -190,7 +193,7 @@ namespace ompl_manip
     // ---------------------------------------------------------------------------------------------------------
 
     CGCPSpace::CGCPSpace(ManipulationContext::ConstPtr context, int graspClass, int region)
-      : context_(std::move(context)), cls_(graspClass), region_(region)
+        : context_(std::move(context)), cls_(graspClass), region_(region)
     {
         const GraspClass &gc = context_->problem().grasps.at(graspClass);
         const PlacementRegion &r = context_->problem().placements.at(region);
@@ -198,8 +201,9 @@ namespace ompl_manip
         const int k = static_cast<int>(gc.dimension());
         dim_ = n + k + 3;
         if (dim_ <= 6)
-            throw Exception("CGCPSpace: grasp class '" + gc.name + "' x region '" + r.name + "' has ambient dimension " +
-                            std::to_string(dim_) + " <= 6 (the codimension of CG∩CP): nothing to plan in");
+            throw Exception("CGCPSpace: grasp class '" + gc.name + "' x region '" + r.name +
+                            "' has ambient dimension " + std::to_string(dim_) +
+                            " <= 6 (the codimension of CG∩CP): nothing to plan in");
         lo_.resize(dim_);
         hi_.resize(dim_);
         lo_.head(n) = context_->lower();
@@ -228,10 +232,12 @@ namespace ompl_manip
         CGCPSpace *self = this;
         // the geodesics (discreteGeodesic) check a state only right after the constraint's project() brought it
         // within tolerance of the manifold, so their checker skips isValid()'s distance test (one FK per step)
-        csi_->setStateValidityChecker([self, dim](const ob::State *s) {
-            const auto *cs = s->as<ob::ConstrainedStateSpace::StateType>();
-            return self->isValidProjected(Eigen::Map<const Eigen::VectorXd>(cs->data(), dim));
-        });
+        csi_->setStateValidityChecker(
+            [self, dim](const ob::State *s)
+            {
+                const auto *cs = s->as<ob::ConstrainedStateSpace::StateType>();
+                return self->isValidProjected(Eigen::Map<const Eigen::VectorXd>(cs->data(), dim));
+            });
         csi_->setup();
     }
 
@@ -246,8 +252,7 @@ namespace ompl_manip
         return x;
     }
 
-    void CGCPSpace::unpack(const Eigen::Ref<const Eigen::VectorXd> &x, Eigen::VectorXd &q, Grasp &g,
-                           Placement &p) const
+    void CGCPSpace::unpack(const Eigen::Ref<const Eigen::VectorXd> &x, Eigen::VectorXd &q, Grasp &g, Placement &p) const
     {
         const int n = static_cast<int>(context_->dimension());
         q = x.head(n);

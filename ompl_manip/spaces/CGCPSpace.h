@@ -1,12 +1,14 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
+#include <ompl/base/ConstrainedSpaceInformation.h>
+#include <ompl/base/Constraint.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/base/spaces/constraint/ProjectedStateSpace.h>
+
 #include <Eigen/Core>
 #include <memory>
 #include <vector>
-#include <ompl/base/Constraint.h>
-#include <ompl/base/ConstrainedSpaceInformation.h>
-#include <ompl/base/spaces/RealVectorStateSpace.h>
-#include <ompl/base/spaces/constraint/ProjectedStateSpace.h>
+
 #include "ompl_manip/spaces/ManipulationContext.h"
 
 namespace ompl_manip

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "ompl_manip/spaces/GraspSpace.h"
+
 #include "ompl_manip/util/Exception.h"
 
 namespace ompl_manip
@@ -34,15 +35,15 @@ namespace ompl_manip
     }
 
     GraspSpace::GraspSpace(ManipulationProblem::ConstPtr problem)
-      : IndexedIntervalSpace(graspIntervals(problem), "Grasp"), problem_(std::move(problem))
+        : IndexedIntervalSpace(graspIntervals(problem), "Grasp"), problem_(std::move(problem))
     {
     }
 
     void GraspSpace::graspToState(const Grasp &g, ompl::base::State *state) const
     {
         if (g.graspClass < 0 || g.graspClass >= static_cast<int>(classCount()))
-            throw Exception("GraspSpace: grasp class index " + std::to_string(g.graspClass) +
-                            " out of range [0, " + std::to_string(classCount()) + ")");
+            throw Exception("GraspSpace: grasp class index " + std::to_string(g.graspClass) + " out of range [0, " +
+                            std::to_string(classCount()) + ")");
         const std::size_t n = classDimension(static_cast<std::size_t>(g.graspClass));
         if (static_cast<std::size_t>(g.params.size()) != n)
             throw Exception("GraspSpace: grasp class " + std::to_string(g.graspClass) + " expects " +

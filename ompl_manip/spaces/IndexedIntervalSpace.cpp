@@ -1,11 +1,13 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "ompl_manip/spaces/IndexedIntervalSpace.h"
+
 #include <algorithm>
 #include <boost/math/constants/constants.hpp>
 #include <cmath>
 #include <cstring>
 #include <limits>
 #include <ostream>
+
 #include "ompl_manip/util/Exception.h"
 
 namespace ompl_manip
@@ -45,7 +47,7 @@ namespace ompl_manip
 
     IndexedIntervalSpace::IndexedIntervalSpace(std::vector<std::vector<IntervalParameter>> classes,
                                                const std::string &what)
-      : classes_(std::move(classes))
+        : classes_(std::move(classes))
     {
         setName(what + "Space" + getName());
         if (classes_.empty())
@@ -243,7 +245,7 @@ namespace ompl_manip
     }
 
     IndexedIntervalSampler::IndexedIntervalSampler(const IndexedIntervalSpace *space)
-      : ompl::base::StateSampler(space), space_(space)
+        : ompl::base::StateSampler(space), space_(space)
     {
     }
 
@@ -269,8 +271,7 @@ namespace ompl_manip
         space_->enforceBounds(state);
     }
 
-    void IndexedIntervalSampler::sampleGaussian(ompl::base::State *state, const ompl::base::State *mean,
-                                                double stdDev)
+    void IndexedIntervalSampler::sampleGaussian(ompl::base::State *state, const ompl::base::State *mean, double stdDev)
     {
         StateType *s = cast(state);
         const StateType *m = cast(mean);

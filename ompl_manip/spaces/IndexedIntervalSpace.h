@@ -3,6 +3,7 @@
 #include <ompl/base/StateSampler.h>
 #include <ompl/base/StateSpace.h>
 #include <ompl/util/RandomNumbers.h>
+
 #include <memory>
 #include <string>
 #include <vector>

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "ompl_manip/spaces/ManipulationContext.h"
+
 #include <Eigen/Dense>
 #include <cmath>
+
 #include "ompl_manip/spaces/GraspSpace.h"
 #include "ompl_manip/spaces/PlacementSpace.h"
 #include "ompl_manip/util/Exception.h"
@@ -18,8 +20,7 @@ namespace ompl_manip
     }
 
     ManipulationContext::ManipulationContext(ManipulationProblem::ConstPtr problem)
-      : problem_(std::move(problem))
-      , data_([this] { return std::make_unique<CollisionData>(*problem_->collision); })
+        : problem_(std::move(problem)), data_([this] { return std::make_unique<CollisionData>(*problem_->collision); })
     {
         if (!problem_)
             throw Exception("ManipulationContext: null problem");

@@ -3,6 +3,7 @@
 #include <Eigen/Core>
 #include <atomic>
 #include <memory>
+
 #include "ompl_manip/collision/CollisionWorld.h"
 #include "ompl_manip/kinematics/IKSolver.h"
 #include "ompl_manip/problem/ManipulationProblem.h"

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "ompl_manip/spaces/ManipulationStateSpace.h"
-#include <cmath>
+
 #include <ompl/base/SpaceInformation.h>
+
+#include <cmath>
 
 namespace ob = ompl::base;
 
@@ -162,9 +164,9 @@ namespace ompl_manip
 
     ManipulationValidityChecker::ManipulationValidityChecker(const ob::SpaceInformationPtr &si,
                                                              ManipulationContext::ConstPtr context)
-      : ob::StateValidityChecker(si)
-      , context_(std::move(context))
-      , space_(si->getStateSpace()->as<ManipulationStateSpace>())
+        : ob::StateValidityChecker(si)
+        , context_(std::move(context))
+        , space_(si->getStateSpace()->as<ManipulationStateSpace>())
     {
     }
 
@@ -186,9 +188,9 @@ namespace ompl_manip
 
     ManipulationMotionValidator::ManipulationMotionValidator(const ob::SpaceInformationPtr &si,
                                                              ManipulationContext::ConstPtr context)
-      : ob::MotionValidator(si)
-      , context_(std::move(context))
-      , space_(si->getStateSpace()->as<ManipulationStateSpace>())
+        : ob::MotionValidator(si)
+        , context_(std::move(context))
+        , space_(si->getStateSpace()->as<ManipulationStateSpace>())
     {
     }
 

@@ -1,12 +1,14 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
-#include <Eigen/Core>
-#include <memory>
 #include <ompl/base/MotionValidator.h>
 #include <ompl/base/StateValidityChecker.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/spaces/SE3StateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
+
+#include <Eigen/Core>
+#include <memory>
+
 #include "ompl_manip/path/ManipulationPath.h"
 #include "ompl_manip/spaces/ManipulationContext.h"
 
@@ -54,8 +56,7 @@ namespace ompl_manip
 
         /** \brief Classifies the motion from \e a to \e b (see class comment); for Transfer also returns the
             gripper-to-object pose of \e a in \e gripper_T_object if not null. */
-        Motion classify(const ompl::base::State *a, const ompl::base::State *b,
-                        Pose *gripper_T_object = nullptr) const;
+        Motion classify(const ompl::base::State *a, const ompl::base::State *b, Pose *gripper_T_object = nullptr) const;
 
         void interpolate(const ompl::base::State *from, const ompl::base::State *to, double t,
                          ompl::base::State *state) const override;

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "ompl_manip/spaces/PlacementSpace.h"
+
 #include "ompl_manip/util/Exception.h"
 
 namespace ompl_manip
@@ -30,7 +31,7 @@ namespace ompl_manip
     }
 
     PlacementSpace::PlacementSpace(ManipulationProblem::ConstPtr problem)
-      : IndexedIntervalSpace(placementIntervals(problem), "Placement"), problem_(std::move(problem))
+        : IndexedIntervalSpace(placementIntervals(problem), "Placement"), problem_(std::move(problem))
     {
     }
 

@@ -16,10 +16,10 @@ namespace
 }  // namespace
 
 ompl_manip::InputError::InputError(std::string file, std::string key, const std::string &message, int line)
-  : Exception(formatInputError(file, key, message, line))
-  , file_(std::move(file))
-  , key_(std::move(key))
-  , line_(line)
-  , message_(message)
+    : Exception(formatInputError(file, key, message, line))
+    , file_(std::move(file))
+    , key_(std::move(key))
+    , line_(line)
+    , message_(message)
 {
 }

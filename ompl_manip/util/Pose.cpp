@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "ompl_manip/util/Pose.h"
+
 #include <cmath>
 #include <sstream>
 
@@ -84,8 +85,8 @@ namespace ompl_manip
         std::ostringstream os;
         const Eigen::Vector3d t = p.translation();
         const Eigen::Vector3d r = rpyFromRotation(p.linear());
-        os << "xyz=(" << t.x() << ", " << t.y() << ", " << t.z() << ") rpy=(" << r.x() << ", " << r.y() << ", "
-           << r.z() << ")";
+        os << "xyz=(" << t.x() << ", " << t.y() << ", " << t.z() << ") rpy=(" << r.x() << ", " << r.y() << ", " << r.z()
+           << ")";
         return os.str();
     }
 }  // namespace ompl_manip

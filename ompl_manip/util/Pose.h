@@ -9,7 +9,8 @@ namespace ompl_manip
         maps coordinates in frame b to frame a. */
     using Pose = Eigen::Isometry3d;
 
-    /** \brief Pose from a translation and URDF roll-pitch-yaw (fixed axes X, then Y, then Z; R = Rz(yaw) Ry(pitch) Rx(roll)). */
+    /** \brief Pose from a translation and URDF roll-pitch-yaw (fixed axes X, then Y, then Z; R = Rz(yaw) Ry(pitch)
+     * Rx(roll)). */
     Pose poseFromXyzRpy(const Eigen::Vector3d &xyz, const Eigen::Vector3d &rpy);
 
     /** \brief Pose from a translation and a unit quaternion (w, x, y, z); the quaternion is normalised. */

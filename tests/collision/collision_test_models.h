@@ -6,6 +6,7 @@
 #include <memory>
 #include <string>
 #include <vector>
+
 #include "ompl_manip/collision/CollisionWorld.h"
 #include "ompl_manip/model/PlanningGroup.h"
 #include "ompl_manip/model/RobotModel.h"
@@ -136,8 +137,8 @@ namespace ompl_manip_collision_test
         auto m = std::make_shared<TriangleMesh>();
         const Eigen::Vector3d h = 0.5 * size;
         for (int i = 0; i < 8; ++i)
-            m->vertices.emplace_back(centre + Eigen::Vector3d((i & 1) ? h.x() : -h.x(), (i & 2) ? h.y() : -h.y(),
-                                                              (i & 4) ? h.z() : -h.z()));
+            m->vertices.emplace_back(
+                centre + Eigen::Vector3d((i & 1) ? h.x() : -h.x(), (i & 2) ? h.y() : -h.y(), (i & 4) ? h.z() : -h.z()));
         const int faces[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
         for (const auto &f : faces)
         {
@@ -184,8 +185,8 @@ namespace ompl_manip_collision_test
                 {geometry(Shape::box({0.06, 0.06, 0.3}), translation(0, 0, 0.15))}, -2.6, 2.6);
         b.joint("j4", Joint::Type::Revolute, "l3", "l4", translation(0, 0, 0.3), Z,
                 {geometry(Shape::cylinder(0.03, 0.06), translation(0, 0, 0.03))}, -3.0, 3.0);
-        b.joint("j5", Joint::Type::Revolute, "l4", "l5", translation(0, 0, 0.06), Y,
-                {geometry(Shape::sphere(0.035))}, -2.0, 2.0);
+        b.joint("j5", Joint::Type::Revolute, "l4", "l5", translation(0, 0, 0.06), Y, {geometry(Shape::sphere(0.035))},
+                -2.0, 2.0);
         b.joint("j6", Joint::Type::Revolute, "l5", "hand", translation(0, 0, 0.05), Z,
                 {geometry(Shape::box({0.08, 0.02, 0.04}), translation(0, 0, 0.02))}, -3.0, 3.0);
         return std::make_shared<PlanningGroup>(b.build("six_dof_arm"), "base", "hand");

@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Which contacts are allowed: adjacent links, SRDF-disabled pairs, the grasping gripper, the fixed world.
 #include <gtest/gtest.h>
+
 #include <algorithm>
 #include <set>
+
 #include "collision/collision_test_models.h"
 
 using namespace ompl_manip;
@@ -53,8 +55,7 @@ namespace
     struct ContactFixture : public ::testing::Test
     {
         ContactFixture()
-          : world(std::make_shared<CollisionWorld>(groupOf(twoSlideRobot()), mug(), shelfAndPedestal()))
-          , data(*world)
+            : world(std::make_shared<CollisionWorld>(groupOf(twoSlideRobot()), mug(), shelfAndPedestal())), data(*world)
         {
         }
         bool collides(double x, double z, const ObjectState &o, CollisionReport *r = nullptr)
@@ -165,8 +166,9 @@ TEST_F(ContactFixture, FixedWorldPairsAreNotChecked)
     // The pedestal overlaps the base (both fixed): not a collision, not even a checked pair.
     EXPECT_FALSE(collides(0, 0, ObjectState::absent()));
     for (const auto &p : world->checkedPairs(ObjectState::Mode::Absent))
-        EXPECT_FALSE((p.first == "link 'base' collision 0" || p.second == "link 'base' collision 0") &&
-                     (p.first == "scene body 'pedestal' collision 0" || p.second == "scene body 'pedestal' collision 0"))
+        EXPECT_FALSE(
+            (p.first == "link 'base' collision 0" || p.second == "link 'base' collision 0") &&
+            (p.first == "scene body 'pedestal' collision 0" || p.second == "scene body 'pedestal' collision 0"))
             << p.first << " / " << p.second;
     // Moving links are checked against the scene: l1 at x = 0.3 spans z [-0.05, 0.05], the shelf z [0.025, 0.075].
     CollisionReport r;
@@ -193,8 +195,9 @@ TEST_F(ContactFixture, BadCallsThrow)
     }
     catch (const Exception &e)
     {
-        EXPECT_STREQ(e.what(), "collision check: configuration has 3 values, the group of robot 'two_slides' has 2 "
-                               "variables");
+        EXPECT_STREQ(e.what(),
+                     "collision check: configuration has 3 values, the group of robot 'two_slides' has 2 "
+                     "variables");
     }
     EXPECT_THROW(world->inCollision(data, Eigen::Vector2d(0, std::nan("")), ObjectState::absent()), Exception);
     EXPECT_THROW(world->objectPose(data, Eigen::Vector2d(0, 0), ObjectState::absent()), Exception);

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // motionValid: discretisation, thin obstacles, attached objects following the gripper.
 #include <gtest/gtest.h>
+
 #include <set>
+
 #include "collision/collision_test_models.h"
 
 using namespace ompl_manip;

@@ -1,15 +1,17 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Pairs of shapes: overlapping / separated, closed-form distances, meshes as convex hulls and as BVHs, STL loading.
+#include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/cylinder.h>
+#include <fcl/narrowphase/collision.h>
 #include <gtest/gtest.h>
+#include <ompl/util/RandomNumbers.h>
+#include <unistd.h>
+
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <unistd.h>
-#include <fcl/geometry/shape/box.h>
-#include <fcl/geometry/shape/cylinder.h>
-#include <fcl/narrowphase/collision.h>
-#include <ompl/util/RandomNumbers.h>
+
 #include "collision/collision_test_models.h"
 #include "ompl_manip/collision/ConvexHull.h"
 #include "ompl_manip/collision/FclTables.h"
@@ -28,9 +30,8 @@ namespace
         {
             CollisionOptions options;
             options.robotMeshesAsConvexHulls = convexHulls;
-            world = std::make_shared<CollisionWorld>(moverGroup(moving), nullptr,
-                                                     sceneOf({{"fixed", geometry(fixed, fixedPose, "fixed")}}),
-                                                     options);
+            world = std::make_shared<CollisionWorld>(
+                moverGroup(moving), nullptr, sceneOf({{"fixed", geometry(fixed, fixedPose, "fixed")}}), options);
             data = std::make_unique<CollisionData>(*world);
         }
         bool collides(double x, double y, double z, double yaw = 0.0)
@@ -118,12 +119,11 @@ TEST(CollisionShapes, CylinderBox)
 // poses of rotated shapes around a rotated fixed body, compared with fcl::collide on the same shapes and poses.
 TEST(CollisionShapes, OrientedBoxRejectionAgreesWithFcl)
 {
-    const std::vector<std::pair<Shape, Shape>> cases = {
-        {Shape::cylinder(0.05, 0.4), Shape::box({0.6, 0.04, 0.04})},
-        {Shape::box({0.07, 0.07, 0.4}), Shape::cylinder(0.03, 0.5)},
-        {Shape::cylinder(0.04, 0.3), Shape::cylinder(0.02, 0.6)},
-        {Shape::box({0.3, 0.05, 0.02}), Shape::box({0.5, 0.03, 0.03})},
-        {Shape::box({0.4, 0.02, 0.02}), Shape::cylinder(0.02, 0.6)}};
+    const std::vector<std::pair<Shape, Shape>> cases = {{Shape::cylinder(0.05, 0.4), Shape::box({0.6, 0.04, 0.04})},
+                                                        {Shape::box({0.07, 0.07, 0.4}), Shape::cylinder(0.03, 0.5)},
+                                                        {Shape::cylinder(0.04, 0.3), Shape::cylinder(0.02, 0.6)},
+                                                        {Shape::box({0.3, 0.05, 0.02}), Shape::box({0.5, 0.03, 0.03})},
+                                                        {Shape::box({0.4, 0.02, 0.02}), Shape::cylinder(0.02, 0.6)}};
     ompl::RNG rng(23);
     for (std::size_t c = 0; c < cases.size(); ++c)
     {
@@ -131,7 +131,8 @@ TEST(CollisionShapes, OrientedBoxRejectionAgreesWithFcl)
         fixedPose.linear() = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
         fixedPose.translation() = Eigen::Vector3d(0.1, -0.05, 0.2);
         PairWorld w(cases[c].first, cases[c].second, fixedPose);
-        auto fclShape = [](const Shape &shape) -> std::shared_ptr<fcl::CollisionGeometryd> {
+        auto fclShape = [](const Shape &shape) -> std::shared_ptr<fcl::CollisionGeometryd>
+        {
             if (shape.type == Shape::Type::Box)
                 return std::make_shared<fcl::Boxd>(shape.size);
             return std::make_shared<fcl::Cylinderd>(shape.radius, shape.length);
@@ -140,9 +141,9 @@ TEST(CollisionShapes, OrientedBoxRejectionAgreesWithFcl)
         int hits = 0;
         for (int k = 0; k < 3000; ++k)
         {
-            const Eigen::Vector3d t = fixedPose.translation() + Eigen::Vector3d(rng.uniformReal(-0.25, 0.25),
-                                                                                rng.uniformReal(-0.25, 0.25),
-                                                                                rng.uniformReal(-0.25, 0.25));
+            const Eigen::Vector3d t =
+                fixedPose.translation() + Eigen::Vector3d(rng.uniformReal(-0.25, 0.25), rng.uniformReal(-0.25, 0.25),
+                                                          rng.uniformReal(-0.25, 0.25));
             const double yaw = rng.uniformReal(-M_PI, M_PI);
             Pose mover = translation(t.x(), t.y(), t.z());
             mover.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
@@ -176,8 +177,7 @@ TEST_P(MeshBothWays, MeshBox)
 {
     const bool hulls = GetParam();
     // A 0.2 cube mesh on the robot against a box whose face is at x = 0.5.
-    PairWorld w(Shape::fromMesh(boxMesh({0.2, 0.2, 0.2})), Shape::box({0.4, 0.4, 0.4}), translation(0.7, 0, 0),
-                hulls);
+    PairWorld w(Shape::fromMesh(boxMesh({0.2, 0.2, 0.2})), Shape::box({0.4, 0.4, 0.4}), translation(0.7, 0, 0), hulls);
     EXPECT_TRUE(w.collides(0.41, 0, 0));
     EXPECT_FALSE(w.collides(0.39, 0, 0));
     EXPECT_NEAR(w.clearance(0.2, 0, 0), 0.2, 1e-6);
@@ -246,7 +246,8 @@ TEST(CollisionShapes, ConvexHullOrientationAndDegenerateInput)
     // from the centroid), and every point lies inside every face plane.
     std::vector<Eigen::Vector3d> pts;
     std::uint32_t seed = 12345;
-    auto uniform = [&seed]() {
+    auto uniform = [&seed]()
+    {
         seed = seed * 1664525u + 1013904223u;
         return (seed >> 8) / double(1 << 24) * 2.0 - 1.0;
     };
@@ -346,9 +347,7 @@ TEST(CollisionShapes, BinaryStlStartingWithSolidLoadsAndCollides)
 
 TEST(CollisionShapes, BadShapesAreRejected)
 {
-    auto make = [](const Shape &s) {
-        return CollisionWorld(moverGroup(s), nullptr, nullptr);
-    };
+    auto make = [](const Shape &s) { return CollisionWorld(moverGroup(s), nullptr, nullptr); };
     try
     {
         make(Shape::box({0.1, 0.0, 0.1}));
@@ -386,8 +385,10 @@ TEST(CollisionShapes, FclSupportTableMatchesFcl)
         {
             // fcl::collide puts the BVH first against a shape.
             const bool swap = b == fcl::BV_OBBRSS && a != fcl::BV_OBBRSS;
-            EXPECT_NE(collideFunction(swap ? b : a, swap ? a : b), nullptr) << nodeTypeName(a) << " " << nodeTypeName(b);
-            EXPECT_NE(distanceFunction(swap ? b : a, swap ? a : b), nullptr) << nodeTypeName(a) << " " << nodeTypeName(b);
+            EXPECT_NE(collideFunction(swap ? b : a, swap ? a : b), nullptr)
+                << nodeTypeName(a) << " " << nodeTypeName(b);
+            EXPECT_NE(distanceFunction(swap ? b : a, swap ? a : b), nullptr)
+                << nodeTypeName(a) << " " << nodeTypeName(b);
         }
     // Pairs FCL 0.7 does not support are reported as such (never as "no collision").
     EXPECT_EQ(collideFunction(fcl::GEOM_TRIANGLE, fcl::GEOM_BOX), nullptr);

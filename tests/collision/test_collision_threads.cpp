@@ -2,7 +2,9 @@
 // One shared CollisionWorld, one CollisionData per thread: results agree exactly with a single thread.
 #include <gtest/gtest.h>
 #include <ompl/util/RandomNumbers.h>
+
 #include <thread>
+
 #include "collision/collision_test_models.h"
 #include "ompl_manip/util/PerThread.h"
 
@@ -63,8 +65,8 @@ TEST(CollisionThreads, FourThreadsAgreeWithOneThread)
                 objects[i] = ObjectState::attached(translation(0, 0, 0.2));
                 break;
             default:
-                objects[i] = ObjectState::atRest(translation(rng.uniformReal(-0.6, 0.6), rng.uniformReal(-0.6, 0.6),
-                                                             rng.uniformReal(0.0, 0.8)));
+                objects[i] = ObjectState::atRest(
+                    translation(rng.uniformReal(-0.6, 0.6), rng.uniformReal(-0.6, 0.6), rng.uniformReal(0.0, 0.8)));
         }
     }
 
@@ -86,21 +88,23 @@ TEST(CollisionThreads, FourThreadsAgreeWithOneThread)
     std::vector<std::vector<Outcome>> results(4, std::vector<Outcome>(n));
     std::vector<std::thread> threads;
     for (std::size_t t = 0; t < 4; ++t)
-        threads.emplace_back([&, t]() {
-            CollisionData &data = perThread.get();
-            for (std::size_t j = 0; j < n; ++j)
+        threads.emplace_back(
+            [&, t]()
             {
-                const std::size_t i = (j + t * n / 4) % n;
-                results[t][i] = evaluate(*world, data, qs[i], objects[i], i % 4 == 0);
-            }
-        });
+                CollisionData &data = perThread.get();
+                for (std::size_t j = 0; j < n; ++j)
+                {
+                    const std::size_t i = (j + t * n / 4) % n;
+                    results[t][i] = evaluate(*world, data, qs[i], objects[i], i % 4 == 0);
+                }
+            });
     for (auto &th : threads)
         th.join();
     for (std::size_t t = 0; t < 4; ++t)
         for (std::size_t i = 0; i < n; ++i)
             ASSERT_TRUE(results[t][i] == reference[i])
-                << "thread " << t << " state " << i << ": " << results[t][i].collision << " " << results[t][i].a
-                << "/" << results[t][i].b << " clearance " << results[t][i].clearance << " vs " << reference[i].collision
+                << "thread " << t << " state " << i << ": " << results[t][i].collision << " " << results[t][i].a << "/"
+                << results[t][i].b << " clearance " << results[t][i].clearance << " vs " << reference[i].collision
                 << " " << reference[i].a << "/" << reference[i].b << " clearance " << reference[i].clearance;
 }
 

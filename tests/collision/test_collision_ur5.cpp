@@ -2,6 +2,7 @@
 // The UR5 (collision meshes) in the HPP UR benchmark scene: convex hulls against triangle BVHs.
 #include <gtest/gtest.h>
 #include <ompl/util/RandomNumbers.h>
+
 #include "ompl_manip/collision/CollisionWorld.h"
 #include "ompl_manip/model/BodyLoader.h"
 #include "ompl_manip/model/RobotModel.h"
@@ -19,7 +20,8 @@ namespace
             ResourceResolver resolver;
             resolver.addPackage("example-robot-data", robots + "/ur5");
             const std::string ur = robots + "/ur5/robots/ur_description";
-            auto model = RobotModel::loadUrdfFile(ur + "/urdf/ur5_gripper.urdf", resolver, ur + "/srdf/ur5_gripper.srdf");
+            auto model =
+                RobotModel::loadUrdfFile(ur + "/urdf/ur5_gripper.urdf", resolver, ur + "/srdf/ur5_gripper.srdf");
             group = std::make_shared<PlanningGroup>(model, "base_link", "tool0");
             auto s = std::make_shared<Scene>();
             for (const char *name : {"ground", "table", "wall", "obstacles", "obstacle_sphere"})

@@ -5,8 +5,10 @@
 // Grasp configurations come from the IK solver; nothing is collision-checked (the replay does not need it).
 #pragma once
 #include <ompl/util/RandomNumbers.h>
+
 #include <stdexcept>
 #include <string>
+
 #include "ompl_manip/kinematics/IKSolver.h"
 #include "ompl_manip/path/ManipulationPath.h"
 #include "ompl_manip/problem/ManipulationProblem.h"

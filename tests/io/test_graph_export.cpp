@@ -1,13 +1,15 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // GraphML / graphviz / PNG export of a hand-built manipulation graph: counts, colours by component, kinds.
 #include <gtest/gtest.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <tinyxml2.h>
+
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <ompl/base/SpaceInformation.h>
-#include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <regex>
+
 #include "ompl_manip/io/GraphExport.h"
 #include "ompl_manip/util/Exception.h"
 

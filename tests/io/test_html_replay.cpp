@@ -2,14 +2,16 @@
 // The HTML replay: embedded JSON re-checked against an independent computation (frame count from the waypoints,
 // segment list from the path, link poses from forward kinematics, object poses from placements and grasps).
 #include <gtest/gtest.h>
-#include <cmath>
-#include <filesystem>
-#include <fstream>
-#include <nlohmann/json.hpp>
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/spaces/SE3StateSpace.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
 #include "io/ReplayFixture.h"
 #include "ompl_manip/io/GraphExport.h"
 #include "ompl_manip/io/HtmlReplay.h"
@@ -46,7 +48,8 @@ namespace
         const std::size_t o = 7 * body;
         Pose p = Pose::Identity();
         p.translation() = Eigen::Vector3d(flat[o], flat[o + 1], flat[o + 2]);
-        p.linear() = Eigen::Quaterniond(flat[o + 6], flat[o + 3], flat[o + 4], flat[o + 5]).normalized().toRotationMatrix();
+        p.linear() =
+            Eigen::Quaterniond(flat[o + 6], flat[o + 3], flat[o + 4], flat[o + 5]).normalized().toRotationMatrix();
         return p;
     }
 
@@ -147,9 +150,9 @@ TEST(HtmlReplay, EmbeddedFramesAndSegmentsMatchThePath)
         for (std::size_t b = 0; b < geometryLinks.size(); ++b)
             expectPoseNear(poseOf(poses, b), kd.linkPoses[geometryLinks[b]],
                            "segment " + std::to_string(s) + " link " + pb.robot->links()[geometryLinks[b]].name);
-        const Pose object = seg.kind == PathSegment::Kind::Transit ?
-                                pb.objectPose(seg.placement) :
-                                Pose(gripperPose(*pb.group, kd) * pb.gripperInObject(seg.grasp).inverse());
+        const Pose object = seg.kind == PathSegment::Kind::Transit
+                                ? pb.objectPose(seg.placement)
+                                : Pose(gripperPose(*pb.group, kd) * pb.gripperInObject(seg.grasp).inverse());
         expectPoseNear(poseOf(poses, moving - 1), object, "segment " + std::to_string(s) + " object");
     }
     // Frame 0 is the start: the object at its start placement.
@@ -173,7 +176,8 @@ TEST(HtmlReplay, WritesTheFile)
 TEST(HtmlReplay, RejectsBadPathsAndOptions)
 {
     const auto &f = fixture();
-    auto message = [&](const ManipulationPath &p, const ReplayOptions &o = ReplayOptions()) -> std::string {
+    auto message = [&](const ManipulationPath &p, const ReplayOptions &o = ReplayOptions()) -> std::string
+    {
         try
         {
             replayDataJson(*f.problem, p, o);
@@ -187,15 +191,13 @@ TEST(HtmlReplay, RejectsBadPathsAndOptions)
     EXPECT_EQ(message(ManipulationPath()), "writeHtmlReplay: the path has no segment");
     ManipulationPath p = f.path;
     p.segments[1].waypoints[2] = Eigen::VectorXd::Zero(3);
-    EXPECT_EQ(message(p),
-              "writeHtmlReplay: segment 1 waypoint 2 has 3 values, group of robot 'test_scara_4dof' has 4");
+    EXPECT_EQ(message(p), "writeHtmlReplay: segment 1 waypoint 2 has 3 values, group of robot 'test_scara_4dof' has 4");
     p = f.path;
     p.segments[0].waypoints[1][0] = std::nan("");
     EXPECT_EQ(message(p), "writeHtmlReplay: segment 0 waypoint 1 is not finite");
     p = f.path;
     p.segments[2].placement.region = 3;
-    EXPECT_EQ(message(p),
-              "writeHtmlReplay: segment 2 (transit): placement region 3 out of range, the problem has 1");
+    EXPECT_EQ(message(p), "writeHtmlReplay: segment 2 (transit): placement region 3 out of range, the problem has 1");
     p = f.path;
     p.segments[3].grasp.params = Eigen::VectorXd::Zero(1);
     EXPECT_EQ(message(p), "writeHtmlReplay: segment 3 (transfer): grasp has 1 parameters, class 'along' has 2");
@@ -278,7 +280,8 @@ TEST(HtmlReplay, GraphNodesAtGripperOrObjectPositions)
     si2->freeState(s);
 
     // A custom position function wins.
-    options.nodePosition = [](const ob::State *, Eigen::Vector3d &p) {
+    options.nodePosition = [](const ob::State *, Eigen::Vector3d &p)
+    {
         p = Eigen::Vector3d(1, 2, 3);
         return true;
     };
@@ -354,7 +357,8 @@ TEST(HtmlReplay, RobotMeshesDrawnAsTheirHullsSharedMeshesOnce)
     const Eigen::Vector3d centroid = (hv[0] + hv[1] + hv[2] + hv[3]) / 4;
     for (std::size_t t = 0; t < 4; ++t)
     {
-        const Eigen::Vector3d &a = hv[hull["triangles"][3 * t].get<int>()], &b = hv[hull["triangles"][3 * t + 1].get<int>()],
+        const Eigen::Vector3d &a = hv[hull["triangles"][3 * t].get<int>()],
+                              &b = hv[hull["triangles"][3 * t + 1].get<int>()],
                               &c = hv[hull["triangles"][3 * t + 2].get<int>()];
         EXPECT_GT((b - a).cross(c - a).dot((a + b + c) / 3 - centroid), 0.0) << "triangle " << t;
     }

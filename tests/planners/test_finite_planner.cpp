@@ -3,15 +3,17 @@
 // test problems (SCARA-like 4-DOF arm + bar on a table): solutions re-checked by the independent path validator and
 // by OMPL's PathGeometric::check(); determinism, failure on the infeasible problem, parameters, termination.
 #include <gtest/gtest.h>
-#include <chrono>
-#include <cstdlib>
-#include <set>
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/tools/benchmark/Benchmark.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <set>
+
 #include "ompl_manip/path/PathValidator.h"
 #include "ompl_manip/planners/FiniteManipulationPlanner.h"
 #include "ompl_manip/planners/ManipulationGraphData.h"
@@ -104,8 +106,8 @@ protected:
     void SetUp() override
     {
         const char *v = std::getenv("OMPL_MANIP_VERBOSE");
-        ompl::msg::setLogLevel(v == nullptr ? ompl::msg::LOG_WARN :
-                                              (std::string(v) == "2" ? ompl::msg::LOG_DEBUG : ompl::msg::LOG_INFO));
+        ompl::msg::setLogLevel(v == nullptr ? ompl::msg::LOG_WARN
+                                            : (std::string(v) == "2" ? ompl::msg::LOG_DEBUG : ompl::msg::LOG_INFO));
     }
 };
 
@@ -118,9 +120,9 @@ TEST_F(FinitePlannerTest, PickPlaceSolvedAndValid)
     EXPECT_EQ(fs.planner->numSampledGrasps(), 4u);
     EXPECT_EQ(fs.planner->numSampledPlacements(), 6u);
     const ManipulationStatistics st = fs.planner->statistics();
-    EXPECT_GE(st.nodes, 4u);                  // start, goal and at least one grasping node at each of their placements
-    EXPECT_LE(st.nodes, 2u + 4u * 6u);        // at most one node per (grasp, placement)
-    EXPECT_GE(st.manipulationPaths, 3u);      // transit, transfer, transit at least
+    EXPECT_GE(st.nodes, 4u);              // start, goal and at least one grasping node at each of their placements
+    EXPECT_LE(st.nodes, 2u + 4u * 6u);    // at most one node per (grasp, placement)
+    EXPECT_GE(st.manipulationPaths, 3u);  // transit, transfer, transit at least
     EXPECT_EQ(st.pathSegments, fs.planner->manipulationPath().segments.size());
     EXPECT_GE(fs.planner->manipulationPath().numTransfers(), 1u);
     EXPECT_EQ(st.regrasps, fs.planner->manipulationPath().numRegrasps());
@@ -199,8 +201,8 @@ TEST_F(FinitePlannerTest, RegraspSolvedWithRegrasp)
     expectValidSolution(fs);
     EXPECT_GE(fs.planner->manipulationPath().numRegrasps(), 1u);
     EXPECT_GE(fs.planner->statistics().regrasps, 1u);
-    std::cout << "[finite] regrasp k=16 solved in " << elapsed << " s, " << fs.planner->statistics().nodes
-              << " nodes" << std::endl;
+    std::cout << "[finite] regrasp k=16 solved in " << elapsed << " s, " << fs.planner->statistics().nodes << " nodes"
+              << std::endl;
 }
 
 TEST_F(FinitePlannerTest, BadParametersRefused)

@@ -2,16 +2,18 @@
 // ManipulationPlanner on the test problems (SCARA-like 4-DOF arm + bar on a table): solutions re-checked by the
 // independent path validator and by OMPL's PathGeometric::check(), OMPL planner contract, Benchmark properties.
 #include <gtest/gtest.h>
-#include <algorithm>
-#include <chrono>
-#include <cstdlib>
-#include <iostream>
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/PathSimplifier.h>
 #include <ompl/tools/benchmark/Benchmark.h>
 #include <ompl/util/Console.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdlib>
+#include <iostream>
+
 #include "ompl_manip/path/PathValidator.h"
 #include "ompl_manip/planners/ManipulationPlanner.h"
 #include "ompl_manip/spaces/ManipulationStateSpace.h"
@@ -113,8 +115,8 @@ protected:
     void SetUp() override
     {
         const char *v = std::getenv("OMPL_MANIP_VERBOSE");
-        ompl::msg::setLogLevel(v == nullptr ? ompl::msg::LOG_WARN :
-                                              (std::string(v) == "2" ? ompl::msg::LOG_DEBUG : ompl::msg::LOG_INFO));
+        ompl::msg::setLogLevel(v == nullptr ? ompl::msg::LOG_WARN
+                                            : (std::string(v) == "2" ? ompl::msg::LOG_DEBUG : ompl::msg::LOG_INFO));
     }
 };
 
@@ -243,7 +245,8 @@ TEST_F(PlannerTest, UnknownParameterIsInputError)
     EXPECT_THROW(setup.applyParameters({{"transit_planner", "NoSuchPlanner"}}), InputError);
     EXPECT_THROW(setup.applyParameters({{"max_ntry", "many"}}), InputError);
     // known ones are applied, sub-planner parameters included under their prefix
-    setup.applyParameters({{"max_ntry", "42"}, {"transit_planner", "PRM"}, {"transit_planner.max_nearest_neighbors", "7"}});
+    setup.applyParameters(
+        {{"max_ntry", "42"}, {"transit_planner", "PRM"}, {"transit_planner.max_nearest_neighbors", "7"}});
     EXPECT_EQ(setup.planner()->params().getParam("max_ntry")->getValue(), "42");
     EXPECT_EQ(setup.planner()->params().getParam("transit_planner")->getValue(), "PRM");
     EXPECT_EQ(setup.planner()->params().getParam("transit_planner.max_nearest_neighbors")->getValue(), "7");
@@ -321,10 +324,11 @@ TEST_F(PlannerTest, DISABLED_Statistics)
             if (std::getenv("OMPL_MANIP_VERBOSE"))
             {
                 const ManipulationStatistics st = setup.planner()->statistics();
-                std::printf("  seed %d: %s %.3f s, %u nodes, %u components, %u manip paths, %u regrasps, cgcp %.2f "
-                            "transit %.2f transfer %.2f\n",
-                            seed, r.status.asString().c_str(), r.seconds, st.nodes, st.components,
-                            st.manipulationPaths, st.regrasps, st.timeCGCP, st.timeTransit, st.timeTransfer);
+                std::printf(
+                    "  seed %d: %s %.3f s, %u nodes, %u components, %u manip paths, %u regrasps, cgcp %.2f "
+                    "transit %.2f transfer %.2f\n",
+                    seed, r.status.asString().c_str(), r.seconds, st.nodes, st.components, st.manipulationPaths,
+                    st.regrasps, st.timeCGCP, st.timeTransit, st.timeTransfer);
             }
             if (r.status == ob::PlannerStatus::EXACT_SOLUTION)
             {
@@ -344,7 +348,6 @@ TEST_F(PlannerTest, DISABLED_Statistics)
                     solved ? double(regrasps) / solved : 0.0);
     }
 }
-
 
 TEST(PlannerStatusString, NamesAbortWhichOmpl152Cannot)
 {
@@ -366,7 +369,8 @@ TEST(ManipulationGraphRoute, RegraspCostPrefersFewerRegrasps)
     n.placement.region = 0;
     for (int i = 0; i < 4; ++i)
         g.addNode(n);
-    auto edge = [&](int a, int b, double length, unsigned int regrasps) {
+    auto edge = [&](int a, int b, double length, unsigned int regrasps)
+    {
         ManipulationEdge e;
         e.a = a;
         e.b = b;
@@ -393,11 +397,11 @@ TEST_F(PlannerTest, RoutingParametersAreCheckedAndDeclared)
 {
     ManipulationSetup setup(load("pick_place"));
     ob::ParamSet &ps = setup.planner()->params();
-    for (const char *name : {"regrasp_cost", "adaptive_strategy", "transfer_components", "explore_resolution",
-                             "ik_seed_ratio", "near_sample_ratio", "near_sample_std", "frontier_ratio",
-                             "keep_frontier_regrasps", "axis_walk_ratio", "subquery_budget_factor",
-                             "subquery_min_time", "subquery_full_ratio", "subquery_full_share", "threads",
-                             "lazy_transits", "removal_queries"})
+    for (const char *name :
+         {"regrasp_cost", "adaptive_strategy", "transfer_components", "explore_resolution", "ik_seed_ratio",
+          "near_sample_ratio", "near_sample_std", "frontier_ratio", "keep_frontier_regrasps", "axis_walk_ratio",
+          "subquery_budget_factor", "subquery_min_time", "subquery_full_ratio", "subquery_full_share", "threads",
+          "lazy_transits", "removal_queries"})
         EXPECT_TRUE(ps.hasParam(name)) << name;
     EXPECT_THROW(ps.setParam("explore_resolution", "0"), Exception);
     EXPECT_THROW(ps.setParam("axis_walk_ratio", "-0.5"), Exception);
@@ -410,7 +414,8 @@ TEST_F(PlannerTest, RoutingParametersAreCheckedAndDeclared)
     EXPECT_THROW(ps.setParam("near_sample_std", "-0.1"), Exception);
     EXPECT_THROW(ps.setParam("frontier_ratio", "1.5"), Exception);
     // the setter throws for an out-of-range value
-    auto refused = [&](const std::string &value) {
+    auto refused = [&](const std::string &value)
+    {
         try
         {
             ps.setParam("regrasp_cost", value);
@@ -509,8 +514,8 @@ TEST_F(PlannerTest, LazyTransitsArePlannedOnlyOnTheRoute)
                 const ObjectState rest = ctx.atRest(seg.placement);
                 EXPECT_FALSE(ctx.collision().inCollision(ctx.data(), seg.waypoints.front(), rest));
                 EXPECT_FALSE(ctx.collision().inCollision(ctx.data(), seg.waypoints.back(), rest));
-                EXPECT_FALSE(ctx.collision().motionValid(ctx.data(), seg.waypoints.front(), seg.waypoints.back(),
-                                                         rest, 0.02))
+                EXPECT_FALSE(
+                    ctx.collision().motionValid(ctx.data(), seg.waypoints.front(), seg.waypoints.back(), rest, 0.02))
                     << "edge " << e << ": a collision-free straight line is not left unplanned";
             }
         }

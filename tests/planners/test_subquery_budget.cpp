@@ -1,10 +1,12 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // SubQueryBudget: the adaptive sub-query time budget (closed-form values, the full-budget draws, pooling, errors).
 #include <gtest/gtest.h>
+#include <ompl/util/RandomNumbers.h>
+
 #include <limits>
 #include <memory>
 #include <string>
-#include <ompl/util/RandomNumbers.h>
+
 #include "ompl_manip/planners/SubQuerySolver.h"
 #include "ompl_manip/util/Exception.h"
 
@@ -141,7 +143,7 @@ TEST(SubQueryBudget, FullDrawsThinOutWhileTheyLoseAndRecoverWhenTheyWin)
 TEST(SubQueryBudget, LostFullDrawsTakeAtMostTheirShareOfThePlanningTime)
 {
     SubQueryBudget b;
-    b.setFullRatio(1.0);  // every query would be a full draw
+    b.setFullRatio(1.0);   // every query would be a full draw
     b.setFullShare(0.25);  // (binary fractions: the comparisons below are exact)
     b.setMinTime(0.001);
     b.record(0.002);  // adaptive budget 4 x 2 ms

@@ -3,13 +3,15 @@
 // goal are valid, it is solvable in principle (grasps reachable with IK and collision-free at the start, goal
 // and intermediate placements), and it needs what the paper says (checked by sampling with IK and collisions).
 #include <gtest/gtest.h>
+#include <ompl/util/RandomNumbers.h>
+
 #include <cmath>
 #include <initializer_list>
 #include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
-#include <ompl/util/RandomNumbers.h>
+
 #include "ompl_manip/collision/CollisionWorld.h"
 #include "ompl_manip/kinematics/IKSolver.h"
 #include "ompl_manip/kinematics/Kinematics.h"
@@ -62,8 +64,8 @@ namespace
         /** Robot at q carrying the object at grasp g. */
         bool freeAttached(const Eigen::VectorXd &q, const Grasp &g, CollisionReport *report = nullptr)
         {
-            return !problem->collision->inCollision(*data_, q, ObjectState::attached(problem->gripperInObject(g).inverse()),
-                                                    report);
+            return !problem->collision->inCollision(
+                *data_, q, ObjectState::attached(problem->gripperInObject(g).inverse()), report);
         }
 
         bool freeAbsent(const Eigen::VectorXd &q)
@@ -74,7 +76,8 @@ namespace
         Grasp randomGrasp(int graspClass = -1)
         {
             Grasp g;
-            g.graspClass = graspClass >= 0 ? graspClass : rng_->uniformInt(0, static_cast<int>(problem->grasps.size()) - 1);
+            g.graspClass =
+                graspClass >= 0 ? graspClass : rng_->uniformInt(0, static_cast<int>(problem->grasps.size()) - 1);
             const GraspClass &gc = problem->grasps[g.graspClass];
             g.params.resize(static_cast<Eigen::Index>(gc.dimension()));
             for (std::size_t i = 0; i < gc.dimension(); ++i)
@@ -171,7 +174,8 @@ namespace
             EXPECT_NO_THROW(pb.group->checkConfiguration(s->robot, "state"));
             CollisionReport report;
             EXPECT_TRUE(probe.freeAtRest(s->robot, s->object, &report))
-                << pb.name << (s == &pb.start ? " start" : " goal") << ": " << report.bodyA << " touches " << report.bodyB;
+                << pb.name << (s == &pb.start ? " start" : " goal") << ": " << report.bodyA << " touches "
+                << report.bodyB;
         }
     }
 
@@ -287,7 +291,8 @@ namespace
         }
 
         /** Gripper pose for grasp \e g of the object at placement \e p, shifted by \e offset in the world. */
-        Pose graspPose(const Placement &p, const Grasp &g, const Eigen::Vector3d &offset = Eigen::Vector3d::Zero()) const
+        Pose graspPose(const Placement &p, const Grasp &g,
+                       const Eigen::Vector3d &offset = Eigen::Vector3d::Zero()) const
         {
             Pose t = pb_.objectPose(p) * pb_.gripperInObject(g);
             t.translation() += offset;
@@ -318,9 +323,9 @@ namespace
             length = 0.0;
             for (const PathSegment &s : path.segments)
             {
-                const ObjectState o = s.kind == PathSegment::Kind::Transit ?
-                                          ObjectState::atRest(pb_.objectPose(s.placement)) :
-                                          ObjectState::attached(pb_.gripperInObject(s.grasp).inverse());
+                const ObjectState o = s.kind == PathSegment::Kind::Transit
+                                          ? ObjectState::atRest(pb_.objectPose(s.placement))
+                                          : ObjectState::attached(pb_.gripperInObject(s.grasp).inverse());
                 for (std::size_t i = 0; i + 1 < s.waypoints.size(); ++i)
                 {
                     length += (s.waypoints[i + 1] - s.waypoints[i]).norm();
@@ -454,8 +459,9 @@ TEST(MobMScene, FrameDoesNotFitThroughThePassageButTheRobotDoes)
     {
         double q[4];
         probe.rng().quaternion(q);  // x, y, z, w
-        Pose pose = poseFromXyzQuat(Eigen::Vector3d(0.0, probe.rng().uniformReal(-1.9, -1.0), probe.rng().uniformReal(0.0, 1.0)),
-                                    Eigen::Quaterniond(q[3], q[0], q[1], q[2]));
+        Pose pose = poseFromXyzQuat(
+            Eigen::Vector3d(0.0, probe.rng().uniformReal(-1.9, -1.0), probe.rng().uniformReal(0.0, 1.0)),
+            Eigen::Quaterniond(q[3], q[0], q[1], q[2]));
         EXPECT_FALSE(probe.freeAtRestPose(pb.start.robot, pose)) << "frame fits the passage at " << toString(pose);
         ++checked;
     }
@@ -489,7 +495,8 @@ TEST(MobMScene, FrameIsHandedOverThroughTheWindow)
         bool found = false;
         Grasp g;
         for (int i = 0; i < 40 && !found; ++i)
-            found = probe.someGraspAt(p, 1, q, g, graspIndex(pb, side < 0 ? "west" : "east"), &seed) && q[0] * side > 0.1;
+            found =
+                probe.someGraspAt(p, 1, q, g, graspIndex(pb, side < 0 ? "west" : "east"), &seed) && q[0] * side > 0.1;
         EXPECT_TRUE(found) << "central placement not reachable from side " << side;
     }
     Eigen::VectorXd q;
@@ -773,7 +780,8 @@ TEST(MobMScene, HandMadeSolutionIsValid)
     const int south = graspIndex(pb, "south");
     const Placement center = placement(regionIndex(pb, "table_center"), 0.0, 0.0, 0.0);
     Eigen::VectorXd fold = pb.start.robot;  // base x, y, yaw + folded arm
-    auto at = [&](double x, double y, double yaw) {
+    auto at = [&](double x, double y, double yaw)
+    {
         Eigen::VectorXd q = fold;
         q[0] = x;
         q[1] = y;
@@ -781,12 +789,14 @@ TEST(MobMScene, HandMadeSolutionIsValid)
         return q;
     };
     // IK seeds that keep the base away from the wall and the table legs when the frame is on the central table.
-    auto reach = [&](double x, double y) {
+    auto reach = [&](double x, double y)
+    {
         Eigen::VectorXd q = at(x, y, 1.2);
         q.tail(6) << -0.8, 0.5, 1.2, 0.0, 1.4, 0.0;
         return q;
     };
-    auto push = [](const Eigen::VectorXd &q, double dx) {
+    auto push = [](const Eigen::VectorXd &q, double dx)
+    {
         Eigen::VectorXd r = q;
         r[0] += dx;
         return r;

@@ -2,11 +2,13 @@
 // GraspSpace and PlacementSpace: sampling inside the class/region intervals, Grasp/Placement <-> state round trips,
 // metric properties, interpolation, enforceBounds, OMPL's sanity checks, and agreement with ManipulationContext.
 #include <gtest/gtest.h>
+#include <ompl/util/RandomNumbers.h>
+
 #include <boost/math/constants/constants.hpp>
 #include <cmath>
 #include <cstring>
 #include <map>
-#include <ompl/util/RandomNumbers.h>
+
 #include "ompl_manip/problem/ManipulationProblem.h"
 #include "ompl_manip/spaces/GraspSpace.h"
 #include "ompl_manip/spaces/ManipulationContext.h"
@@ -24,7 +26,8 @@ namespace
     /** Fixed global seed, set once before any RNG of this process is created. */
     void seedOnce()
     {
-        static const bool seeded = [] {
+        static const bool seeded = []
+        {
             ompl::RNG::setSeed(12345);
             return true;
         }();
@@ -212,8 +215,8 @@ TEST(GraspPlacementSpaces, DistanceIsAMetric)
     {
         GraspSpace gs(prob);
         PlacementSpace ps(prob);
-        for (const IndexedIntervalSpace *sp : {static_cast<const IndexedIntervalSpace *>(&gs),
-                                               static_cast<const IndexedIntervalSpace *>(&ps)})
+        for (const IndexedIntervalSpace *sp :
+             {static_cast<const IndexedIntervalSpace *>(&gs), static_cast<const IndexedIntervalSpace *>(&ps)})
         {
             auto sam = sp->allocDefaultStateSampler();
             St a(*sp), b(*sp), c(*sp);
@@ -272,8 +275,8 @@ TEST(GraspPlacementSpaces, Interpolation)
     {
         GraspSpace gs(prob);
         PlacementSpace ps(prob);
-        for (const IndexedIntervalSpace *sp : {static_cast<const IndexedIntervalSpace *>(&gs),
-                                               static_cast<const IndexedIntervalSpace *>(&ps)})
+        for (const IndexedIntervalSpace *sp :
+             {static_cast<const IndexedIntervalSpace *>(&gs), static_cast<const IndexedIntervalSpace *>(&ps)})
         {
             auto sam = sp->allocDefaultStateSampler();
             St a(*sp), b(*sp), m(*sp);

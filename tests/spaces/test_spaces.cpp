@@ -1,11 +1,13 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The top-level mode-aware space, its checkers, and the CG∩CP constraint spaces, on the pick_place test problem.
 #include <gtest/gtest.h>
-#include "ompl_manip/path/PathValidator.h"
-#include <Eigen/SVD>
-#include <cmath>
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/util/RandomNumbers.h>
+
+#include <Eigen/SVD>
+#include <cmath>
+
+#include "ompl_manip/path/PathValidator.h"
 #include "ompl_manip/problem/ManipulationProblem.h"
 #include "ompl_manip/spaces/CGCPSpace.h"
 #include "ompl_manip/spaces/ManipulationStateSpace.h"
@@ -77,14 +79,16 @@ TEST(InverseRightJacobianSO3, MatchesFiniteDifferencesOfLog)
 TEST(MinimumNormStep, EqualsThePseudoInverseSolution)
 {
     ompl::RNG rng(19);
-    auto random = [&](int rows, int cols) {
+    auto random = [&](int rows, int cols)
+    {
         Eigen::MatrixXd m(rows, cols);
         for (int i = 0; i < rows; ++i)
             for (int j = 0; j < cols; ++j)
                 m(i, j) = rng.uniformReal(-1.0, 1.0);
         return m;
     };
-    auto reference = [](const Eigen::MatrixXd &J, const Eigen::VectorXd &f) {
+    auto reference = [](const Eigen::MatrixXd &J, const Eigen::VectorXd &f)
+    {
         Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeThinU | Eigen::ComputeThinV);
         svd.setThreshold(1e-9);
         return Eigen::VectorXd(svd.solve(f));

@@ -2,10 +2,12 @@
 // Writes the HTML replay of the hand-made test path (tests/io/ReplayFixture.h) on a problem file, with a small
 // manipulation graph drawn in the scene, for the browser test (tests/viewer/replay.test.mjs) and the README picture.
 // Usage: make_replay PROBLEM.yaml OUT.html
-#include <iostream>
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
+
+#include <iostream>
+
 #include "io/ReplayFixture.h"
 #include "ompl_manip/io/HtmlReplay.h"
 #include "ompl_manip/planners/ManipulationGraphData.h"
@@ -44,9 +46,9 @@ int main(int argc, char **argv)
                 const unsigned int v = graph.addVertex(ob::PlannerDataVertex(st, static_cast<int>(s / 2)));
                 if (i > 0)
                     graph.addEdge(v - 1, v,
-                                  ompl_manip::ManipulationGraphEdge(seg.kind == ompl_manip::PathSegment::Kind::Transit ?
-                                                                        ompl_manip::ManipulationEdgeKind::Transit :
-                                                                        ompl_manip::ManipulationEdgeKind::Transfer));
+                                  ompl_manip::ManipulationGraphEdge(seg.kind == ompl_manip::PathSegment::Kind::Transit
+                                                                        ? ompl_manip::ManipulationEdgeKind::Transit
+                                                                        : ompl_manip::ManipulationEdgeKind::Transfer));
             }
         }
         ompl_manip::ReplayOptions options;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // A project outside the ompl_manip tree, built against the installed package: find_package(ompl_manip).
 #include <iostream>
+
 #include "ompl_manip/kinematics/Kinematics.h"
 #include "ompl_manip/model/RobotModel.h"
 #include "ompl_manip/util/Exception.h"
