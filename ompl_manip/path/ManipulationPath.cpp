@@ -294,13 +294,18 @@ namespace ompl_manip
         }
     }  // namespace
 
-    double PathSegment::length() const
+    double waypointsLength(const std::vector<Eigen::VectorXd> &waypoints)
     {
         double l = 0.0;
         for (std::size_t i = 1; i < waypoints.size(); ++i)
             if (waypoints[i].size() == waypoints[i - 1].size())
                 l += (waypoints[i] - waypoints[i - 1]).norm();
         return l;
+    }
+
+    double PathSegment::length() const
+    {
+        return waypointsLength(waypoints);
     }
 
     unsigned int ManipulationPath::numTransfers() const

@@ -31,6 +31,10 @@ namespace ompl_manip
         double length() const;
     };
 
+    /** \brief Sum of the Euclidean distances between consecutive \e waypoints (joint space; pairs of different sizes,
+        which no valid path has, count 0). */
+    double waypointsLength(const std::vector<Eigen::VectorXd> &waypoints);
+
     /** \brief The solution of a manipulation query: alternating transit and transfer segments. */
     struct ManipulationPath
     {

@@ -18,9 +18,9 @@
 
 #include "ompl_manip/planners/ManipulationGraphData.h"
 #include "ompl_manip/planners/PlannerParams.h"
+#include "ompl_manip/planners/PlannerUtil.h"
 #include "ompl_manip/planners/SubQuerySolver.h"
 #include "ompl_manip/spaces/CGCPSpace.h"
-#include "ompl_manip/spaces/ManipulationStateSpace.h"
 #include "ompl_manip/util/Exception.h"
 
 namespace ob = ompl::base;
@@ -28,45 +28,6 @@ namespace og = ompl::geometric;
 
 namespace ompl_manip
 {
-    namespace
-    {
-        double pathLength(const std::vector<Eigen::VectorXd> &w)
-        {
-            double l = 0.0;
-            for (std::size_t i = 1; i < w.size(); ++i)
-                l += (w[i] - w[i - 1]).norm();
-            return l;
-        }
-
-        bool identicalPlacement(const Placement &a, const Placement &b)
-        {
-            return a.region == b.region && a.x == b.x && a.y == b.y && a.theta == b.theta;
-        }
-
-        /** Adds the elapsed wall-clock time of its scope to an atomic accumulator (seconds). */
-        class AccumulatingTimer
-        {
-        public:
-            explicit AccumulatingTimer(std::atomic<double> &total) : total_(total), start_(ompl::time::now())
-            {
-            }
-            ~AccumulatingTimer()
-            {
-                const double dt = ompl::time::seconds(ompl::time::now() - start_);
-                double cur = total_.load();
-                while (!total_.compare_exchange_weak(cur, cur + dt))
-                {
-                }
-            }
-            AccumulatingTimer(const AccumulatingTimer &) = delete;
-            AccumulatingTimer &operator=(const AccumulatingTimer &) = delete;
-
-        private:
-            std::atomic<double> &total_;
-            ompl::time::point start_;
-        };
-    }  // namespace
-
     struct FiniteManipulationPlanner::Impl
     {
         /** A node: start (index 0), goal (index 1), or a grasping node (robot at q holding grasps[grasp] while the
@@ -96,9 +57,9 @@ namespace ompl_manip
         FiniteManipulationPlanner *owner{nullptr};
         ManipulationProblem::ConstPtr problem;
         ManipulationContext::ConstPtr ctx;
-        const ManipulationStateSpace *space{nullptr};
         std::unique_ptr<ompl::RNG> rng;
-        std::unique_ptr<SubQuerySolver> transit, transfer;
+        SubQuerySolver *transit{nullptr}, *transfer{nullptr};
+        const PlannerCommonParams *common{nullptr};
         std::vector<std::vector<std::shared_ptr<CGCPConstraint>>> constraints;  // [class][region]
         const ob::PlannerTerminationCondition *ptc{nullptr};
 
@@ -113,20 +74,8 @@ namespace ompl_manip
         std::size_t nextCombination{0};     // next (grasp, placement) combination to try
         std::vector<std::vector<int>> byPlacement, byGrasp;
         std::map<std::pair<int, int>, EdgeInfo> edges;
-        ManipulationPath solution;
-        mutable std::vector<ob::State *> dataStates;
 
-        // parameters
         int k{4};
-        int ikRetries{3};
-        double simplifyTime{0.05};
-        double regraspCost{5.0};
-
-        // progress and statistics
-        std::atomic<unsigned int> numNodes{0}, numComponents{0}, numValidEdges{0};
-        std::atomic<double> timeCGCP{0.0}, timeTransit{0.0}, timeTransfer{0.0};
-        mutable std::mutex statsMutex;
-        ManipulationStatistics stats;
 
         bool stop() const
         {
@@ -153,19 +102,7 @@ namespace ompl_manip
             byPlacement.clear();
             byGrasp.clear();
             edges.clear();
-            solution = ManipulationPath();
-            freeDataStates();
-            timeCGCP = 0.0;
-            timeTransit = 0.0;
-            timeTransfer = 0.0;
             updateProgress();
-        }
-
-        void freeDataStates() const
-        {
-            for (ob::State *s : dataStates)
-                owner->getSpaceInformation()->freeState(s);
-            dataStates.clear();
         }
 
         /** Component label of every node in the graph of valid edges (union-find). */
@@ -197,18 +134,18 @@ namespace ompl_manip
 
         void updateProgress()
         {
-            numNodes = static_cast<unsigned int>(nodes.size());
+            owner->counters_.nodes = static_cast<unsigned int>(nodes.size());
             const std::vector<int> label = componentLabels();
             unsigned int comps = 0;
             for (std::size_t i = 0; i < label.size(); ++i)
                 if (label[i] == static_cast<int>(i))
                     ++comps;
-            numComponents = comps;
+            owner->counters_.components = comps;
             unsigned int valid = 0;
             for (const auto &e : edges)
                 if (e.second.state == EdgeState::Valid)
                     ++valid;
-            numValidEdges = valid;
+            owner->counters_.manipulationPaths = valid;
         }
 
         // ------------------------------------------------------------------------------------------------
@@ -218,14 +155,14 @@ namespace ompl_manip
             creates the start and goal nodes. */
         void sample(const Eigen::VectorXd &qs, const Placement &ps, const Eigen::VectorXd &qg, const Placement &pg)
         {
-            AccumulatingTimer timer(timeCGCP);
+            ScopedTimer timer(owner->counters_.timeCGCP);
             startQ = qs;
             startP = ps;
             goalQ = qg;
             goalP = pg;
             placements.push_back(ps);
             goalPlacement = 0;
-            if (!identicalPlacement(ps, pg))
+            if (!samePlacement(ps, pg))
             {
                 placements.push_back(pg);
                 goalPlacement = 1;
@@ -262,7 +199,7 @@ namespace ompl_manip
             const Pose target = ctx->graspTarget(p, g);
             KinematicsData &kd = ctx->data().kinematics;
             Eigen::VectorXd q, x(nq + nk + 3);
-            for (int attempt = 0; attempt < ikRetries && !stop(); ++attempt)
+            for (unsigned int attempt = 0; attempt < common->ikRetries && !stop(); ++attempt)
             {
                 const Eigen::VectorXd seed =
                     attempt == 0 ? (pi == goalPlacement ? goalQ : startQ) : ctx->sampleConfiguration(*rng);
@@ -299,7 +236,7 @@ namespace ompl_manip
                 Node n;
                 bool made;
                 {
-                    AccumulatingTimer timer(timeCGCP);
+                    ScopedTimer timer(owner->counters_.timeCGCP);
                     made = makeNode(gi, pi, n);
                 }
                 if (!made && stop())
@@ -310,8 +247,8 @@ namespace ompl_manip
                     nodes.push_back(std::move(n));
                     byPlacement[pi].push_back(id);
                     byGrasp[gi].push_back(id);
-                    numNodes = static_cast<unsigned int>(nodes.size());
-                    ++numComponents;
+                    owner->counters_.nodes = static_cast<unsigned int>(nodes.size());
+                    ++owner->counters_.components;
                 }
                 ++nextCombination;
             }
@@ -347,7 +284,7 @@ namespace ompl_manip
                     c = it->second.length;
             }
             if (isTransit(u, v) && grasping(u) && grasping(v))
-                c += regraspCost;
+                c += common->regraspCost;
             return c;
         }
 
@@ -420,12 +357,12 @@ namespace ompl_manip
             bool ok;
             if (isTransit(a, b))
             {
-                AccumulatingTimer timer(timeTransit);
+                ScopedTimer timer(owner->counters_.timeTransit);
                 ok = transit->solve(nodes[a].q, nodes[b].q, edgeObject(a, b), path, ptc);
             }
             else
             {
-                AccumulatingTimer timer(timeTransfer);
+                ScopedTimer timer(owner->counters_.timeTransfer);
                 ok = transfer->solve(nodes[a].q, nodes[b].q, edgeObject(a, b), path, ptc);
             }
             if (!ok && stop())
@@ -437,7 +374,7 @@ namespace ompl_manip
             e.state = ok ? EdgeState::Valid : EdgeState::Invalid;
             if (ok)
             {
-                e.length = pathLength(path);
+                e.length = waypointsLength(path);
                 e.path = std::move(path);
             }
             updateProgress();
@@ -454,23 +391,6 @@ namespace ompl_manip
 
         // ------------------------------------------------------------------------------------------------
         // Solution
-
-        /** Every waypoint within bounds and every motion collision-free at the context's resolution in the segment's
-            mode. */
-        bool verifySegment(const PathSegment &s) const
-        {
-            const ObjectState obj =
-                s.kind == PathSegment::Kind::Transit ? ctx->atRest(s.placement) : ctx->attached(s.grasp);
-            for (std::size_t i = 0; i < s.waypoints.size(); ++i)
-            {
-                if (!ctx->withinBounds(s.waypoints[i]))
-                    return false;
-                if (i > 0 && !ctx->collision().motionValid(ctx->data(), s.waypoints[i - 1], s.waypoints[i], obj,
-                                                           ctx->resolution()))
-                    return false;
-            }
-            return true;
-        }
 
         /** Builds the manipulation path along the all-valid \e route; false (and the edges of the failing segment
             invalidated) when a segment fails its re-check. */
@@ -511,7 +431,7 @@ namespace ompl_manip
             for (std::size_t i = 0; i < segs.size(); ++i)
             {
                 PathSegment &s = segs[i];
-                if (!verifySegment(s))
+                if (!verifySegment(*ctx, s, ctx->resolution()))
                 {
                     OMPL_WARN("%s: segment %zu of the route fails its re-check; its edges are invalidated",
                               owner->getName().c_str(), i);
@@ -519,68 +439,29 @@ namespace ompl_manip
                         invalidate(key);
                     return false;
                 }
-                if (stop() || simplifyTime <= 0.0)
+                if (stop())
                     continue;
-                std::vector<Eigen::VectorXd> original = s.waypoints;
-                if (s.kind == PathSegment::Kind::Transit)
-                {
-                    AccumulatingTimer timer(timeTransit);
-                    transit->simplify(s.waypoints, ctx->atRest(s.placement), simplifyTime);
-                }
-                else
-                {
-                    AccumulatingTimer timer(timeTransfer);
-                    transfer->simplify(s.waypoints, ctx->attached(s.grasp), simplifyTime);
-                }
-                if (!verifySegment(s))
-                    s.waypoints = std::move(original);
+                ScopedTimer timer(s.kind == PathSegment::Kind::Transit ? owner->counters_.timeTransit
+                                                                       : owner->counters_.timeTransfer);
+                shortcutSegment(*ctx, *transit, *transfer, common->simplifyTime, ctx->resolution(), s);
             }
             out.segments = std::move(segs);
             return true;
-        }
-
-        /** Decodes a CS state at rest: joints and placement; false if not a valid state at rest at a placement. */
-        bool decodeQueryState(const ob::State *s, Eigen::VectorXd &q, Placement &p) const
-        {
-            if (!owner->getSpaceInformation()->isValid(s))
-                return false;
-            q = space->joints(s);
-            return ctx->findPlacement(space->objectPose(s), p);
         }
     };
 
     FiniteManipulationPlanner::FiniteManipulationPlanner(const ob::SpaceInformationPtr &si,
                                                          ManipulationProblem::ConstPtr problem)
-        : ob::Planner(si, "FiniteManipulationPlanner"), impl_(std::make_unique<Impl>())
+        : ManipulationPlannerBase(si, std::move(problem), "FiniteManipulationPlanner"), impl_(std::make_unique<Impl>())
     {
         Impl &I = *impl_;
         I.owner = this;
-        I.problem = std::move(problem);
-        I.space = dynamic_cast<const ManipulationStateSpace *>(si->getStateSpace().get());
-        if (I.space == nullptr)
-            throw Exception(
-                "FiniteManipulationPlanner: the SpaceInformation must be built on a "
-                "ManipulationStateSpace (use ManipulationSetup or createManipulationSpaceInformation)");
-        I.ctx = I.space->contextPtr();
-        if (I.problem == nullptr)
-            I.problem = I.ctx->problemPtr();
-        if (I.problem != I.ctx->problemPtr())
-            throw Exception("FiniteManipulationPlanner: the problem differs from the one of the SpaceInformation");
-        I.transit = std::make_unique<SubQuerySolver>(I.ctx);
-        I.transfer = std::make_unique<SubQuerySolver>(I.ctx);
-        I.transit->setTimeLimit(0.25);
-        I.transfer->setTimeLimit(0.25);
-        I.transit->setSimplifyTime(0.02);
-        I.transfer->setSimplifyTime(0.02);
-        // the same collision-checking resolution as ManipulationPlanner (a fifth of the validator's default step)
-        I.ctx->setResolution(0.001);
+        I.problem = problem_;
+        I.ctx = context_;
+        I.transit = transit_.get();
+        I.transfer = transfer_.get();
+        I.common = &common_;
         I.rng = std::make_unique<ompl::RNG>();
-
-        specs_.approximateSolutions = false;
-        specs_.multithreaded = false;
-        specs_.optimizingPaths = false;
-        specs_.directed = false;
-
         Impl *p = impl_.get();
         declarePlannerParam<int>(
             params(), "k",
@@ -595,40 +476,9 @@ namespace ompl_manip
                 }
             },
             [p] { return p->k; }, "1:1:64");
-        declarePlannerParam<int>(
-            params(), "ik_retries",
-            [p](int v)
-            {
-                if (v < 1)
-                    throw Exception("FiniteManipulationPlanner: ik_retries must be >= 1, got " + std::to_string(v));
-                p->ikRetries = v;
-            },
-            [p] { return p->ikRetries; }, "1:1:100");
-        declarePlannerParam<double>(
-            params(), "subquery_time",
-            [p](double v)
-            {
-                p->transit->setTimeLimit(v);
-                p->transfer->setTimeLimit(v);
-            },
-            [p] { return p->transit->timeLimit(); }, "0.01:0.01:10.");
-        declareNonNegativeParam(params(), "simplify_time", &p->simplifyTime, "0.:0.01:10.",
-                                "FiniteManipulationPlanner: ");
-        declareNonNegativeParam(params(), "regrasp_cost", &p->regraspCost, "0.:0.5:100.",
-                                "FiniteManipulationPlanner: ");
-        I.transit->declarePlannerParameter(*this, "transit_planner");
-        I.transfer->declarePlannerParameter(*this, "transfer_planner");
-
-        addPlannerProgressProperty("nodes INTEGER", [p] { return std::to_string(p->numNodes.load()); });
-        addPlannerProgressProperty("components INTEGER", [p] { return std::to_string(p->numComponents.load()); });
-        addPlannerProgressProperty("manipulation paths INTEGER",
-                                   [p] { return std::to_string(p->numValidEdges.load()); });
     }
 
-    FiniteManipulationPlanner::~FiniteManipulationPlanner()
-    {
-        impl_->freeDataStates();
-    }
+    FiniteManipulationPlanner::~FiniteManipulationPlanner() = default;
 
     void FiniteManipulationPlanner::setup()
     {
@@ -647,10 +497,44 @@ namespace ompl_manip
     void FiniteManipulationPlanner::clear()
     {
         Planner::clear();
+        resetBase();
         impl_->resetGraph();
         impl_->rng = std::make_unique<ompl::RNG>();
-        std::lock_guard<std::mutex> lock(impl_->statsMutex);
-        impl_->stats = ManipulationStatistics();
+    }
+
+    bool FiniteManipulationPlanner::searchRoutes(const ob::PlannerTerminationCondition &ptc, ManipulationPath &path,
+                                                 ob::PlannerStatus &status)
+    {
+        Impl &I = *impl_;
+        while (!ptc())
+        {
+            const std::vector<int> route = I.shortestRoute();
+            if (route.empty())
+            {
+                OMPL_INFORM("%s: no route of untested or valid edges is left: the finite graph is exhausted",
+                            getName().c_str());
+                status = ob::PlannerStatus::ABORT;
+                return false;
+            }
+            // evaluate the route's unknown edges in order until one fails; the costs of the evaluated edges change
+            // (path length, or invalid), so the route is accepted only when the search returns it with every edge
+            // already known valid
+            bool allKnownValid = true;
+            for (std::size_t i = 0; i + 1 < route.size(); ++i)
+            {
+                if (I.known(route[i], route[i + 1]) == Impl::EdgeState::Valid)
+                    continue;
+                allKnownValid = false;
+                const Impl::EdgeState e = I.evaluate(route[i], route[i + 1]);
+                if (e == Impl::EdgeState::Unknown)
+                    return false;  // interrupted
+                if (e != Impl::EdgeState::Valid)
+                    break;
+            }
+            if (allKnownValid && I.buildSolution(route, path))
+                return true;
+        }
+        return false;
     }
 
     ob::PlannerStatus FiniteManipulationPlanner::solve(const ob::PlannerTerminationCondition &ptc)
@@ -668,36 +552,19 @@ namespace ompl_manip
             }
         } resetPtc{I};
 
-        const ob::State *start = pdef_->getStartStateCount() > 0 ? pdef_->getStartState(0) : nullptr;
-        Eigen::VectorXd qs, qg;
-        Placement ps, pg;
-        if (start == nullptr || !I.decodeQueryState(start, qs, ps))
-        {
-            OMPL_ERROR("%s: start state is not valid (collision, bounds, or the object not at rest at a placement)",
-                       getName().c_str());
-            return ob::PlannerStatus::INVALID_START;
-        }
-        const auto *goalState = dynamic_cast<const ob::GoalState *>(pdef_->getGoal().get());
-        if (goalState == nullptr)
-        {
-            OMPL_ERROR("%s: the goal must be an ompl::base::GoalState", getName().c_str());
-            return ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
-        }
-        if (!I.decodeQueryState(goalState->getState(), qg, pg))
-        {
-            OMPL_ERROR("%s: goal state is not valid (collision, bounds, or the object not at rest at a placement)",
-                       getName().c_str());
-            return ob::PlannerStatus::INVALID_GOAL;
-        }
+        Query query;
+        const ob::PlannerStatus invalid = decodeQuery(query);
+        if (invalid != ob::PlannerStatus::UNKNOWN)
+            return invalid;
         if (ptc())
             return ob::PlannerStatus::TIMEOUT;
 
         // the samples include the query's placements: another query needs another graph
-        if (I.sampled &&
-            (I.startQ != qs || I.goalQ != qg || !identicalPlacement(I.startP, ps) || !identicalPlacement(I.goalP, pg)))
+        if (I.sampled && (I.startQ != query.startQ || I.goalQ != query.goalQ ||
+                          !samePlacement(I.startP, query.startP) || !samePlacement(I.goalP, query.goalP)))
             I.resetGraph();
         if (!I.sampled)
-            I.sample(qs, ps, qg, pg);
+            I.sample(query.startQ, query.startP, query.goalQ, query.goalP);
 
         ob::PlannerStatus status = ob::PlannerStatus::TIMEOUT;
         ManipulationPath path;
@@ -705,113 +572,37 @@ namespace ompl_manip
         if (I.generateNodes())
         {
             I.updateProgress();
-            while (!ptc())
-            {
-                const std::vector<int> route = I.shortestRoute();
-                if (route.empty())
-                {
-                    OMPL_INFORM("%s: no route of untested or valid edges is left: the finite graph is exhausted",
-                                getName().c_str());
-                    status = ob::PlannerStatus::ABORT;
-                    break;
-                }
-                // evaluate the route's unknown edges in order until one fails; the costs of the evaluated edges
-                // change (path length, or invalid), so the route is accepted only when the search returns it with
-                // every edge already known valid
-                bool allKnownValid = true, interrupted = false;
-                for (std::size_t i = 0; i + 1 < route.size(); ++i)
-                {
-                    if (I.known(route[i], route[i + 1]) == Impl::EdgeState::Valid)
-                        continue;
-                    allKnownValid = false;
-                    const Impl::EdgeState e = I.evaluate(route[i], route[i + 1]);
-                    if (e == Impl::EdgeState::Unknown)
-                        interrupted = true;
-                    if (e != Impl::EdgeState::Valid)
-                        break;
-                }
-                if (interrupted)
-                    break;
-                if (allKnownValid && I.buildSolution(route, path))
-                {
-                    solved = true;
-                    break;
-                }
-            }
+            solved = searchRoutes(ptc, path, status);
         }
-
-        ManipulationStatistics st;
-        st.nodes = I.numNodes.load();
-        st.components = I.numComponents.load();
-        st.manipulationPaths = I.numValidEdges.load();
-        st.timeCGCP = I.timeCGCP.load();
-        st.timeTransit = I.timeTransit.load();
-        st.timeTransfer = I.timeTransfer.load();
-        if (solved)
-        {
-            I.solution = std::move(path);
-            st.regrasps = I.solution.numRegrasps();
-            st.pathSegments = static_cast<unsigned int>(I.solution.segments.size());
-            pdef_->addSolutionPath(toPathGeometric(si_, I.solution), false, 0.0, getName());
-            status = ob::PlannerStatus::EXACT_SOLUTION;
-        }
-        st.timeTotal = ompl::time::seconds(ompl::time::now() - t0);
-        I.solution.info["planner"] = getName();
-        I.solution.info["k"] = std::to_string(I.k);
-        I.solution.info["nodes"] = std::to_string(st.nodes);
-        I.solution.info["components"] = std::to_string(st.components);
-        I.solution.info["manipulation paths"] = std::to_string(st.manipulationPaths);
-        I.solution.info["time"] = std::to_string(st.timeTotal);
-        {
-            std::lock_guard<std::mutex> lock(I.statsMutex);
-            I.stats = st;
-        }
-        OMPL_INFORM("%s: %s after %.3f s: %u nodes, %u components, %u valid edges", getName().c_str(),
-                    statusString(status).c_str(), st.timeTotal, st.nodes, st.components, st.manipulationPaths);
-        return status;
+        return finishSolve(status, solved ? &path : nullptr, t0, {{"k", std::to_string(I.k)}});
     }
 
     void FiniteManipulationPlanner::getPlannerData(ob::PlannerData &data) const
     {
         Planner::getPlannerData(data);
         const Impl &I = *impl_;
-        I.freeDataStates();
         const std::vector<int> label = I.componentLabels();
-        std::vector<ob::State *> states(I.nodes.size());
+        std::vector<DataVertex> vertices(I.nodes.size());
         for (std::size_t i = 0; i < I.nodes.size(); ++i)
         {
-            states[i] = si_->allocState();
-            I.space->setAtRest(states[i], I.nodes[i].q, I.placements[I.nodes[i].placement]);
-            I.dataStates.push_back(states[i]);
-            const ob::PlannerDataVertex v(states[i], label[i]);
-            if (i == 0)
-                data.addStartVertex(v);
-            else if (i == 1)
-                data.addGoalVertex(v);
-            else
-                data.addVertex(v);
+            DataVertex &v = vertices[i];
+            v.q = I.nodes[i].q;
+            v.placement = I.placements[I.nodes[i].placement];
+            v.tag = label[i];
+            v.start = i == 0;
+            v.goal = i == 1;
         }
+        std::vector<DataEdge> edges;
         for (const auto &e : I.edges)
         {
             if (e.second.state != Impl::EdgeState::Valid)
                 continue;
             const int a = e.first.first, b = e.first.second;
-            const ManipulationEdgeKind kind =
-                I.isTransit(a, b) ? ManipulationEdgeKind::Transit : ManipulationEdgeKind::Transfer;
-            data.addEdge(ob::PlannerDataVertex(states[a], label[a]), ob::PlannerDataVertex(states[b], label[b]),
-                         ManipulationGraphEdge(kind), ob::Cost(e.second.length));
+            edges.push_back(DataEdge{a, b,
+                                     I.isTransit(a, b) ? ManipulationEdgeKind::Transit : ManipulationEdgeKind::Transfer,
+                                     true, e.second.length});
         }
-    }
-
-    const ManipulationPath &FiniteManipulationPlanner::manipulationPath() const
-    {
-        return impl_->solution;
-    }
-
-    ManipulationStatistics FiniteManipulationPlanner::statistics() const
-    {
-        std::lock_guard<std::mutex> lock(impl_->statsMutex);
-        return impl_->stats;
+        exportPlannerData(data, vertices, edges);
     }
 
     std::size_t FiniteManipulationPlanner::numSampledGrasps() const
@@ -822,27 +613,5 @@ namespace ompl_manip
     std::size_t FiniteManipulationPlanner::numSampledPlacements() const
     {
         return impl_->placements.size();
-    }
-
-    const ManipulationContext::ConstPtr &FiniteManipulationPlanner::context() const
-    {
-        return impl_->ctx;
-    }
-
-    void FiniteManipulationPlanner::postRunEvent(const ob::PlannerPtr &planner,
-                                                 ompl::tools::Benchmark::RunProperties &run)
-    {
-        const auto *fp = dynamic_cast<const FiniteManipulationPlanner *>(planner.get());
-        if (fp == nullptr)
-            return;
-        const ManipulationStatistics st = fp->statistics();
-        run["nodes INTEGER"] = std::to_string(st.nodes);
-        run["components INTEGER"] = std::to_string(st.components);
-        run["manipulation paths INTEGER"] = std::to_string(st.manipulationPaths);
-        run["regrasps INTEGER"] = std::to_string(st.regrasps);
-        run["time cgcp REAL"] = std::to_string(st.timeCGCP);
-        run["time transit REAL"] = std::to_string(st.timeTransit);
-        run["time transfer REAL"] = std::to_string(st.timeTransfer);
-        run["path segments INTEGER"] = std::to_string(st.pathSegments);
     }
 }  // namespace ompl_manip

@@ -1,14 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
-#include <ompl/base/Planner.h>
-#include <ompl/tools/benchmark/Benchmark.h>
-
 #include <memory>
 
-#include "ompl_manip/path/ManipulationPath.h"
-#include "ompl_manip/planners/ManipulationPlanner.h"
-#include "ompl_manip/problem/ManipulationProblem.h"
-#include "ompl_manip/spaces/ManipulationContext.h"
+#include "ompl_manip/planners/ManipulationPlannerBase.h"
 
 namespace ompl_manip
 {
@@ -50,16 +44,19 @@ namespace ompl_manip
         solve() twice continues with the same samples, nodes and edge cache; clear() forgets everything (and
         recreates the RNG); changing k also discards the graph.
 
-        Parameters (params()): k (>= 1, default 4), subquery_time, simplify_time, ik_retries, regrasp_cost,
-        transit_planner, transfer_planner (+ "transit_planner." / "transfer_planner." parameters of the selected
-        planners). Progress properties: "nodes INTEGER", "components INTEGER" (connected components of the graph of
-        valid edges, start and goal included), "manipulation paths INTEGER" (valid edges found). */
-    class FiniteManipulationPlanner : public ompl::base::Planner
+        Parameters (params()): k (>= 1, default 4) and those of ManipulationPlannerBase (subquery_time,
+        simplify_time, ik_retries, regrasp_cost, transit_planner, transfer_planner and their planners' parameters).
+        Statistics (statistics()): nodes, components, manipulationPaths (valid edges), regrasps, timeCGCP (sampling
+        + IK/node generation), timeTransit, timeTransfer (edge evaluations and simplification), timeTotal,
+        pathSegments; times in seconds, cumulated since clear() except timeTotal. Progress properties: "nodes INTEGER",
+       "components INTEGER" (connected components of the graph of valid edges, start and goal included), "manipulation
+       paths INTEGER" (valid edges found). */
+    class FiniteManipulationPlanner : public ManipulationPlannerBase
     {
     public:
         /** \brief \e si must be built on a ManipulationStateSpace (see ManipulationSetup or
             createManipulationSpaceInformation()) for \e problem (null: the space's problem); throws Exception
-            otherwise. Sets the context's collision-checking resolution to 0.001 (as ManipulationPlanner). */
+            otherwise. */
         FiniteManipulationPlanner(const ompl::base::SpaceInformationPtr &si, ManipulationProblem::ConstPtr problem);
         ~FiniteManipulationPlanner() override;
 
@@ -70,25 +67,17 @@ namespace ompl_manip
             valid edges (ManipulationGraphEdge of kind Transit or Transfer, cost: joint-space length). */
         void getPlannerData(ompl::base::PlannerData &data) const override;
 
-        /** \brief The manipulation path of the last solution (empty if none). */
-        const ManipulationPath &manipulationPath() const;
-        /** \brief Figures of the last solve(): nodes, components, manipulationPaths (valid edges), regrasps,
-            timeCGCP (sampling + IK/node generation), timeTransit, timeTransfer (edge evaluations and
-            simplification), timeTotal, pathSegments; times in seconds, cumulated since clear() except timeTotal. */
-        ManipulationStatistics statistics() const;
         /** \brief Number of sampled grasps (K per class) and placements (K per region + start/goal) of the graph
             (0 before the first solve()). */
         std::size_t numSampledGrasps() const;
         std::size_t numSampledPlacements() const;
-        const ManipulationContext::ConstPtr &context() const;
-
-        /** \brief For ompl::tools::Benchmark::setPostRunEvent: fills the same run keys as
-            ManipulationPlanner::postRunEvent ("nodes INTEGER", "components INTEGER", "manipulation paths INTEGER",
-            "regrasps INTEGER", "time cgcp REAL", "time transit REAL", "time transfer REAL",
-            "path segments INTEGER") from statistics(); no-op for other planners. */
-        static void postRunEvent(const ompl::base::PlannerPtr &planner, ompl::tools::Benchmark::RunProperties &run);
 
     private:
+        /** \brief The lazy search (see the class comment) until a route's solution is built (true), the finite graph
+            is exhausted (\e status ABORT) or \e ptc is true. */
+        bool searchRoutes(const ompl::base::PlannerTerminationCondition &ptc, ManipulationPath &path,
+                          ompl::base::PlannerStatus &status);
+
         struct Impl;
         std::unique_ptr<Impl> impl_;
     };

@@ -205,8 +205,8 @@ namespace ompl_manip
         std::shared_ptr<SubQueryBudget> budget_;
         ompl::RNG *budgetRng_{nullptr};
         bool fullDraws_{true};
-        double timeLimit_{0.5};
-        double simplifyTime_{0.05};
+        double timeLimit_{0.1};
+        double simplifyTime_{0.02};
         unsigned int plannerCalls_{0}, straightLines_{0};
     };
 }  // namespace ompl_manip

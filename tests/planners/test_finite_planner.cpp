@@ -6,6 +6,7 @@
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/tools/benchmark/Benchmark.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
@@ -17,6 +18,7 @@
 #include "ompl_manip/path/PathValidator.h"
 #include "ompl_manip/planners/FiniteManipulationPlanner.h"
 #include "ompl_manip/planners/ManipulationGraphData.h"
+#include "ompl_manip/planners/ManipulationSetup.h"
 #include "ompl_manip/spaces/ManipulationStateSpace.h"
 #include "ompl_manip/util/Exception.h"
 #include "test_util.h"
@@ -142,9 +144,9 @@ TEST_F(FinitePlannerTest, PickPlaceSolvedAndValid)
     EXPECT_EQ(run.count("time cgcp REAL"), 1u);
     EXPECT_EQ(run.count("time transit REAL"), 1u);
     EXPECT_EQ(run.count("time transfer REAL"), 1u);
-    // ManipulationPlanner's event ignores this planner
+    // the shared event ignores planners that are not manipulation planners
     ompl::tools::Benchmark::RunProperties other;
-    ManipulationPlanner::postRunEvent(fs.planner, other);
+    ManipulationPlannerBase::postRunEvent(std::make_shared<og::RRTConnect>(fs.setup->spaceInformation()), other);
     EXPECT_TRUE(other.empty());
 
     // planner data: one vertex per node, valid edges only, each a transit or a transfer; start and goal connected

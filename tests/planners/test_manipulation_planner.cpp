@@ -13,6 +13,7 @@
 #include <chrono>
 #include <cstdlib>
 #include <iostream>
+#include <map>
 
 #include "ompl_manip/path/PathValidator.h"
 #include "ompl_manip/planners/ManipulationPlanner.h"
@@ -491,8 +492,16 @@ TEST_F(PlannerTest, LazyTransitsArePlannedOnlyOnTheRoute)
                     unplannedExported += me != nullptr && !me->planned ? 1 : 0;
                 }
             }
+            // PlannerData holds one edge per ordered pair of nodes; the planned one of parallel edges is exported
+            std::map<std::pair<int, int>, bool> allUnplanned;
             for (std::size_t e = 0; e < G.numEdges(); ++e)
-                unplanned += G.edge(static_cast<int>(e)).lazySegment >= 0 ? 1 : 0;
+            {
+                const ManipulationEdge &E = G.edge(static_cast<int>(e));
+                auto it = allUnplanned.emplace(std::make_pair(E.a, E.b), true).first;
+                it->second = it->second && E.lazySegment >= 0;
+            }
+            for (const auto &kv : allUnplanned)
+                unplanned += kv.second ? 1 : 0;
             EXPECT_EQ(unplannedExported, unplanned);
             for (std::size_t e = 0; e < G.numEdges(); ++e)
             {

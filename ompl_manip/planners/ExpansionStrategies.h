@@ -1,0 +1,58 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+// Internal to the planners module: EXPAND_GRAPH and its three strategies (Figures 4-7 of the paper).
+#include "ompl_manip/planners/GraphLinks.h"
+#include "ompl_manip/planners/NodeGeneration.h"
+#include "ompl_manip/planners/PlannerCore.h"
+
+namespace ompl_manip
+{
+    /** \brief One expansion step of the manipulation graph: EXPAND_GRAPH (Figure 4) draws a strategy
+        (RANDOM_STRATEGY) until one of EXPAND_IN_GnP (Figure 5), EXPAND_USING_REGRASPING (Figure 6) or
+        EXPAND_USING_TRANSFER (Figure 7) expands the graph, at most MAX_NTRY times. */
+    class GraphExpansion
+    {
+    public:
+        GraphExpansion(PlannerCore &core, NodeGenerator &nodes, GraphLinker &links)
+            : c_(core), nodes_(nodes), links_(links)
+        {
+        }
+
+        /** \brief EXPAND_GRAPH (Figure 4): up to max_ntry random strategies until one expands the graph. */
+        bool expandGraph();
+
+        /** \brief RANDOM_STRATEGY (section 3): EXPAND_IN_GnP with probability in_gnp_bias * (1 - r) +
+            (1 - in_gnp_bias) * r, r = ntry / max_ntry; the rest split by regrasp_ratio between
+            EXPAND_USING_REGRASPING and EXPAND_USING_TRANSFER; with adaptive_strategy each weight is multiplied by
+            (successes + 1) / (cost + 2) of its strategy on this graph. Only EXPAND_IN_GnP while the graph has fewer
+            than 2 CG∩CP nodes; never it once max_nodes is reached. */
+        Strategy randomStrategy(unsigned int ntry);
+
+        /** \brief EXPAND_IN_GnP (Figure 5): NEW_NODE, LINKED_IN_GnP to every component, visibility rule: keep N if
+            it links none or several components (then merged). */
+        bool expandInGnP();
+        /** \brief EXPAND_USING_REGRASPING (Figure 6), with the frontier regrasps of keep_frontier_regrasps. */
+        bool expandUsingRegrasping();
+        /** \brief EXPAND_USING_TRANSFER (Figure 7): EXISTING_NODE N, LINKED_OUT_OF_GnP to the other components: the
+            start's and goal's first, then those whose nearest untried node (object position) is nearest, at most
+            transfer_components of them (0: all, as in the paper). */
+        bool expandUsingTransfer();
+
+    private:
+        /** \brief SAME_PLACEMENT_NODES (Figure 6): N1 is an existing node (probability existing_node_ratio; a share
+            frontier_ratio of these draws take instead a frontier state reached from an existing node along CG∩CP,
+            NodeGenerator::frontierNode()) or a new node at a new placement; N2 has the same placement and a random
+            grasp (any class). \e n1Links: the edges N1 gets when it is added (its CG∩CP path to the node it was
+            reached from, or the LINKED_IN_GnP links of a new node); \e n1Index: N1's index if it is in the graph. */
+        bool samePlacementNodes(int &n1Index, ManipulationNode &n1, ManipulationNode &n2,
+                                std::vector<ManipulationEdge> &n1Links, bool &frontier);
+        /** \brief REGRASP_IN_GnP (Figure 6): whether N1 and N2 (same placement) are linked by a CG∩CP path (its
+            ambient states from N1 to N2 in \e path, if given). */
+        bool regraspInGnP(const ManipulationNode &n1, const ManipulationNode &n2,
+                          std::vector<Eigen::VectorXd> *path = nullptr);
+
+        PlannerCore &c_;
+        NodeGenerator &nodes_;
+        GraphLinker &links_;
+    };
+}  // namespace ompl_manip

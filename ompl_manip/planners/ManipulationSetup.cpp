@@ -1,0 +1,108 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "ompl_manip/planners/ManipulationSetup.h"
+
+#include <ompl/base/ScopedState.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <vector>
+
+#include "ompl_manip/planners/ManipulationPlanner.h"
+#include "ompl_manip/planners/ManipulationPlannerImpl.h"
+#include "ompl_manip/spaces/ManipulationStateSpace.h"
+#include "ompl_manip/util/Exception.h"
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace ompl_manip
+{
+    ManipulationSetup::ManipulationSetup(ManipulationProblem::ConstPtr problem) : problem_(std::move(problem))
+    {
+        if (!problem_)
+            throw Exception("ManipulationSetup: null problem");
+        context_ = std::make_shared<ManipulationContext>(problem_);
+        ob::SpaceInformationPtr si = createManipulationSpaceInformation(context_);
+        ss_ = std::make_shared<og::SimpleSetup>(si);
+        const auto *space = si->getStateSpace()->as<ManipulationStateSpace>();
+        ob::ScopedState<> start(si), goal(si);
+        space->setAtRest(start.get(), problem_->start.robot, problem_->start.object);
+        space->setAtRest(goal.get(), problem_->goal.robot, problem_->goal.object);
+        ss_->setStartAndGoalStates(start, goal);
+        planner_ = std::make_shared<ManipulationPlanner>(si, problem_);
+        ss_->setPlanner(planner_);
+    }
+
+    og::SimpleSetup &ManipulationSetup::simpleSetup()
+    {
+        return *ss_;
+    }
+
+    const ob::SpaceInformationPtr &ManipulationSetup::spaceInformation() const
+    {
+        return ss_->getSpaceInformation();
+    }
+
+    std::shared_ptr<ManipulationPlanner> ManipulationSetup::planner() const
+    {
+        return planner_;
+    }
+
+    void ManipulationSetup::applyParameters(const std::map<std::string, std::string> &overrides)
+    {
+        std::map<std::string, std::string> all = problem_->plannerParams;
+        for (const auto &kv : overrides)
+            all[kv.first] = kv.second;
+        // planner names first: selecting a sub-planner declares its own parameters
+        std::vector<std::pair<std::string, std::string>> ordered;
+        for (const bool names : {true, false})
+            for (const auto &kv : all)
+                if (selectsSubPlanner(kv.first) == names)
+                    ordered.emplace_back(kv);
+        ob::ParamSet &ps = planner_->params();
+        for (const auto &kv : ordered)
+        {
+            const std::string key = "planner.params." + kv.first;
+            if (!ps.hasParam(kv.first))
+            {
+                std::vector<std::string> names;
+                ps.getParamNames(names);
+                std::string known;
+                for (const std::string &n : names)
+                    known += (known.empty() ? "" : ", ") + n;
+                throw InputError(problem_->sourceFile, key,
+                                 "unknown planner parameter '" + kv.first + "' (known: " + known + ")");
+            }
+            bool ok = false;
+            try
+            {
+                ok = ps.setParam(kv.first, kv.second);
+            }
+            catch (const std::exception &e)
+            {
+                throw InputError(problem_->sourceFile, key, "bad value '" + kv.second + "': " + e.what());
+            }
+            if (!ok)
+                throw InputError(problem_->sourceFile, key,
+                                 "bad value '" + kv.second + "' for planner parameter '" + kv.first + "'");
+        }
+    }
+
+    ob::PlannerStatus ManipulationSetup::solve(double seconds)
+    {
+        // Re-seeding after some RNG exists makes OMPL print an error saying sampling will not be deterministic; it
+        // is, here, because every RNG the planner uses from now on (its own, recreated by clear(), and those of the
+        // per-query sub-planners) is created after this call. So the message is silenced for this one call.
+        const ompl::msg::LogLevel level = ompl::msg::getLogLevel();
+        ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+        ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(problem_->seed == 0 ? 1 : problem_->seed));
+        ompl::msg::setLogLevel(level);
+        planner_->clear();
+        return ss_->solve(seconds);
+    }
+
+    const ManipulationPath &ManipulationSetup::manipulationPath() const
+    {
+        return planner_->manipulationPath();
+    }
+}  // namespace ompl_manip

@@ -1,0 +1,50 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+#include <ompl/geometric/SimpleSetup.h>
+
+#include <map>
+#include <memory>
+#include <string>
+
+#include "ompl_manip/path/ManipulationPath.h"
+#include "ompl_manip/problem/ManipulationProblem.h"
+#include "ompl_manip/spaces/ManipulationContext.h"
+
+namespace ompl_manip
+{
+    class ManipulationPlanner;
+
+    /** \brief SimpleSetup for a ManipulationProblem: builds the top-level space (group joints + object pose), its
+        mode-aware validity checker and motion validator, start and goal states, and a ManipulationPlanner. */
+    class ManipulationSetup
+    {
+    public:
+        /** \brief \e problem must be finalized. Builds the space, start/goal states and the planner. */
+        explicit ManipulationSetup(ManipulationProblem::ConstPtr problem);
+
+        ompl::geometric::SimpleSetup &simpleSetup();
+        const ompl::base::SpaceInformationPtr &spaceInformation() const;
+        std::shared_ptr<ManipulationPlanner> planner() const;
+        /** \brief Applies problem->plannerParams and \e overrides (name -> value) to the planner's params();
+            throws InputError naming the problem file and the unknown parameter or bad value. */
+        void applyParameters(const std::map<std::string, std::string> &overrides = {});
+        /** \brief Seeds OMPL's RNG (ompl::RNG::setSeed) then solves for at most \e seconds. */
+        ompl::base::PlannerStatus solve(double seconds);
+        /** \brief The manipulation path of the last solution. */
+        const ManipulationPath &manipulationPath() const;
+        const ManipulationProblem::ConstPtr &problem() const
+        {
+            return problem_;
+        }
+        const ManipulationContext::ConstPtr &context() const
+        {
+            return context_;
+        }
+
+    private:
+        ManipulationProblem::ConstPtr problem_;
+        ManipulationContext::ConstPtr context_;
+        std::shared_ptr<ompl::geometric::SimpleSetup> ss_;
+        std::shared_ptr<ManipulationPlanner> planner_;
+    };
+}  // namespace ompl_manip

@@ -1,0 +1,79 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "ompl_manip/planners/PlannerCore.h"
+
+#include "ompl_manip/planners/PlannerUtil.h"
+
+namespace ompl_manip
+{
+    void PlannerCore::updateProgress()
+    {
+        *progressNodes = static_cast<unsigned int>(graph.numNodes());
+        *progressComponents = static_cast<unsigned int>(graph.numComponents());
+        *progressPaths = static_cast<unsigned int>(graph.countEdges(ManipulationEdgeKind::Transit) +
+                                                   graph.countEdges(ManipulationEdgeKind::Transfer) +
+                                                   graph.countEdges(ManipulationEdgeKind::TransitTransfer));
+    }
+
+    void PlannerCore::resetRng()
+    {
+        rng = std::make_unique<ompl::RNG>();
+        transit->setBudget(transitBudget, rng.get());
+        transfer->setBudget(transferBudget, rng.get());
+    }
+
+    void PlannerCore::resetGraph()
+    {
+        graph.reset(static_cast<int>(problem->grasps.size()), static_cast<int>(problem->placements.size()));
+        graphInitialized = false;
+        startNode = goalNode = -1;
+        triedPairs.clear();
+        strategySuccesses = {{0, 0, 0}};
+        strategyCost = {{0, 0, 0}};
+        updateProgress();
+    }
+
+    bool PlannerCore::transitPath(const Eigen::VectorXd &a, const Eigen::VectorXd &b, const Placement &p,
+                                  std::vector<Eigen::VectorXd> &path)
+    {
+        ScopedTimer timer(*timeTransit);
+        return transit->solve(a, b, ctx->atRest(p), path, ptc);
+    }
+
+    bool PlannerCore::transferPath(const Eigen::VectorXd &a, const Eigen::VectorXd &b, const Grasp &g,
+                                   std::vector<Eigen::VectorXd> &path)
+    {
+        ScopedTimer timer(*timeTransfer);
+        return transfer->solve(a, b, ctx->attached(g), path, ptc);
+    }
+
+    bool PlannerCore::straightTransfer(const Eigen::VectorXd &a, const Eigen::VectorXd &b, const Grasp &g,
+                                       std::vector<Eigen::VectorXd> &path)
+    {
+        ScopedTimer timer(*timeTransfer);
+        return transfer->straightLine(a, b, ctx->attached(g), path);
+    }
+
+    int PlannerCore::addNodeWithEdges(ManipulationNode n, std::vector<ManipulationEdge> links)
+    {
+        const int id = graph.addNode(std::move(n));
+        for (ManipulationEdge &e : links)
+        {
+            e.a = id;
+            graph.addEdge(std::move(e));
+        }
+        updateProgress();
+        return id;
+    }
+
+    ManipulationEdge PlannerCore::cgcpEdge(int b, std::vector<Eigen::VectorXd> geo) const
+    {
+        ManipulationEdge edge;
+        edge.b = b;
+        edge.kind = ManipulationEdgeKind::CGCP;
+        const int nq = static_cast<int>(ctx->dimension());
+        for (std::size_t i = 1; i < geo.size(); ++i)
+            edge.length += (geo[i].head(nq) - geo[i - 1].head(nq)).norm();
+        edge.cgcp = std::move(geo);
+        return edge;
+    }
+}  // namespace ompl_manip

@@ -1,0 +1,156 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+// Internal to the planners module: what the steps of ManipulationPlanner (node generation, links, expansion
+// strategies, query and refinement; one file each) share.
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <array>
+#include <memory>
+#include <set>
+#include <utility>
+#include <vector>
+
+#include "ompl_manip/planners/ManipulationGraph.h"
+#include "ompl_manip/planners/ManipulationPlannerBase.h"
+#include "ompl_manip/planners/SubQuerySolver.h"
+#include "ompl_manip/spaces/CGCPSpace.h"
+#include "ompl_manip/spaces/ManipulationContext.h"
+
+namespace ompl_manip
+{
+    /** \brief The parameters of ManipulationPlanner that its steps read, with their defaults (the planner declares
+        each one; docs/architecture.md, "The planner loop", says what each addition to the paper does). */
+    struct ManipulationPlannerParams
+    {
+        unsigned int maxNtry{500};
+        unsigned int maxNodes{300};
+        double inGnPBias{0.5};
+        double regraspRatio{0.8};
+        double existingNodeRatio{0.5};
+        double geodesicStep{0.05};
+        bool useVisibility{true};
+        bool lazyTransits{true};
+        unsigned int removalQueries{4};
+        bool expandInCGCP{true};
+        bool removeRegrasps{true};
+        unsigned int linkCandidates{4};
+        unsigned int transferCandidates{1};
+        unsigned int transferComponents{3};
+        unsigned int queryNodes{4};
+        /** \brief Collision-checking steps (rad/m): the exploration (sub-queries, CG∩CP links) at the coarse one;
+            the solution (its edges, the refinement, the regrasp removal's result and the shortcuts) re-checked and
+            repaired at the fine one. */
+        double exploreResolution{0.02};
+        double finalResolution{0.001};
+        double ikSeedRatio{0.5};
+        double nearSampleRatio{0.3};
+        double nearSampleStd{0.05};
+        double frontierRatio{0.8};
+        double axisWalkRatio{0.5};
+        bool keepFrontierRegrasps{true};
+        bool adaptiveStrategy{true};
+        unsigned int threads{1};
+    };
+
+    /** \brief The expansion strategies of EXPAND_GRAPH (Figure 4 of the paper). */
+    enum class Strategy
+    {
+        InGnP = 0,       ///< EXPAND_IN_GnP (Figure 5)
+        Regrasping = 1,  ///< EXPAND_USING_REGRASPING (Figure 6)
+        Transfer = 2     ///< EXPAND_USING_TRANSFER (Figure 7)
+    };
+    constexpr std::size_t kNumStrategies = 3;
+
+    /** \brief Sets a context's collision-checking resolution for the scope of the object. */
+    class ResolutionScope
+    {
+    public:
+        ResolutionScope(const ManipulationContext &c, double r) : c_(c), saved_(c.resolution())
+        {
+            c_.setResolution(r);
+        }
+        ~ResolutionScope()
+        {
+            c_.setResolution(saved_);
+        }
+        ResolutionScope(const ResolutionScope &) = delete;
+        ResolutionScope &operator=(const ResolutionScope &) = delete;
+
+    private:
+        const ManipulationContext &c_;
+        double saved_;
+    };
+
+    /** \brief The state the steps of ManipulationPlanner share: the problem and its context, the parameters, the
+        planner's RNG, the manipulation graph and its query nodes, the CG∩CP space of every (class, region) pair,
+        the transit and transfer sub-query solvers (owned by the planner) and the counters. */
+    struct PlannerCore
+    {
+        ManipulationProblem::ConstPtr problem;
+        ManipulationContext::ConstPtr ctx;
+        ManipulationPlannerParams params;
+        /** \brief The planner's simplify_time, ik_retries, regrasp_cost. */
+        const PlannerCommonParams *common{nullptr};
+        std::unique_ptr<ompl::RNG> rng;
+        ManipulationGraph graph;
+        bool graphInitialized{false};
+        int startNode{-1}, goalNode{-1};
+        /** \brief [class][region]; null where the pair has no CG∩CP freedom. */
+        std::vector<std::vector<CGCPSpace::Ptr>> pairSpaces;
+        SubQuerySolver *transit{nullptr}, *transfer{nullptr};
+        /** \brief One budget per kind (transits, e.g. a mobile base driving around, may need far more time than
+            transfers), pooled while one kind has too few successes. */
+        std::shared_ptr<SubQueryBudget> pooledBudget{std::make_shared<SubQueryBudget>()},
+            transitBudget{std::make_shared<SubQueryBudget>()}, transferBudget{std::make_shared<SubQueryBudget>()};
+        /** \brief Node pairs LINKED_OUT_OF_GnP has tried (a pair that failed is not tried again). */
+        std::set<std::pair<int, int>> triedPairs;
+        /** \brief Per strategy on this graph: successes, and cost (one per try plus one per sub-query that needed a
+            planner), for adaptive_strategy. */
+        std::array<unsigned int, kNumStrategies> strategySuccesses{{0, 0, 0}}, strategyCost{{0, 0, 0}};
+        /** \brief The termination condition of the solve() in progress (null outside solve()). */
+        const ompl::base::PlannerTerminationCondition *ptc{nullptr};
+        /** \brief Progress counters and time columns (the planner's). */
+        std::atomic<unsigned int> *progressNodes{nullptr}, *progressComponents{nullptr}, *progressPaths{nullptr};
+        std::atomic<double> *timeCGCP{nullptr}, *timeTransit{nullptr}, *timeTransfer{nullptr};
+
+        std::array<SubQueryBudget *, 3> budgets() const
+        {
+            return {{pooledBudget.get(), transitBudget.get(), transferBudget.get()}};
+        }
+        bool stop() const
+        {
+            return ptc != nullptr && (*ptc)();
+        }
+        const CGCPSpace *pairSpace(int cls, int region) const
+        {
+            return pairSpaces[cls][region].get();
+        }
+        /** \brief The ambient CG∩CP vector of node \e n (a CGCP node). */
+        Eigen::VectorXd pack(const ManipulationNode &n) const
+        {
+            return pairSpace(n.grasp.graspClass, n.placement.region)->pack(n.q, n.grasp, n.placement);
+        }
+        /** \brief Copies the graph's size into the progress counters. */
+        void updateProgress();
+        /** \brief A fresh RNG (seeded by OMPL's seed sequence), also drawn by the sub-query budgets. */
+        void resetRng();
+        /** \brief Forgets the graph and everything learnt on it. */
+        void resetGraph();
+
+        /** \brief TRANSIT_PATH: robot path from \e a to \e b with the object at rest at \e p (a sub-query). */
+        bool transitPath(const Eigen::VectorXd &a, const Eigen::VectorXd &b, const Placement &p,
+                         std::vector<Eigen::VectorXd> &path);
+        /** \brief Transfer path from \e a to \e b with the object held at \e g (a sub-query). */
+        bool transferPath(const Eigen::VectorXd &a, const Eigen::VectorXd &b, const Grasp &g,
+                          std::vector<Eigen::VectorXd> &path);
+        /** \brief The straight joint-space transfer from \e a to \e b holding \e g, if collision-free. */
+        bool straightTransfer(const Eigen::VectorXd &a, const Eigen::VectorXd &b, const Grasp &g,
+                              std::vector<Eigen::VectorXd> &path);
+        /** \brief Adds node \e n with its \e links (edge.b set, edge.a filled here); returns the node index. */
+        int addNodeWithEdges(ManipulationNode n, std::vector<ManipulationEdge> links);
+        /** \brief A CG∩CP edge to node \e b along the ambient states \e geo (from the edge's a, set when it is added,
+            to b); its length is the joint-space length of the states. */
+        ManipulationEdge cgcpEdge(int b, std::vector<Eigen::VectorXd> geo) const;
+    };
+}  // namespace ompl_manip

@@ -1,0 +1,120 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+// Small helpers shared by the planners of this module (ManipulationPlanner, FiniteManipulationPlanner).
+#include <ompl/util/Time.h>
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <vector>
+
+#include "ompl_manip/path/ManipulationPath.h"
+#include "ompl_manip/planners/SubQuerySolver.h"
+#include "ompl_manip/spaces/ManipulationContext.h"
+
+namespace ompl_manip
+{
+    /** \brief Two placements (grasps) of one region (class) whose coordinates differ by at most this are the same
+        sample: a query node's placement and the node generated there, or two segments that may be merged. The
+        values come from one sample and are copied, never recomputed, so the tolerance only absorbs rounding. */
+    constexpr double kSameSampleTolerance = 1e-12;
+
+    /** \brief Same region and x, y, theta within kSameSampleTolerance. */
+    inline bool samePlacement(const Placement &a, const Placement &b)
+    {
+        return a.region == b.region && std::abs(a.x - b.x) <= kSameSampleTolerance &&
+               std::abs(a.y - b.y) <= kSameSampleTolerance && std::abs(a.theta - b.theta) <= kSameSampleTolerance;
+    }
+
+    /** \brief Same class and parameters within kSameSampleTolerance. */
+    inline bool sameGrasp(const Grasp &a, const Grasp &b)
+    {
+        return a.graspClass == b.graspClass && a.params.size() == b.params.size() &&
+               (a.params.size() == 0 || (a.params - b.params).cwiseAbs().maxCoeff() <= kSameSampleTolerance);
+    }
+
+    /** \brief Sum of the joint-space lengths of \e segments. */
+    inline double segmentsLength(const std::vector<PathSegment> &segments)
+    {
+        double l = 0.0;
+        for (const PathSegment &s : segments)
+            l += s.length();
+        return l;
+    }
+
+    /** \brief A transit segment at \e p along \e waypoints. */
+    inline PathSegment transitSegment(const Placement &p, std::vector<Eigen::VectorXd> waypoints)
+    {
+        PathSegment s;
+        s.kind = PathSegment::Kind::Transit;
+        s.placement = p;
+        s.waypoints = std::move(waypoints);
+        return s;
+    }
+
+    /** \brief A transfer segment holding \e g along \e waypoints. */
+    inline PathSegment transferSegment(const Grasp &g, std::vector<Eigen::VectorXd> waypoints)
+    {
+        PathSegment s;
+        s.kind = PathSegment::Kind::Transfer;
+        s.grasp = g;
+        s.waypoints = std::move(waypoints);
+        return s;
+    }
+
+    /** \brief The object state of a segment's mode: at rest at its placement (transit) or held at its grasp. */
+    inline ObjectState segmentObject(const ManipulationContext &ctx, const PathSegment &s)
+    {
+        return s.kind == PathSegment::Kind::Transit ? ctx.atRest(s.placement) : ctx.attached(s.grasp);
+    }
+
+    /** \brief The segments from b to a, given the segments from a to b. */
+    inline std::vector<PathSegment> reversedSegments(std::vector<PathSegment> segments)
+    {
+        std::reverse(segments.begin(), segments.end());
+        for (PathSegment &s : segments)
+            std::reverse(s.waypoints.begin(), s.waypoints.end());
+        return segments;
+    }
+
+    /** \brief The motion from \e a to \e b collision-free with \e object at \e resolution and, when that is finer,
+        on the sample grid of the independent validator's default resolution too (PathValidatorOptions::resolution):
+        sampled checks at two steps find different grazing contacts (a sliver of collision narrower than the step
+        between samples), and checking the validator's own grid means a path a planner returns passes the
+        validator's default check. */
+    bool solutionMotionValid(const ManipulationContext &ctx, const Eigen::VectorXd &a, const Eigen::VectorXd &b,
+                             const ObjectState &object, double resolution);
+
+    /** \brief Every waypoint of \e s within bounds and every motion valid (solutionMotionValid()) in its mode. */
+    bool verifySegment(const ManipulationContext &ctx, const PathSegment &s, double resolution);
+
+    /** \brief Shortcuts \e s inside its own mode (SubQuerySolver::simplify() of \e transit or \e transfer for
+        \e seconds; 0: nothing) and keeps the result only if it passes verifySegment() at \e resolution. */
+    void shortcutSegment(const ManipulationContext &ctx, SubQuerySolver &transit, SubQuerySolver &transfer,
+                         double seconds, double resolution, PathSegment &s);
+
+    /** \brief Adds the wall-clock time of its scope to an atomic accumulator (seconds): the time columns of the
+        statistics. Never a limit: nothing in the planners depends on the value. */
+    class ScopedTimer
+    {
+    public:
+        explicit ScopedTimer(std::atomic<double> &total) : total_(total), start_(ompl::time::now())
+        {
+        }
+        ~ScopedTimer()
+        {
+            const double dt = ompl::time::seconds(ompl::time::now() - start_);
+            double cur = total_.load();
+            while (!total_.compare_exchange_weak(cur, cur + dt))
+            {
+            }
+        }
+        ScopedTimer(const ScopedTimer &) = delete;
+        ScopedTimer &operator=(const ScopedTimer &) = delete;
+
+    private:
+        std::atomic<double> &total_;
+        ompl::time::point start_;
+    };
+}  // namespace ompl_manip

@@ -1,0 +1,228 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "ompl_manip/planners/SolutionBuilder.h"
+
+#include <ompl/util/Console.h>
+
+#include <algorithm>
+
+#include "ompl_manip/planners/PlannerUtil.h"
+
+namespace ompl_manip
+{
+    namespace
+    {
+        /** Queries of the two sub-query solvers without full-budget draws for the scope of the object. */
+        class NoFullDrawsScope
+        {
+        public:
+            NoFullDrawsScope(SubQuerySolver &a, SubQuerySolver &b) : a_(a), b_(b)
+            {
+                a_.setFullDraws(false);
+                b_.setFullDraws(false);
+            }
+            ~NoFullDrawsScope()
+            {
+                a_.setFullDraws(true);
+                b_.setFullDraws(true);
+            }
+            NoFullDrawsScope(const NoFullDrawsScope &) = delete;
+            NoFullDrawsScope &operator=(const NoFullDrawsScope &) = delete;
+
+        private:
+            SubQuerySolver &a_, &b_;
+        };
+    }  // namespace
+
+    bool SolutionBuilder::attachQueryNode(int qn)
+    {
+        const std::size_t attached = c_.graph.incident(qn).size();
+        if (attached >= c_.params.queryNodes || c_.graph.numNodes() >= c_.params.maxNodes)
+            return false;
+        const ManipulationNode query = c_.graph.node(qn);
+        ManipulationNode n;
+        if (!nodes_.newNode(n, &query.placement, &query.q))
+            return false;
+        std::vector<Eigen::VectorXd> path;
+        if (!c_.transitPath(query.q, n.q, query.placement, path))
+            return false;
+        std::vector<ManipulationEdge> links;
+        if (!links_.linksToComponents(n, links))
+            return false;
+        const int id = c_.addNodeWithEdges(std::move(n), std::move(links));
+        ManipulationEdge t;
+        t.a = qn;
+        t.b = id;
+        t.kind = ManipulationEdgeKind::Transit;
+        t.segments.push_back(transitSegment(query.placement, path));
+        t.length = segmentsLength(t.segments);
+        c_.graph.addEdge(std::move(t));
+        c_.updateProgress();
+        return true;
+    }
+
+    bool SolutionBuilder::verifyAndRepair(PathSegment &s)
+    {
+        const ManipulationContext &ctx = *c_.ctx;
+        const bool transitMode = s.kind == PathSegment::Kind::Transit;
+        const ObjectState obj = segmentObject(ctx, s);
+        const double res = ctx.resolution();
+        std::vector<Eigen::VectorXd> out{s.waypoints.front()};
+        if (!ctx.withinBounds(out.front()))
+            return false;
+        for (std::size_t i = 1; i < s.waypoints.size(); ++i)
+        {
+            if (c_.stop() || !ctx.withinBounds(s.waypoints[i]))
+                return false;
+            if (solutionMotionValid(ctx, out.back(), s.waypoints[i], obj, res))
+            {
+                out.push_back(s.waypoints[i]);
+                continue;
+            }
+            std::vector<Eigen::VectorXd> detour;
+            const bool ok = transitMode ? c_.transitPath(out.back(), s.waypoints[i], s.placement, detour)
+                                        : c_.transferPath(out.back(), s.waypoints[i], s.grasp, detour);
+            if (!ok)
+                return false;
+            for (std::size_t k = 1; k < detour.size(); ++k)
+                if (!solutionMotionValid(ctx, detour[k - 1], detour[k], obj, res))
+                    return false;
+            out.insert(out.end(), detour.begin() + 1, detour.end());
+        }
+        s.waypoints = std::move(out);
+        return true;
+    }
+
+    bool SolutionBuilder::edgeSegments(int e, int &cur, std::vector<PathSegment> &segs)
+    {
+        ManipulationEdge &E = c_.graph.edge(e);
+        if (!E.verified)
+        {
+            if (!links_.planLazySegment(E))
+                return false;
+            for (PathSegment &seg : E.segments)
+                if (!verifyAndRepair(seg))
+                    return false;
+            E.length = segmentsLength(E.segments);
+            E.verified = true;
+        }
+        const bool forward = E.a == cur;
+        const std::vector<PathSegment> s = forward ? E.segments : reversedSegments(E.segments);
+        segs.insert(segs.end(), s.begin(), s.end());
+        cur = forward ? E.b : E.a;
+        return true;
+    }
+
+    bool SolutionBuilder::chainSegments(const std::vector<int> &edges, std::size_t &k, int &cur,
+                                        std::vector<PathSegment> &segs, int &badEdge)
+    {
+        const ManipulationNode &na = c_.graph.node(c_.graph.edge(edges[k]).a);
+        const CGCPSpace *sp = c_.pairSpace(na.grasp.graspClass, na.placement.region);
+        std::vector<Eigen::VectorXd> X;
+        const std::size_t first = k;
+        for (; k < edges.size() && c_.graph.edge(edges[k]).kind == ManipulationEdgeKind::CGCP; ++k)
+        {
+            const ManipulationEdge &C = c_.graph.edge(edges[k]);
+            const bool forward = C.a == cur;
+            std::vector<Eigen::VectorXd> Y = C.cgcp;
+            if (!forward)
+                std::reverse(Y.begin(), Y.end());
+            X.insert(X.end(), Y.begin() + (X.empty() ? 0 : 1), Y.end());
+            cur = forward ? C.b : C.a;
+        }
+        --k;
+        if (refiner_.refine(*sp, std::move(X), segs))
+            return true;
+        // the chain fails as a whole: disable its first edge that fails alone (or its first edge)
+        badEdge = edges[first];
+        for (std::size_t c = first; c <= k && k > first; ++c)
+        {
+            std::vector<PathSegment> scratch;
+            if (!refiner_.refine(*sp, c_.graph.edge(edges[c]).cgcp, scratch))
+            {
+                badEdge = edges[c];
+                break;
+            }
+        }
+        return false;
+    }
+
+    bool SolutionBuilder::buildSolution(int from, const std::vector<int> &edges, ManipulationPath &path, int &badEdge)
+    {
+        const ResolutionScope fine(*c_.ctx, c_.params.finalResolution);
+        std::vector<PathSegment> segs;
+        int cur = from;
+        for (std::size_t k = 0; k < edges.size(); ++k)
+        {
+            if (c_.graph.edge(edges[k]).kind != ManipulationEdgeKind::CGCP)
+            {
+                if (!edgeSegments(edges[k], cur, segs))
+                {
+                    if (!c_.stop())
+                        badEdge = edges[k];
+                    return false;
+                }
+                continue;
+            }
+            if (!chainSegments(edges, k, cur, segs, badEdge))
+                return false;
+        }
+        mergeSegments(segs);
+        if (c_.params.removeRegrasps)
+        {
+            // its sub-queries search at the exploration step like every other one (most of them fail, and a failing
+            // one burns its budget at either step); the loop below re-checks its result on both grids; and without
+            // full-budget draws: a removal that fails costs a regrasp, not the solution
+            const ResolutionScope explore(*c_.ctx, std::max(c_.params.exploreResolution, c_.params.finalResolution));
+            const NoFullDrawsScope noFullDraws(*c_.transit, *c_.transfer);
+            remover_.removeRegrasps(segs);
+        }
+        // the refinement's pieces were checked at the fine step only, the regrasp removal's at the exploration step:
+        // re-check every motion on both grids, repairing those that fail, then shortcut each segment inside its own
+        // mode (a shortcut that fails its re-check keeps the original waypoints)
+        for (std::size_t k = 0; k < segs.size(); ++k)
+        {
+            PathSegment &s = segs[k];
+            if (!verifyAndRepair(s))
+            {
+                if (!c_.stop())  // else interrupted (time limit, or another racer won), not rejected
+                    OMPL_WARN("ManipulationPlanner: segment %zu of the route fails its re-check; route rejected", k);
+                return false;
+            }
+            if (c_.stop())
+                continue;
+            shortcutSegment(*c_.ctx, *c_.transit, *c_.transfer, c_.common->simplifyTime, c_.ctx->resolution(), s);
+        }
+        path.segments = std::move(segs);
+        return true;
+    }
+
+    bool SolutionBuilder::tryQuery(ManipulationPath &path)
+    {
+        for (int qn : {c_.startNode, c_.goalNode})
+        {
+            if (c_.stop())
+                return false;
+            if (c_.graph.connected(c_.startNode, c_.goalNode))
+                break;
+            attachQueryNode(qn);
+        }
+        if (!c_.graph.connected(c_.startNode, c_.goalNode))
+            return false;
+        for (int attempt = 0; attempt < 20 && !c_.stop(); ++attempt)
+        {
+            std::vector<int> edges;
+            if (!c_.graph.shortestPath(c_.startNode, c_.goalNode, edges, c_.common->regraspCost))
+                return false;
+            int bad = -1;
+            if (buildSolution(c_.startNode, edges, path, bad))
+                return true;
+            if (bad < 0)
+                return false;
+            c_.graph.disableEdge(bad);
+            c_.updateProgress();
+            if (!c_.graph.connected(c_.startNode, c_.goalNode))
+                return false;
+        }
+        return false;
+    }
+}  // namespace ompl_manip

@@ -1,0 +1,59 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+// Internal to the planners module: the query of ManipulationPlanner (section 3.3 of the paper).
+#include "ompl_manip/planners/CGCPRefinement.h"
+#include "ompl_manip/planners/GraphLinks.h"
+#include "ompl_manip/planners/NodeGeneration.h"
+#include "ompl_manip/planners/PlannerCore.h"
+#include "ompl_manip/planners/RegraspRemoval.h"
+
+namespace ompl_manip
+{
+    /** \brief The query: start and goal become graph nodes linked by transit paths to nodes at their own placements;
+        Dijkstra finds the cheapest route (joint-space length + regrasp_cost per regrasp edge); the route's
+        transit/transfer edges are re-checked (and repaired) at the fine resolution, chains of consecutive CG∩CP
+        edges are refined as one geodesic (CGCPRefiner); unnecessary regrasps are removed (RegraspRemover); each
+        segment is shortcut inside its own mode and re-checked on both grids (solutionMotionValid()). An edge that
+        cannot be refined or repaired is disabled and the search is repeated. */
+    class SolutionBuilder
+    {
+    public:
+        SolutionBuilder(PlannerCore &core, NodeGenerator &nodes, GraphLinker &links)
+            : c_(core), nodes_(nodes), links_(links), refiner_(core), remover_(core, nodes)
+        {
+        }
+
+        /** \brief Attaches start and goal if they are not connected yet, then searches routes and builds the first
+            one that refines into a valid path (at most 20 routes). */
+        bool tryQuery(ManipulationPath &path);
+
+    private:
+        /** \brief Links the query node \e qn (start or goal) by a transit path to a new node at its own placement
+            (random grasp, IK seeded by its configuration); that node joins the graph like any node (linked by
+            LINKED_IN_GnP to every component, no visibility rule). At most query_nodes such nodes per query node. */
+        bool attachQueryNode(int qn);
+        /** \brief Builds the manipulation path along \e edges from node \e from; false (and \e badEdge set) when an
+            edge cannot be refined or repaired (\e badEdge stays -1 when the termination condition interrupted). */
+        bool buildSolution(int from, const std::vector<int> &edges, ManipulationPath &path, int &badEdge);
+        /** \brief The segments of the transit/transfer edge \e e traversed from node \e cur (re-checked and repaired
+            at the fine resolution the first time); false if that fails. */
+        bool edgeSegments(int e, int &cur, std::vector<PathSegment> &segs);
+        /** \brief Refines the chain of consecutive CG∩CP edges starting at \e edges[k] (all of one (class, region)
+            pair: they share nodes) as one geodesic, so that the object is carried across the nodes in between
+            without a regrasp at each; \e k is left at the chain's last edge. On failure \e badEdge is the chain's
+            first edge that fails alone (or its first edge). */
+        bool chainSegments(const std::vector<int> &edges, std::size_t &k, int &cur, std::vector<PathSegment> &segs,
+                           int &badEdge);
+        /** \brief Re-checks \e s at the current (fine) resolution and on the validator's grid, and repairs each
+            motion that fails by a sub-query between its two waypoints (the exploration checked it at a coarser step,
+            so a grazing contact may have been stepped over). False if a waypoint is out of bounds or in collision,
+            or a repair fails. */
+        bool verifyAndRepair(PathSegment &s);
+
+        PlannerCore &c_;
+        NodeGenerator &nodes_;
+        GraphLinker &links_;
+        CGCPRefiner refiner_;
+        RegraspRemover remover_;
+    };
+}  // namespace ompl_manip
