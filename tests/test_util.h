@@ -2,6 +2,8 @@
 // Helpers shared by the tests: where the resources and the shared robot models are.
 #pragma once
 #include <gtest/gtest.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -23,6 +25,16 @@ namespace ompl_manip_test
     inline bool haveSharedData()
     {
         return std::filesystem::is_directory(sharedData() + "/robots");
+    }
+    /** \brief Seeds OMPL's RNG for the next run in this process: every RNG a planner uses is made at its first
+        solve() after construction or clear(), so seeding, then clear() (or a new planner), then solve() repeats a run.
+        OMPL prints an error when it is re-seeded after RNGs exist; that line is silenced here. */
+    inline void seedOmpl(std::uint_fast32_t seed)
+    {
+        const ompl::msg::LogLevel level = ompl::msg::getLogLevel();
+        ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+        ompl::RNG::setSeed(seed);
+        ompl::msg::setLogLevel(level);
     }
 }  // namespace ompl_manip_test
 

@@ -530,6 +530,7 @@ namespace ompl_manip
         void place(const PlanningGroup &group, const WorldImpl &w, CollisionData &data,
                    const Eigen::Ref<const Eigen::VectorXd> &q, const ObjectState &object)
         {
+            ++data.checks;
             DataImpl &d = data.impl();
             forwardKinematics(group, q, data.kinematics);
             for (std::uint32_t i : w.movingRobot)

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 #include <Eigen/Core>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <utility>
@@ -173,6 +174,10 @@ namespace ompl_manip
         CollisionData &operator=(const CollisionData &) = delete;
 
         KinematicsData kinematics;
+        /** \brief Configurations placed for a collision check with this data so far (each state of inCollision(),
+            motionValid(), clearance()): a count of work done, which, unlike seconds, is the same for the same
+            inputs on any machine (the planners budget their sub-queries with it). */
+        std::uint64_t checks{0};
 
         struct Impl;
         Impl &impl()

@@ -82,6 +82,14 @@ namespace ompl_manip
             return ptc != nullptr && (*ptc)();
         }
 
+        /** The planner's RNG (null: none yet), also the sub-query solvers'. */
+        void setRng(std::unique_ptr<ompl::RNG> r)
+        {
+            rng = std::move(r);
+            transit->setRng(rng.get());
+            transfer->setRng(rng.get());
+        }
+
         bool grasping(int n) const
         {
             return nodes[n].grasp >= 0;
@@ -443,7 +451,7 @@ namespace ompl_manip
                     continue;
                 ScopedTimer timer(s.kind == PathSegment::Kind::Transit ? owner->counters_.timeTransit
                                                                        : owner->counters_.timeTransfer);
-                shortcutSegment(*ctx, *transit, *transfer, common->simplifyTime, ctx->resolution(), s);
+                shortcutSegment(*ctx, *transit, *transfer, common->shortcutSteps, *rng, ctx->resolution(), s);
             }
             out.segments = std::move(segs);
             return true;
@@ -461,7 +469,6 @@ namespace ompl_manip
         I.transit = transit_.get();
         I.transfer = transfer_.get();
         I.common = &common_;
-        I.rng = std::make_unique<ompl::RNG>();
         Impl *p = impl_.get();
         declarePlannerParam<int>(
             params(), "k",
@@ -499,7 +506,7 @@ namespace ompl_manip
         Planner::clear();
         resetBase();
         impl_->resetGraph();
-        impl_->rng = std::make_unique<ompl::RNG>();
+        impl_->setRng(nullptr);
     }
 
     bool FiniteManipulationPlanner::searchRoutes(const ob::PlannerTerminationCondition &ptc, ManipulationPath &path,
@@ -558,6 +565,9 @@ namespace ompl_manip
             return invalid;
         if (ptc())
             return ob::PlannerStatus::TIMEOUT;
+        // made at the first solve() after construction or clear(), so that a seed set before it fixes the run
+        if (!I.rng)
+            I.setRng(std::make_unique<ompl::RNG>());
 
         // the samples include the query's placements: another query needs another graph
         if (I.sampled && (I.startQ != query.startQ || I.goalQ != query.goalQ ||

@@ -32,7 +32,9 @@ namespace ompl_manip
         c.timeTransfer = &counters_.timeTransfer;
         c.transitBudget->setPooled(c.pooledBudget);
         c.transferBudget->setPooled(c.pooledBudget);
-        c.resetRng();
+        transit_->setBudget(c.transitBudget);
+        transfer_->setBudget(c.transferBudget);
+        c.dropRng();
         c.graph.reset(static_cast<int>(problem_->grasps.size()), static_cast<int>(problem_->placements.size()));
         declareExplorationParams();
         declareRoutingParams();
@@ -170,8 +172,8 @@ namespace ompl_manip
         };
         declareBudgetParam("subquery_budget_factor", &SubQueryBudget::setFactor, &SubQueryBudget::factor,
                            "0.:0.5:100.");
-        declareBudgetParam("subquery_min_time", &SubQueryBudget::setMinTime, &SubQueryBudget::minTime,
-                           "0.001:0.001:10.");
+        declareBudgetParam("subquery_min_checks", &SubQueryBudget::setMinWork, &SubQueryBudget::minWork,
+                           "1.:100.:10000000.");
         declareBudgetParam("subquery_full_ratio", &SubQueryBudget::setFullRatio, &SubQueryBudget::fullRatio,
                            "0.:0.05:1.");
         declareBudgetParam("subquery_full_share", &SubQueryBudget::setFullShare, &SubQueryBudget::fullShare,
@@ -211,7 +213,7 @@ namespace ompl_manip
         resetBase();
         PlannerCore &c = impl_->core;
         c.resetGraph();
-        c.resetRng();
+        c.dropRng();
         for (SubQueryBudget *b : c.budgets())
             b->clear();
         for (const auto &r : impl_->racers)
@@ -237,11 +239,7 @@ namespace ompl_manip
         auto sameQuery = [](const ManipulationNode &a, const ManipulationNode &b)
         { return a.q.size() == b.q.size() && (a.q - b.q).norm() == 0.0 && samePlacement(a.placement, b.placement); };
         if (!c.graphInitialized || !sameQuery(c.graph.node(c.startNode), s))
-        {
-            if (!c.graphInitialized && c.graph.numNodes() == 0)
-                c.resetRng();
             c.startNode = c.graph.addNode(s);
-        }
         if (!c.graphInitialized || !sameQuery(c.graph.node(c.goalNode), g))
             c.goalNode = c.graph.addNode(g);
         c.graphInitialized = true;
@@ -271,6 +269,8 @@ namespace ompl_manip
             return invalid;
         if (ptc())
             return ob::PlannerStatus::TIMEOUT;
+        if (!c.rng)
+            c.resetRng();
         addQueryNodes(query);
 
         ob::PlannerStatus status = ob::PlannerStatus::TIMEOUT;

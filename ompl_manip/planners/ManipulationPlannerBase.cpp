@@ -56,14 +56,16 @@ namespace ompl_manip
         specs_.directed = false;
 
         declarePlannerParam<double>(
-            params(), "subquery_time",
+            params(), "subquery_checks",
             [this](double v)
             {
-                transit_->setTimeLimit(v);
-                transfer_->setTimeLimit(v);
+                transit_->setWorkLimit(v);
+                transfer_->setWorkLimit(v);
             },
-            [this] { return transit_->timeLimit(); }, "0.01:0.01:10.");
-        declareNonNegativeParam(params(), "simplify_time", &common_.simplifyTime, "0.:0.01:10.", name + ": ");
+            [this] { return transit_->workLimit(); }, "1000.:1000.:10000000.");
+        declarePlannerParam<unsigned int>(
+            params(), "shortcut_steps", [this](unsigned int v) { common_.shortcutSteps = v; },
+            [this] { return common_.shortcutSteps; }, "0:10000");
         declareNonNegativeParam(params(), "regrasp_cost", &common_.regraspCost, "0.:0.5:100.", name + ": ");
         declarePlannerParam<unsigned int>(
             params(), "ik_retries",

@@ -44,8 +44,8 @@ namespace ompl_manip
     /** \brief The parameters both manipulation planners have (besides those of their sub-query solvers). */
     struct PlannerCommonParams
     {
-        /** \brief "simplify_time": seconds of shortcutting per solution segment (0: none). */
-        double simplifyTime{0.05};
+        /** \brief "shortcut_steps": shortcut attempts per solution segment (0: none). */
+        unsigned int shortcutSteps{100};
         /** \brief "ik_retries": IK seeds tried for one node (the first from a nearby configuration). */
         unsigned int ikRetries{10};
         /** \brief "regrasp_cost": joint-space length (rad/m) a regrasp costs in the route search. */
@@ -54,12 +54,12 @@ namespace ompl_manip
 
     /** \brief What ManipulationPlanner and FiniteManipulationPlanner share: the checks of the SpaceInformation
         (a ManipulationStateSpace of the planner's problem), the transit and transfer SubQuerySolvers and their
-        parameters ("subquery_time", "transit_planner", "transfer_planner" with the selected planners' parameters
-        as "transit_planner.NAME" / "transfer_planner.NAME"), the common parameters "simplify_time", "ik_retries"
-        and "regrasp_cost", the decoding of the query (start and goal: CS states with the object at rest at a
-        placement), the progress properties "nodes INTEGER", "components INTEGER", "manipulation paths INTEGER",
-        the statistics of the last solve(), the Benchmark run properties, the re-check of a solution segment and
-        the export of a graph as PlannerData. */
+        parameters ("subquery_checks": the most collision checks one planner sub-query may do, "transit_planner",
+        "transfer_planner" with the selected planners' parameters as "transit_planner.NAME" /
+        "transfer_planner.NAME"), the common parameters "shortcut_steps", "ik_retries" and "regrasp_cost", the decoding
+       of the query (start and goal: CS states with the object at rest at a placement), the progress properties "nodes
+       INTEGER", "components INTEGER", "manipulation paths INTEGER", the statistics of the last solve(), the Benchmark
+       run properties, the re-check of a solution segment and the export of a graph as PlannerData. */
     class ManipulationPlannerBase : public ompl::base::Planner
     {
     public:

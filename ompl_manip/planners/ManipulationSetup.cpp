@@ -2,8 +2,6 @@
 #include "ompl_manip/planners/ManipulationSetup.h"
 
 #include <ompl/base/ScopedState.h>
-#include <ompl/util/Console.h>
-#include <ompl/util/RandomNumbers.h>
 
 #include <vector>
 
@@ -90,15 +88,12 @@ namespace ompl_manip
 
     ob::PlannerStatus ManipulationSetup::solve(double seconds)
     {
-        // Re-seeding after some RNG exists makes OMPL print an error saying sampling will not be deterministic; it
-        // is, here, because every RNG the planner uses from now on (its own, recreated by clear(), and those of the
-        // per-query sub-planners) is created after this call. So the message is silenced for this one call.
-        const ompl::msg::LogLevel level = ompl::msg::getLogLevel();
-        ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
-        ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(problem_->seed == 0 ? 1 : problem_->seed));
-        ompl::msg::setLogLevel(level);
-        planner_->clear();
         return ss_->solve(seconds);
+    }
+
+    ob::PlannerStatus ManipulationSetup::solve(const ob::PlannerTerminationCondition &ptc)
+    {
+        return ss_->solve(ptc);
     }
 
     const ManipulationPath &ManipulationSetup::manipulationPath() const

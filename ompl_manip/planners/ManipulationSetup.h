@@ -28,8 +28,14 @@ namespace ompl_manip
         /** \brief Applies problem->plannerParams and \e overrides (name -> value) to the planner's params();
             throws InputError naming the problem file and the unknown parameter or bad value. */
         void applyParameters(const std::map<std::string, std::string> &overrides = {});
-        /** \brief Seeds OMPL's RNG (ompl::RNG::setSeed) then solves for at most \e seconds. */
+        /** \brief SimpleSetup::solve() for at most \e seconds: continues from the planner's graph (clear() the
+            planner to start afresh). The run is fixed by the seed of OMPL's RNG (ompl::RNG::setSeed, called by the
+            program before it makes anything of OMPL's; the CLI and the demos use the problem's planner.seed), up to
+            the time limit: nothing inside planning is limited by time, so a run that ends with a solution or with an
+            exhausted graph is the same on any machine. */
         ompl::base::PlannerStatus solve(double seconds);
+        /** \brief SimpleSetup::solve() until \e ptc (e.g. ORed with an interrupt flag). */
+        ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &ptc);
         /** \brief The manipulation path of the last solution. */
         const ManipulationPath &manipulationPath() const;
         const ManipulationProblem::ConstPtr &problem() const

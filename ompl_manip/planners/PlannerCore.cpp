@@ -14,11 +14,18 @@ namespace ompl_manip
                                                    graph.countEdges(ManipulationEdgeKind::TransitTransfer));
     }
 
-    void PlannerCore::resetRng()
+    void PlannerCore::resetRng(std::uint_fast32_t seed)
     {
-        rng = std::make_unique<ompl::RNG>();
-        transit->setBudget(transitBudget, rng.get());
-        transfer->setBudget(transferBudget, rng.get());
+        rng = seed == 0 ? std::make_unique<ompl::RNG>() : std::make_unique<ompl::RNG>(seed);
+        transit->setRng(rng.get());
+        transfer->setRng(rng.get());
+    }
+
+    void PlannerCore::dropRng()
+    {
+        transit->setRng(nullptr);
+        transfer->setRng(nullptr);
+        rng.reset();
     }
 
     void PlannerCore::resetGraph()

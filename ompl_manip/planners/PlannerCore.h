@@ -90,7 +90,7 @@ namespace ompl_manip
         ManipulationProblem::ConstPtr problem;
         ManipulationContext::ConstPtr ctx;
         ManipulationPlannerParams params;
-        /** \brief The planner's simplify_time, ik_retries, regrasp_cost. */
+        /** \brief The planner's shortcut_steps, ik_retries, regrasp_cost. */
         const PlannerCommonParams *common{nullptr};
         std::unique_ptr<ompl::RNG> rng;
         ManipulationGraph graph;
@@ -133,8 +133,12 @@ namespace ompl_manip
         }
         /** \brief Copies the graph's size into the progress counters. */
         void updateProgress();
-        /** \brief A fresh RNG (seeded by OMPL's seed sequence), also drawn by the sub-query budgets. */
-        void resetRng();
+        /** \brief A fresh RNG, seeded by OMPL's seed sequence (\e seed 0) or by \e seed, also drawn by the sub-query
+            solvers (budgets, sampler seeds, shortcuts). */
+        void resetRng(std::uint_fast32_t seed = 0);
+        /** \brief Drops the RNG: the next solve() creates one (so that a seed set after the planner was made,
+            before it solves, still fixes the run). */
+        void dropRng();
         /** \brief Forgets the graph and everything learnt on it. */
         void resetGraph();
 

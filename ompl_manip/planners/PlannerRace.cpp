@@ -5,6 +5,8 @@
 
 #include <atomic>
 #include <exception>
+#include <limits>
+#include <mutex>
 #include <thread>
 
 #include "ompl_manip/planners/ManipulationPlannerImpl.h"
@@ -21,10 +23,21 @@ namespace ompl_manip
         const unsigned int threads = impl_->core.params.threads;
         if (racers.size() + 1 > threads)
             racers.resize(threads - 1);
+        PlannerCore &c = impl_->core;
+        if (!c.rng)
+            c.resetRng();
         while (racers.size() + 1 < threads)
         {
             racers.push_back(std::make_unique<ManipulationSetup>(problem_));
             racers.back()->planner()->setName(getName() + "[racer " + std::to_string(racers.size()) + "]");
+        }
+        // a racer without an RNG (new, or cleared) gets one seeded from this planner's RNG, on this thread: from
+        // OMPL's seed sequence, the racers' threads would draw in an order that depends on timing
+        for (const auto &r : racers)
+        {
+            PlannerCore &rc = r->planner()->impl_->core;
+            if (!rc.rng)
+                rc.resetRng(static_cast<std::uint_fast32_t>(c.rng->uniformInt(1, std::numeric_limits<int>::max())));
         }
         // our parameters, re-applied at every solve() (those that differ from the racer's, sub-planner names first:
         // selecting one declares its parameters)
@@ -79,73 +92,102 @@ namespace ompl_manip
         finishSolve(ob::PlannerStatus::EXACT_SOLUTION, &path, t0);
     }
 
+    namespace
+    {
+        /** The race's leader: the racer whose exact solution took the least work (collision checks since its solve()
+            began; ties: the lower index, 0 being the planner that races). Work, not time: the same racers with the
+            same seeds give the same winner on any machine and under any load. */
+        class RaceLeader
+        {
+        public:
+            void offer(int who, double work)
+            {
+                std::lock_guard<std::mutex> lock(mutex_);
+                if (work < work_ || (work == work_ && who < who_))
+                {
+                    work_ = work;
+                    who_ = who;
+                    bound_ = work;
+                }
+            }
+            /** Work beyond which a racer cannot win any more. */
+            double bound() const
+            {
+                return bound_.load();
+            }
+            int winner() const
+            {
+                std::lock_guard<std::mutex> lock(mutex_);
+                return who_;
+            }
+
+        private:
+            mutable std::mutex mutex_;
+            double work_{std::numeric_limits<double>::infinity()};
+            int who_{std::numeric_limits<int>::max()};
+            std::atomic<double> bound_{std::numeric_limits<double>::infinity()};
+        };
+    }  // namespace
+
     ob::PlannerStatus ManipulationPlanner::solveRace(const ob::PlannerTerminationCondition &ptc)
     {
         const ompl::time::point t0 = ompl::time::now();
         prepareRacers();
         auto &racers = impl_->racers;
-        // the first exact solution ends the race (-1: this planner, k: racer k)
-        std::atomic<int> winner{-2};
-        auto claim = [&winner](int who)
+        const int n = static_cast<int>(racers.size()) + 1;  // 0: this planner, k: racer k
+        RaceLeader leader;
+        std::atomic<bool> rejected{false};  // a start or goal one planner rejects, every planner rejects
+        std::vector<ob::PlannerStatus> status(static_cast<std::size_t>(n), ob::PlannerStatus::UNKNOWN);
+        std::vector<std::exception_ptr> errors(static_cast<std::size_t>(n));
+        auto run = [&](int who)
         {
-            int none = -2;
-            winner.compare_exchange_strong(none, who);
+            ManipulationPlanner &p = who == 0 ? *this : *racers[static_cast<std::size_t>(who - 1)]->planner();
+            // the planner's work: its context's collision checks on this thread (each racer has its own context)
+            const ManipulationContext &ctx = *p.context();
+            const std::uint64_t start = ctx.data().checks;
+            const ob::PlannerTerminationCondition lost(
+                [&ctx, start, &leader, &rejected]
+                { return rejected.load() || static_cast<double>(ctx.data().checks - start) > leader.bound(); });
+            ob::PlannerStatus &st = status[static_cast<std::size_t>(who)];
+            try
+            {
+                st = who == 0 ? p.solveHere(ob::plannerOrTerminationCondition(ptc, lost))
+                              : p.solve(ob::plannerOrTerminationCondition(ptc, lost));
+            }
+            catch (...)
+            {
+                errors[static_cast<std::size_t>(who)] = std::current_exception();
+                rejected = true;
+                return;
+            }
+            if (st == ob::PlannerStatus::EXACT_SOLUTION)
+                leader.offer(who, static_cast<double>(ctx.data().checks - start));
+            else if (st == ob::PlannerStatus::INVALID_START || st == ob::PlannerStatus::INVALID_GOAL ||
+                     st == ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE)
+                rejected = true;
         };
-        const ob::PlannerTerminationCondition raceOver([&winner] { return winner.load() != -2; });
-        const ob::PlannerTerminationCondition stop = ob::plannerOrTerminationCondition(ptc, raceOver);
-        std::vector<ob::PlannerStatus> status(racers.size(), ob::PlannerStatus::UNKNOWN);
-        std::vector<std::exception_ptr> errors(racers.size());
         std::vector<std::thread> threads;
-        for (std::size_t k = 0; k < racers.size(); ++k)
-            threads.emplace_back(
-                [&, k]
-                {
-                    try
-                    {
-                        status[k] = racers[k]->planner()->solve(stop);
-                    }
-                    catch (...)
-                    {
-                        errors[k] = std::current_exception();
-                    }
-                    if (status[k] == ob::PlannerStatus::EXACT_SOLUTION)
-                        claim(static_cast<int>(k));
-                });
-        ob::PlannerStatus own;
-        try
-        {
-            own = solveHere(stop);
-        }
-        catch (...)
-        {
-            claim(-1);
-            for (std::thread &t : threads)
-                t.join();
-            throw;
-        }
-        // a start or goal this planner rejects is rejected by every racer: stop them too
-        if (own == ob::PlannerStatus::EXACT_SOLUTION || own == ob::PlannerStatus::INVALID_START ||
-            own == ob::PlannerStatus::INVALID_GOAL || own == ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE)
-            claim(-1);
+        for (int k = 1; k < n; ++k)
+            threads.emplace_back(run, k);
+        run(0);
         for (std::thread &t : threads)
             t.join();
         for (const std::exception_ptr &e : errors)
             if (e)
                 std::rethrow_exception(e);
-        const int w = winner.load();
-        if (w == -1)
-            return own;
-        if (w >= 0)
+        const int w = leader.winner();
+        if (w == 0)
+            return status[0];
+        if (w > 0 && w < n)
         {
             // the winner's graph, path and figures become ours
-            adoptRacer(*racers[static_cast<std::size_t>(w)]->planner(), t0);
+            adoptRacer(*racers[static_cast<std::size_t>(w - 1)]->planner(), t0);
             return ob::PlannerStatus::EXACT_SOLUTION;
         }
         // nobody solved it: aborted only if every racer exhausted its graph
-        if (own == ob::PlannerStatus::ABORT)
-            for (const ob::PlannerStatus &st : status)
-                if (st != ob::PlannerStatus::ABORT)
-                    return st;
-        return own;
+        for (const ob::PlannerStatus &st : status)
+            if (st != ob::PlannerStatus::ABORT)
+                return st == ob::PlannerStatus::UNKNOWN ? ob::PlannerStatus(ob::PlannerStatus::TIMEOUT) : st;
+        return ob::PlannerStatus::ABORT;
     }
 }  // namespace ompl_manip

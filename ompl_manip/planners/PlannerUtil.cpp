@@ -30,13 +30,13 @@ namespace ompl_manip
     }
 
     void shortcutSegment(const ManipulationContext &ctx, SubQuerySolver &transit, SubQuerySolver &transfer,
-                         double seconds, double resolution, PathSegment &s)
+                         unsigned int steps, ompl::RNG &rng, double resolution, PathSegment &s)
     {
-        if (seconds <= 0.0)
+        if (steps == 0)
             return;
         std::vector<Eigen::VectorXd> original = s.waypoints;
         SubQuerySolver &solver = s.kind == PathSegment::Kind::Transit ? transit : transfer;
-        solver.simplify(s.waypoints, segmentObject(ctx, s), seconds);
+        solver.shortcut(s.waypoints, segmentObject(ctx, s), steps, rng);
         if (!verifySegment(ctx, s, resolution))
         {
             OMPL_DEBUG("the shortcut of a segment fails its re-check; the original is kept");

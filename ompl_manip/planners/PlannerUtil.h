@@ -89,10 +89,11 @@ namespace ompl_manip
     /** \brief Every waypoint of \e s within bounds and every motion valid (solutionMotionValid()) in its mode. */
     bool verifySegment(const ManipulationContext &ctx, const PathSegment &s, double resolution);
 
-    /** \brief Shortcuts \e s inside its own mode (SubQuerySolver::simplify() of \e transit or \e transfer for
-        \e seconds; 0: nothing) and keeps the result only if it passes verifySegment() at \e resolution. */
+    /** \brief Shortcuts \e s inside its own mode (SubQuerySolver::shortcut() of \e transit or \e transfer,
+        \e steps attempts drawn with \e rng; 0: nothing) and keeps the result only if it passes verifySegment() at
+        \e resolution. */
     void shortcutSegment(const ManipulationContext &ctx, SubQuerySolver &transit, SubQuerySolver &transfer,
-                         double seconds, double resolution, PathSegment &s);
+                         unsigned int steps, ompl::RNG &rng, double resolution, PathSegment &s);
 
     /** \brief Adds the wall-clock time of its scope to an atomic accumulator (seconds): the time columns of the
         statistics. Never a limit: nothing in the planners depends on the value. */

@@ -5,7 +5,6 @@
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
-#include <ompl/geometric/PathSimplifier.h>
 #include <ompl/geometric/planners/est/BiEST.h>
 #include <ompl/geometric/planners/est/EST.h>
 #include <ompl/geometric/planners/kpiece/BKPIECE1.h>
@@ -26,10 +25,13 @@
 #include <ompl/geometric/planners/rrt/TRRT.h>
 #include <ompl/geometric/planners/sbl/SBL.h>
 #include <ompl/geometric/planners/stride/STRIDE.h>
+#include <ompl/util/Console.h>
 #include <ompl/util/Time.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <limits>
 
 #include "ompl_manip/util/Exception.h"
 
@@ -102,8 +104,11 @@ namespace ompl_manip
         {
         public:
             JointMotionValidator(const ob::SpaceInformationPtr &si, ManipulationContext::ConstPtr context,
-                                 std::shared_ptr<ObjectState> object)
-                : ob::MotionValidator(si), context_(std::move(context)), object_(std::move(object))
+                                 std::shared_ptr<ObjectState> object, std::shared_ptr<std::atomic<std::uint64_t>> work)
+                : ob::MotionValidator(si)
+                , context_(std::move(context))
+                , object_(std::move(object))
+                , work_(std::move(work))
             {
             }
             bool checkMotion(const ob::State *s1, const ob::State *s2) const override
@@ -111,9 +116,11 @@ namespace ompl_manip
                 const unsigned int n = si_->getStateDimension();
                 Eigen::Map<const Eigen::VectorXd> a(s1->as<ob::RealVectorStateSpace::StateType>()->values, n);
                 Eigen::Map<const Eigen::VectorXd> b(s2->as<ob::RealVectorStateSpace::StateType>()->values, n);
-                const bool ok =
-                    context_->withinBounds(b) &&
-                    context_->collision().motionValid(context_->data(), a, b, *object_, context_->resolution());
+                CollisionData &data = context_->data();  // this thread's: counts the checks of this motion exactly
+                const std::uint64_t before = data.checks;
+                const bool ok = context_->withinBounds(b) &&
+                                context_->collision().motionValid(data, a, b, *object_, context_->resolution());
+                *work_ += data.checks - before;
                 ok ? valid_++ : invalid_++;
                 return ok;
             }
@@ -129,6 +136,7 @@ namespace ompl_manip
                 {
                     const double t = static_cast<double>(i) / steps;
                     q = a + t * (b - a);
+                    ++*work_;
                     if (!context_->withinBounds(q) || context_->collision().inCollision(context_->data(), q, *object_))
                     {
                         lastValid.second = static_cast<double>(i - 1) / steps;
@@ -145,11 +153,25 @@ namespace ompl_manip
         private:
             ManipulationContext::ConstPtr context_;
             std::shared_ptr<ObjectState> object_;
+            std::shared_ptr<std::atomic<std::uint64_t>> work_;
+        };
+
+        /** A uniform sampler whose RNG has a given seed (OMPL's own samplers draw theirs from the global seed sequence,
+            which planners on other threads draw from at the same time). */
+        class SeededSampler : public ob::RealVectorStateSampler
+        {
+        public:
+            SeededSampler(const ob::StateSpace *space, std::uint_fast32_t seed) : ob::RealVectorStateSampler(space)
+            {
+                rng_.setLocalSeed(seed);
+            }
         };
     }  // namespace
 
     SubQuerySolver::SubQuerySolver(ManipulationContext::ConstPtr context, const std::string &plannerName)
-        : context_(std::move(context)), object_(std::make_shared<ObjectState>())
+        : context_(std::move(context))
+        , object_(std::make_shared<ObjectState>())
+        , work_(std::make_shared<std::atomic<std::uint64_t>>(0))
     {
         const unsigned int n = static_cast<unsigned int>(context_->dimension());
         auto space = std::make_shared<ob::RealVectorStateSpace>(n);
@@ -160,16 +182,21 @@ namespace ompl_manip
             b.setHigh(i, context_->upper()[i]);
         }
         space->setBounds(b);
+        space->setStateSamplerAllocator([this](const ob::StateSpace *sp)
+                                        { return std::make_shared<SeededSampler>(sp, samplerSeed_); });
         si_ = std::make_shared<ob::SpaceInformation>(space);
         const ManipulationContext *ctx = context_.get();
         std::shared_ptr<ObjectState> object = object_;
+        std::shared_ptr<std::atomic<std::uint64_t>> work = work_;
+        // the checks are counted here, whichever thread the planner runs them on (PRM grows its roadmap on one)
         si_->setStateValidityChecker(
-            [ctx, object, n](const ob::State *s)
+            [ctx, object, work, n](const ob::State *s)
             {
                 Eigen::Map<const Eigen::VectorXd> q(s->as<ob::RealVectorStateSpace::StateType>()->values, n);
+                ++*work;
                 return ctx->withinBounds(q) && !ctx->collision().inCollision(ctx->data(), q, *object);
             });
-        si_->setMotionValidator(std::make_shared<JointMotionValidator>(si_, context_, object_));
+        si_->setMotionValidator(std::make_shared<JointMotionValidator>(si_, context_, object_, work_));
         si_->setup();
         setPlannerName(plannerName);
     }
@@ -202,12 +229,12 @@ namespace ompl_manip
         factor_ = f;
     }
 
-    void SubQueryBudget::setMinTime(double seconds)
+    void SubQueryBudget::setMinWork(double checks)
     {
-        if (!(seconds > 0.0) || !std::isfinite(seconds))
-            throw Exception("SubQueryBudget: minimum time must be a positive number of seconds, got " +
-                            std::to_string(seconds));
-        minTime_ = seconds;
+        if (!(checks > 0.0) || !std::isfinite(checks))
+            throw Exception("SubQueryBudget: minimum work must be a positive number of collision checks, got " +
+                            std::to_string(checks));
+        minWork_ = checks;
     }
 
     void SubQueryBudget::setFullRatio(double r)
@@ -220,8 +247,19 @@ namespace ompl_manip
     void SubQueryBudget::setFullShare(double share)
     {
         if (!(share >= 0.0 && share <= 1.0))
-            throw Exception("SubQueryBudget: full-budget time share must be in [0, 1], got " + std::to_string(share));
+            throw Exception("SubQueryBudget: full-budget work share must be in [0, 1], got " + std::to_string(share));
         fullShare_ = share;
+    }
+
+    void SubQueryBudget::clear()
+    {
+        recent_.clear();
+        sorted_.clear();
+        next_ = 0;
+        fullDraws_ = fullWins_ = failures_ = 0;
+        lostFullWork_ = plannedWork_ = 0.0;
+        if (pooled_ != nullptr)
+            pooled_->clear();
     }
 
     double SubQueryBudget::fullDrawProbability() const
@@ -229,39 +267,42 @@ namespace ompl_manip
         return fullRatio_ * std::min(1.0, 10.0 * (fullWins_ + 1.0) / (fullDraws_ + 10.0));
     }
 
-    void SubQueryBudget::recordFullDraw(bool won, double seconds)
+    void SubQueryBudget::recordFullDraw(bool won, double checks)
     {
         ++fullDraws_;
         if (won)
             ++fullWins_;
         else
-            lostFullSeconds_ += std::max(0.0, seconds);
+            lostFullWork_ += std::max(0.0, checks);
     }
 
-    void SubQueryBudget::recordPlanningTime(double seconds)
+    void SubQueryBudget::recordPlanningWork(double checks)
     {
-        plannedSeconds_ += std::max(0.0, seconds);
+        plannedWork_ += std::max(0.0, checks);
+    }
+
+    double SubQueryBudget::fromSuccesses(double limit) const
+    {
+        // the 90 % quantile; the largest while there are fewer than minSamples_
+        const std::size_t n = sorted_.size();
+        const std::size_t k = n < minSamples_ ? n - 1 : static_cast<std::size_t>(0.9 * static_cast<double>(n - 1));
+        return std::min(limit, std::max(minWork_, factor_ * sorted_[k]));
     }
 
     double SubQueryBudget::budget(double limit, ompl::RNG &rng, double *adaptive) const
     {
         double a = limit;  // the adaptive budget
         bool full = false;
-        if (factor_ > 0.0 && !times_.empty())
+        if (factor_ > 0.0 && !sorted_.empty())
         {
-            // drawn before the quantile so that the number of RNG draws does not depend on the recorded times
             full = rng.uniform01() < fullDrawProbability();
-            std::vector<double> t = times_;
-            // the 90 % quantile; the largest time while there are fewer than minSamples_
-            const auto k = t.size() < minSamples_ ? t.size() - 1
-                                                  : static_cast<std::size_t>(0.9 * static_cast<double>(t.size() - 1));
-            std::nth_element(t.begin(), t.begin() + static_cast<std::ptrdiff_t>(k), t.end());
-            a = std::min(limit, std::max(minTime_, factor_ * t[k]));
+            a = fromSuccesses(limit);
         }
         else if (factor_ > 0.0)
         {
             // no success of this kind yet: the pool's budget (or the whole limit), halved for each failure of this
-            // kind (the first Cage transfers, all infeasible, had the 0.1 s that the first transits had needed)
+            // kind (the first transfers of a problem where they are all infeasible would otherwise have the budget
+            // that the first transits needed)
             if (pooled_ != nullptr)
             {
                 const double b = pooled_->budget(limit, rng, &a);
@@ -271,7 +312,7 @@ namespace ompl_manip
             {
                 if (pooled_ == nullptr)
                     full = rng.uniform01() < fullDrawProbability();
-                a = std::max(std::min(a, minTime_), a / std::pow(2.0, std::min(failures_, 60u)));
+                a = std::max(std::min(a, minWork_), a / std::pow(2.0, std::min(failures_, 60u)));
             }
         }
         if (adaptive != nullptr)
@@ -281,15 +322,24 @@ namespace ompl_manip
 
     void SubQueryBudget::recordFailure()
     {
-        if (times_.empty())
+        if (sorted_.empty())
             ++failures_;
     }
 
-    void SubQueryBudget::record(double seconds)
+    void SubQueryBudget::record(double checks)
     {
-        times_.push_back(seconds);
+        if (recent_.size() < kWindow)
+            recent_.push_back(checks);
+        else
+        {
+            // the oldest success leaves the window
+            sorted_.erase(std::lower_bound(sorted_.begin(), sorted_.end(), recent_[next_]));
+            recent_[next_] = checks;
+            next_ = (next_ + 1) % kWindow;
+        }
+        sorted_.insert(std::upper_bound(sorted_.begin(), sorted_.end(), checks), checks);
         if (pooled_ != nullptr)
-            pooled_->record(seconds);
+            pooled_->record(checks);
     }
 
     const ob::PlannerPtr &SubQuerySolver::prototype() const
@@ -297,33 +347,21 @@ namespace ompl_manip
         return prototypes_.at(plannerName_);
     }
 
-    void SubQuerySolver::setTimeLimit(double seconds)
+    void SubQuerySolver::setWorkLimit(double checks)
     {
-        if (!(seconds > 0.0))
-            throw Exception("SubQuerySolver: time limit must be positive, got " + std::to_string(seconds));
-        timeLimit_ = seconds;
+        if (!(checks >= 1.0) || !std::isfinite(checks))
+            throw Exception("SubQuerySolver: work limit must be a finite number of collision checks >= 1, got " +
+                            std::to_string(checks));
+        workLimit_ = checks;
     }
 
-    bool SubQuerySolver::solve(const Eigen::VectorXd &a, const Eigen::VectorXd &b, const ObjectState &object,
-                               std::vector<Eigen::VectorXd> &path, const ob::PlannerTerminationCondition *outer)
+    std::uint64_t SubQuerySolver::work() const
     {
-        path.clear();
-        *object_ = object;
-        const ManipulationContext &c = *context_;
-        if (!c.withinBounds(a) || !c.withinBounds(b))
-            return false;
-        if (c.collision().inCollision(c.data(), a, object) || c.collision().inCollision(c.data(), b, object))
-            return false;
-        if (straightLine(a, b, object, path))
-        {
-            ++straightLines_;
-            if (budget_ != nullptr)
-                budget_->record(0.0);  // a success that needed no planning time
-            return true;
-        }
-        if (outer != nullptr && (*outer)())
-            return false;
-        ++plannerCalls_;
+        return work_->load();
+    }
+
+    ob::PlannerPtr SubQuerySolver::makePlanner(const Eigen::VectorXd &a, const Eigen::VectorXd &b)
+    {
         ob::PlannerPtr planner = allocateGeometricPlanner(plannerName_, si_);
         // copy only the values that differ from a fresh instance's: a getter read before setup() may report a
         // value its setter would take literally (OMPL 1.5's PRM reports max_nearest_neighbors = 0 until its
@@ -344,40 +382,71 @@ namespace ompl_manip
         }
         pdef->setStartAndGoalStates(s, g);
         planner->setProblemDefinition(pdef);
-        double adaptive = timeLimit_;
-        double limit = budget_ != nullptr && budgetRng_ != nullptr ? budget_->budget(timeLimit_, *budgetRng_, &adaptive)
-                                                                   : timeLimit_;
+        return planner;
+    }
+
+    bool SubQuerySolver::solve(const Eigen::VectorXd &a, const Eigen::VectorXd &b, const ObjectState &object,
+                               std::vector<Eigen::VectorXd> &path, const ob::PlannerTerminationCondition *outer)
+    {
+        path.clear();
+        *object_ = object;
+        const ManipulationContext &c = *context_;
+        if (!c.withinBounds(a) || !c.withinBounds(b))
+            return false;
+        if (c.collision().inCollision(c.data(), a, object) || c.collision().inCollision(c.data(), b, object))
+            return false;
+        if (straightLine(a, b, object, path))
+        {
+            ++straightLines_;
+            if (budget_ != nullptr)
+                budget_->record(0.0);  // a success that needed no planning
+            return true;
+        }
+        if (outer != nullptr && (*outer)())
+            return false;
+        ++plannerCalls_;
+        ob::PlannerPtr planner = makePlanner(a, b);
+        if (rng_ == nullptr)
+            throw Exception("SubQuerySolver: no RNG set (setRng) before a planner query");
+        double adaptive = workLimit_;
+        double limit = budget_ != nullptr ? budget_->budget(workLimit_, *rng_, &adaptive) : workLimit_;
         if (!fullDraws_)
             limit = adaptive;
-        const ompl::time::point start = ompl::time::now();
+        samplerSeed_ = static_cast<std::uint_fast32_t>(rng_->uniformInt(1, std::numeric_limits<int>::max()));
+        const std::uint64_t start = work();
+        const ompl::time::point t0 = ompl::time::now();
         planner->setup();
-        const ob::PlannerTerminationCondition timed = ob::timedPlannerTerminationCondition(limit);
+        const ob::PlannerTerminationCondition counted([this, start, limit]
+                                                      { return static_cast<double>(work() - start) >= limit; });
         const ob::PlannerStatus st =
-            planner->solve(outer != nullptr ? ob::plannerOrTerminationCondition(*outer, timed) : timed);
-        const double seconds = ompl::time::seconds(ompl::time::now() - start);
+            planner->solve(outer != nullptr ? ob::plannerOrTerminationCondition(*outer, counted) : counted);
+        const double used = static_cast<double>(work() - start);
         const bool solved = st == ob::PlannerStatus::EXACT_SOLUTION;
+        OMPL_DEBUG("sub-query %s: %s after %.0f of %.0f collision checks, %.4f s", plannerName_.c_str(),
+                   solved ? "solved" : "failed", used, limit, ompl::time::seconds(ompl::time::now() - t0));
         // a query stopped from outside (time limit, another racer) tells nothing about its budget
         if (budget_ != nullptr && (solved || !(outer != nullptr && (*outer)())))
         {
-            budget_->recordPlanningTime(seconds);
+            budget_->recordPlanningWork(used);
             // a full-budget draw (the budget is above the adaptive one) wins if it needed more than the latter
             if (limit > adaptive)
-                budget_->recordFullDraw(solved && seconds > adaptive, seconds);
+                budget_->recordFullDraw(solved && used > adaptive, used);
             if (!solved)
                 budget_->recordFailure();
         }
         if (!solved)
             return false;
         if (budget_ != nullptr)
-            budget_->record(seconds);
-        const auto *pg = pdef->getSolutionPath()->as<og::PathGeometric>();
+            budget_->record(used);
+        const auto *pg = planner->getProblemDefinition()->getSolutionPath()->as<og::PathGeometric>();
+        const unsigned int n = si_->getStateDimension();
         path.reserve(pg->getStateCount());
         for (std::size_t k = 0; k < pg->getStateCount(); ++k)
             path.emplace_back(Eigen::Map<const Eigen::VectorXd>(
                 pg->getState(k)->as<ob::RealVectorStateSpace::StateType>()->values, n));
         path.front() = a;
         path.back() = b;
-        simplify(path, object, simplifyTime_);
+        shortcut(path, object, shortcutSteps_, *rng_);
         return true;
     }
 
@@ -385,39 +454,53 @@ namespace ompl_manip
                                       std::vector<Eigen::VectorXd> &path) const
     {
         const ManipulationContext &c = *context_;
-        if (!c.withinBounds(a) || !c.withinBounds(b) ||
-            !c.collision().motionValid(c.data(), a, b, object, c.resolution()))
+        CollisionData &data = c.data();
+        const std::uint64_t before = data.checks;
+        const bool ok =
+            c.withinBounds(a) && c.withinBounds(b) && c.collision().motionValid(data, a, b, object, c.resolution());
+        *work_ += data.checks - before;
+        if (!ok)
             return false;
         path = {a, b};
         return true;
     }
 
-    void SubQuerySolver::simplify(std::vector<Eigen::VectorXd> &path, const ObjectState &object, double seconds)
+    void SubQuerySolver::shortcut(std::vector<Eigen::VectorXd> &path, const ObjectState &object, unsigned int steps,
+                                  ompl::RNG &rng)
     {
-        if (path.size() <= 2 || seconds <= 0.0)
-            return;
-        *object_ = object;
-        const unsigned int n = si_->getStateDimension();
-        og::PathGeometric pg(si_);
-        ob::State *st = si_->allocState();
-        for (const Eigen::VectorXd &q : path)
+        const ManipulationContext &c = *context_;
+        for (unsigned int step = 0; step < steps && path.size() > 2; ++step)
         {
-            for (unsigned int i = 0; i < n; ++i)
-                st->as<ob::RealVectorStateSpace::StateType>()->values[i] = q[i];
-            pg.append(st);
+            // cumulative lengths along the path
+            std::vector<double> at(path.size(), 0.0);
+            for (std::size_t i = 1; i < path.size(); ++i)
+                at[i] = at[i - 1] + (path[i] - path[i - 1]).norm();
+            double t1 = rng.uniformReal(0.0, at.back()), t2 = rng.uniformReal(0.0, at.back());
+            if (t1 > t2)
+                std::swap(t1, t2);
+            // the segments [at[k], at[k+1]] holding t1 and t2
+            const auto k1 = static_cast<std::size_t>(std::upper_bound(at.begin(), at.end(), t1) - at.begin()) - 1;
+            const auto k2 = static_cast<std::size_t>(std::upper_bound(at.begin(), at.end(), t2) - at.begin()) - 1;
+            if (k1 >= k2 || k2 + 1 >= path.size())
+                continue;  // one straight piece already (or t2 at the very end)
+            auto point = [&](std::size_t k, double t)
+            {
+                const double len = at[k + 1] - at[k];
+                return Eigen::VectorXd(len > 0.0 ? path[k] + (t - at[k]) / len * (path[k + 1] - path[k]) : path[k]);
+            };
+            const Eigen::VectorXd p1 = point(k1, t1), p2 = point(k2, t2);
+            if ((p2 - p1).norm() >= (t2 - t1) * (1.0 - 1e-9))
+                continue;  // no shorter
+            if (!c.withinBounds(p1) || !c.withinBounds(p2) ||
+                !c.collision().motionValid(c.data(), p1, p2, object, c.resolution()))
+                continue;
+            std::vector<Eigen::VectorXd> out(path.begin(), path.begin() + static_cast<long>(k1) + 1);
+            if ((p1 - out.back()).norm() > 0.0)
+                out.push_back(p1);
+            if ((p2 - path[k2 + 1]).norm() > 0.0)
+                out.push_back(p2);
+            out.insert(out.end(), path.begin() + static_cast<long>(k2) + 1, path.end());
+            path = std::move(out);
         }
-        si_->freeState(st);
-        og::PathSimplifier simplifier(si_);
-        const ob::PlannerTerminationCondition ptc = ob::timedPlannerTerminationCondition(seconds);
-        simplifier.reduceVertices(pg);
-        if (!ptc)
-            simplifier.shortcutPath(pg);
-        const Eigen::VectorXd a = path.front(), b = path.back();
-        path.clear();
-        for (std::size_t k = 0; k < pg.getStateCount(); ++k)
-            path.emplace_back(Eigen::Map<const Eigen::VectorXd>(
-                pg.getState(k)->as<ob::RealVectorStateSpace::StateType>()->values, n));
-        path.front() = a;
-        path.back() = b;
     }
 }  // namespace ompl_manip

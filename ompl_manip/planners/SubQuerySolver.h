@@ -5,6 +5,8 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include <Eigen/Core>
+#include <atomic>
+#include <cstdint>
 #include <map>
 #include <memory>
 #include <string>
@@ -22,37 +24,43 @@ namespace ompl_manip
     /** \brief Names accepted by allocateGeometricPlanner(). */
     const std::vector<std::string> &geometricPlannerNames();
 
-    /** \brief Adaptive time budget of planner sub-queries (ManipulationPlanner gives its transit solver one and its
-        transfer solver another). Successful queries record their planning time (straight-line successes
-        0 s: where nearly every feasible transfer is a straight line, as on MobM, planner transfers mostly fail);
-        a query gets min(limit, max(minTime(), factor() * q)) with q the 90 % quantile of the recorded times (their
-        largest while there are fewer than minSamples(); while there is none, the pooled budget, or the whole limit,
-        halved for each failure of this kind), except a fraction fullRatio() of queries (drawn with the given RNG, so
-        a seeded run is reproducible) that get the whole limit, as long as the lost ones of those took at most
-        fullShare() of the planning time of this kind. Rationale: in every problem measured, successful
-        sub-queries take a few milliseconds while failing ones (mostly infeasible: a transfer the object cannot make)
-        burn their whole budget; the full-budget draws keep hard but feasible queries possible. factor() = 0 disables
-        it. */
+    /** \brief Adaptive work budget of planner sub-queries (ManipulationPlanner gives its transit solver one and its
+        transfer solver another). Work is counted in collision checks (CollisionData::checks: configurations checked
+        by the sub-query's validity checker and motion validator), never in seconds, so that a seed fixes the run on
+        any machine and under any load. Successful queries record their work (straight-line successes 0: where
+        nearly every feasible transfer is a straight line, as on MobM, planner transfers mostly fail); a query gets
+        min(limit, max(minWork(), factor() * q)) with q the 90 % quantile of the recorded work of the last
+        kWindow successes (their largest while there are fewer than minSamples(); while there is none, the pooled
+        budget, or the whole limit, halved for each failure of this kind), except a fraction fullRatio() of queries
+        (drawn with the given RNG) that get the whole limit, as long as the lost ones of those did at most
+        fullShare() of the planning work of this kind. Rationale: in every problem measured, successful sub-queries
+        are short while failing ones (mostly infeasible: a transfer the object cannot make) use their whole budget;
+        the full-budget draws keep hard but feasible queries possible. factor() = 0 disables it. */
     class SubQueryBudget
     {
     public:
+        /** \brief The successes the quantile is taken over (the most recent ones): memory stays bounded however long
+            a run lasts. */
+        static constexpr std::size_t kWindow = 1024;
+
         void setFactor(double f);
         double factor() const
         {
             return factor_;
         }
-        void setMinTime(double seconds);
-        double minTime() const
+        /** \brief The least budget of a query (collision checks, > 0). */
+        void setMinWork(double checks);
+        double minWork() const
         {
-            return minTime_;
+            return minWork_;
         }
         void setFullRatio(double r);
         double fullRatio() const
         {
             return fullRatio_;
         }
-        /** \brief Caps the time of lost full-budget draws: a draw happens only while the lost ones took at most
-            \e share of this kind's planner time (recordPlanningTime()); in [0, 1]. */
+        /** \brief Caps the work of lost full-budget draws: a draw happens only while the lost ones did at most
+            \e share of this kind's planning work (recordPlanningWork()); in [0, 1]. */
         void setFullShare(double share);
         double fullShare() const
         {
@@ -63,61 +71,62 @@ namespace ompl_manip
             return minSamples_;
         }
         /** \brief Also records into \e pooled, and uses its budget while this one has recorded nothing (e.g. the
-            first transfers use the transits' times). */
+            first transfers use the transits' work). */
         void setPooled(std::shared_ptr<SubQueryBudget> pooled)
         {
             pooled_ = std::move(pooled);
         }
-        /** \brief The budget of the next query whose fixed limit is \e limit (seconds). With \e adaptive (if
-            not null), the budget the query would have had without a full-budget draw (equal to the result when
+        /** \brief The budget (collision checks) of the next query whose fixed limit is \e limit. With \e adaptive
+            (if not null), the budget the query would have had without a full-budget draw (equal to the result when
             there was none). */
         double budget(double limit, ompl::RNG &rng, double *adaptive = nullptr) const;
-        /** \brief Records the planning time of a successful query. */
-        void record(double seconds);
+        /** \brief Records the work of a successful query. */
+        void record(double checks);
         /** \brief Records a query that failed (not one interrupted from outside). While none of this kind has
-            succeeded, each failure halves the budget (not below minTime(); full-budget draws still happen). */
+            succeeded, each failure halves the budget (not below minWork(); full-budget draws still happen). */
         void recordFailure();
-        /** \brief Records the outcome of a query that had a full-budget draw and took \e seconds: \e won if it
+        /** \brief Records the outcome of a query that had a full-budget draw and did \e checks of work: \e won if it
             succeeded after more than the adaptive budget (it needed the draw). The draws become rarer while they
             keep losing: their probability is fullRatio() * min(1, 10 (wins + 1) / (draws + 10)), so after 40 draws
-            that all lost it is a fifth of fullRatio(); every win raises it again. The seconds of lost draws count
+            that all lost it is a fifth of fullRatio(); every win raises it again. The work of lost draws counts
             against fullShare(). */
-        void recordFullDraw(bool won, double seconds);
-        /** \brief Records the planning time of a planner query of this kind that ran to its end (solved or not;
-            not a straight line): the time that fullShare() is a share of. */
-        void recordPlanningTime(double seconds);
+        void recordFullDraw(bool won, double checks);
+        /** \brief Records the work of a planner query of this kind that ran to its end (solved or not; not a
+            straight line): the work that fullShare() is a share of. */
+        void recordPlanningWork(double checks);
         /** \brief The current probability of a full-budget draw (see recordFullDraw()). */
         double fullDrawProbability() const;
-        /** \brief Whether the lost full-budget draws leave room for another: their seconds <= fullShare() x the
-            recorded planning time (true before the first lost draw). */
+        /** \brief Whether the lost full-budget draws leave room for another: their work <= fullShare() x the recorded
+            planning work (true before the first lost draw). */
         bool fullDrawAffordable() const
         {
-            return lostFullSeconds_ <= fullShare_ * plannedSeconds_;
+            return lostFullWork_ <= fullShare_ * plannedWork_;
         }
-        /** \brief Forgets the recorded times and draws (a new problem), also the pooled ones. */
-        void clear()
-        {
-            times_.clear();
-            fullDraws_ = fullWins_ = failures_ = 0;
-            lostFullSeconds_ = plannedSeconds_ = 0.0;
-            if (pooled_ != nullptr)
-                pooled_->clear();
-        }
+        /** \brief Forgets the recorded work and draws (a new problem), also the pooled ones. */
+        void clear();
 
     private:
-        double factor_{4.0}, minTime_{0.01}, fullRatio_{0.2}, fullShare_{0.1};
-        double lostFullSeconds_{0.0}, plannedSeconds_{0.0};
+        /** \brief The adaptive budget from this kind's own successes (there is at least one). */
+        double fromSuccesses(double limit) const;
+
+        double factor_{4.0}, minWork_{4000.0}, fullRatio_{0.2}, fullShare_{0.1};
+        double lostFullWork_{0.0}, plannedWork_{0.0};
         unsigned int minSamples_{5};
         unsigned int fullDraws_{0}, fullWins_{0}, failures_{0};
-        std::vector<double> times_;
+        /** \brief The last kWindow successes' work, in the order recorded (a ring) and sorted. */
+        std::vector<double> recent_, sorted_;
+        std::size_t next_{0};
         std::shared_ptr<SubQueryBudget> pooled_;
     };
 
     /** \brief Transit or transfer sub-query solver on the group's joint space with the object in a fixed
         ObjectState (at rest at a placement, or attached at a grasp). Tries the straight joint-space motion first,
-        then an OMPL planner chosen by name (RRTConnect by default) within a time budget, then shortcuts the path.
-        The planner's parameters live on one prototype instance per planner name (prototype()->params()); each query
-        runs a fresh instance with the prototype's values copied. Not thread-safe (one solver per planner thread). */
+        then an OMPL planner chosen by name (RRTConnect by default) within a work budget (collision checks, see
+        SubQueryBudget), then shortcuts the path. The planner's parameters live on one prototype instance per planner
+        name (prototype()->params()); each query runs a fresh instance with the prototype's values copied, and its
+        state sampler is seeded from the budget's RNG, so that a query's outcome depends only on its inputs and that
+        RNG (for RRTConnect, whose only randomness is its sampler, even when other threads plan at the same time).
+        Not thread-safe (one solver per planner thread). */
     class SubQuerySolver
     {
     public:
@@ -135,11 +144,11 @@ namespace ompl_manip
         void declarePlannerParameter(ompl::base::Planner &owner, const std::string &name);
         /** \brief The prototype of the selected planner (whose params() are copied onto each query's planner). */
         const ompl::base::PlannerPtr &prototype() const;
-        /** \brief Maximum time of one planner query, seconds. */
-        void setTimeLimit(double seconds);
-        double timeLimit() const
+        /** \brief Maximum work of one planner query (collision checks, >= 1). */
+        void setWorkLimit(double checks);
+        double workLimit() const
         {
-            return timeLimit_;
+            return workLimit_;
         }
         /** \brief With false, queries get the adaptive budget even when a full-budget draw comes up (queries whose
             failure costs little, e.g. ManipulationPlanner's regrasp removal). */
@@ -151,25 +160,30 @@ namespace ompl_manip
         {
             return fullDraws_;
         }
-        /** \brief Uses \e budget (null: none) for the planner's time, drawing with \e rng (must outlive the solver). */
-        void setBudget(std::shared_ptr<SubQueryBudget> budget, ompl::RNG *rng)
+        /** \brief Uses \e budget (null: none, every query gets workLimit()) for the planner's work. */
+        void setBudget(std::shared_ptr<SubQueryBudget> budget)
         {
             budget_ = std::move(budget);
-            budgetRng_ = rng;
         }
-        /** \brief Time spent shortcutting one result, seconds (0: no simplification). */
-        void setSimplifyTime(double seconds)
+        /** \brief The RNG that draws the budgets' full-budget draws, seeds each query's state sampler and draws the
+            shortcuts of its result (must outlive its use; null: no query may run). */
+        void setRng(ompl::RNG *rng)
         {
-            simplifyTime_ = seconds;
+            rng_ = rng;
         }
-        double simplifyTime() const
+        /** \brief Shortcut attempts on each planned result (0: none). */
+        void setShortcutSteps(unsigned int steps)
         {
-            return simplifyTime_;
+            shortcutSteps_ = steps;
+        }
+        unsigned int shortcutSteps() const
+        {
+            return shortcutSteps_;
         }
 
         /** \brief Joint-space path from \e a to \e b (both included) collision-free with \e object, checked at the
-            context's resolution. The planner stops after timeLimit() (or the budget's share of it) or when \e outer
-            (if not null) becomes true. */
+            context's resolution. The planner stops after workLimit() collision checks (or the budget's share of
+            them) or when \e outer (if not null) becomes true. */
         bool solve(const Eigen::VectorXd &a, const Eigen::VectorXd &b, const ObjectState &object,
                    std::vector<Eigen::VectorXd> &path, const ompl::base::PlannerTerminationCondition *outer = nullptr);
         /** \brief The straight joint-space motion from \e a to \e b (both within bounds, every state collision-free
@@ -177,14 +191,22 @@ namespace ompl_manip
             it first. */
         bool straightLine(const Eigen::VectorXd &a, const Eigen::VectorXd &b, const ObjectState &object,
                           std::vector<Eigen::VectorXd> &path) const;
-        /** \brief Shortcuts \e path (endpoints kept) for at most \e seconds with \e object. */
-        void simplify(std::vector<Eigen::VectorXd> &path, const ObjectState &object, double seconds);
+        /** \brief Shortcuts \e path (endpoints kept) with \e object: \e steps times, two points drawn uniformly
+            along the path's length (with \e rng) are joined by a straight motion if it is collision-free and
+            shorter than the path between them (as OMPL's PathSimplifier::shortcutPath, but with the given RNG and a
+            count instead of a time). The path never gets longer. */
+        void shortcut(std::vector<Eigen::VectorXd> &path, const ObjectState &object, unsigned int steps,
+                      ompl::RNG &rng);
 
         /** \brief The joint-space SpaceInformation (validity = bounds + no collision with the current object). */
         const ompl::base::SpaceInformationPtr &spaceInformation() const
         {
             return si_;
         }
+
+        /** \brief Collision checks of this solver's queries so far (planner and straight-line, on every thread the
+            planner uses). */
+        std::uint64_t work() const;
 
         /** \brief Number of planner calls (straight-line successes excluded) and straight-line successes. */
         unsigned int plannerCalls() const
@@ -197,16 +219,22 @@ namespace ompl_manip
         }
 
     private:
+        /** \brief A fresh instance of the selected planner with the prototype's parameters, for the query a -> b. */
+        ompl::base::PlannerPtr makePlanner(const Eigen::VectorXd &a, const Eigen::VectorXd &b);
+
         ManipulationContext::ConstPtr context_;
         ompl::base::SpaceInformationPtr si_;
         std::shared_ptr<ObjectState> object_;
+        std::shared_ptr<std::atomic<std::uint64_t>> work_;
         std::string plannerName_;
         std::map<std::string, ompl::base::PlannerPtr> prototypes_;
         std::shared_ptr<SubQueryBudget> budget_;
-        ompl::RNG *budgetRng_{nullptr};
+        ompl::RNG *rng_{nullptr};
         bool fullDraws_{true};
-        double timeLimit_{0.1};
-        double simplifyTime_{0.02};
+        double workLimit_{50000.0};
+        unsigned int shortcutSteps_{20};
+        /** \brief The seed of the state sampler the next planner query allocates. */
+        std::uint_fast32_t samplerSeed_{1};
         unsigned int plannerCalls_{0}, straightLines_{0};
     };
 }  // namespace ompl_manip

@@ -3,6 +3,7 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <limits>
 
 #include "ompl_manip/spaces/GraspSpace.h"
 #include "ompl_manip/spaces/PlacementSpace.h"
@@ -33,7 +34,8 @@ namespace ompl_manip
             throw Exception("ManipulationContext: problem '" + problem_->name + "' has no grasp class");
         IKOptions opt;
         opt.maxRestarts = 3;
-        opt.maxTime = 0.2;
+        // bounded by iterations and restarts only: no wall-clock limit inside planning (a seed fixes the run)
+        opt.maxTime = std::numeric_limits<double>::infinity();
         opt.positionTolerance = 1e-7;
         opt.orientationTolerance = 1e-7;
         ik_ = std::make_shared<IKSolver>(problem_->group, opt);

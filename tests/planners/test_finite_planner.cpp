@@ -39,11 +39,8 @@ namespace
     {
         explicit FiniteSetup(const std::string &problemName, int k = 4)
         {
-            // seed before any RNG of this setup exists, so that a run is reproducible
-            const ompl::msg::LogLevel level = ompl::msg::getLogLevel();
-            ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
-            ompl::RNG::setSeed(1);
-            ompl::msg::setLogLevel(level);
+            // the planner's RNG is made at its first solve(): seeded here, a run is reproducible
+            ompl_manip_test::seedOmpl(1);
             setup = std::make_unique<ManipulationSetup>(load(problemName));
             planner = std::make_shared<FiniteManipulationPlanner>(setup->spaceInformation(), setup->problem());
             EXPECT_TRUE(planner->params().setParam("k", std::to_string(k)));
@@ -224,7 +221,7 @@ TEST_F(FinitePlannerTest, BadParametersRefused)
     EXPECT_FALSE(ps.setParam("k", "four"));
     EXPECT_EQ(ps.getParam("k")->getValue(), "4");
     EXPECT_THROW(ps.setParam("ik_retries", "0"), Exception);
-    EXPECT_THROW(ps.setParam("subquery_time", "0"), Exception);
+    EXPECT_THROW(ps.setParam("subquery_checks", "0"), Exception);
     EXPECT_THROW(ps.setParam("regrasp_cost", "-1"), Exception);
     EXPECT_THROW(ps.setParam("transit_planner", "NoSuchPlanner"), Exception);
     EXPECT_TRUE(ps.setParam("k", "16"));
@@ -282,6 +279,8 @@ TEST_F(FinitePlannerTest, InterruptedSolveContinues)
     for (unsigned int n : {3u, 400u, 1400u, 1600u})
     {
         FiniteSetup fs("regrasp", 16);
+        // a generous budget per edge: which edges are feasible is not what this test is about
+        ASSERT_TRUE(fs.planner->params().setParam("subquery_checks", "500000"));
         auto &ss = fs.setup->simpleSetup();
         ss.setup();
         unsigned int polls = 0;

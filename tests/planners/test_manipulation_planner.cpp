@@ -38,8 +38,11 @@ namespace
         double seconds;
     };
 
+    /** A fresh run: OMPL seeded with the problem's seed, the planner cleared, then solved. */
     RunResult solve(ManipulationSetup &setup, double seconds)
     {
+        ompl_manip_test::seedOmpl(static_cast<std::uint_fast32_t>(std::max<unsigned long>(1, setup.problem()->seed)));
+        setup.planner()->clear();
         const auto t0 = std::chrono::steady_clock::now();
         const ob::PlannerStatus st = setup.solve(seconds);
         return {st, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()};
@@ -156,23 +159,29 @@ TEST_F(PlannerTest, InfeasibleNotSolvedWithinLimit)
 
 TEST_F(PlannerTest, SameSeedSamePath)
 {
-    auto problem = load("pick_place");
-    std::vector<std::vector<Eigen::VectorXd>> runs;
-    for (int k = 0; k < 2; ++k)
+    // regrasp.yaml: sub-queries that fail by reaching their budget, adaptive budgets, a refinement and a regrasp
+    // removal; every budget is a count of collision checks, so the runs are the same whatever the load
+    auto problem = load("regrasp");
+    for (const char *threads : {"1", "2"})
     {
-        ManipulationSetup setup(problem);
-        // fixed sub-query limits: the adaptive budgets come from measured times, so under load (ctest -j) a query
-        // near its budget could end differently; with the whole 0.1 s none of this problem's queries hits its limit
-        setup.applyParameters({{"subquery_budget_factor", "0"}});
-        ASSERT_EQ(setup.solve(5.0), ob::PlannerStatus::EXACT_SOLUTION);
-        std::vector<Eigen::VectorXd> w;
-        for (const PathSegment &s : setup.manipulationPath().segments)
-            w.insert(w.end(), s.waypoints.begin(), s.waypoints.end());
-        runs.push_back(w);
+        std::vector<std::vector<Eigen::VectorXd>> runs;
+        std::vector<unsigned int> nodes;
+        for (int k = 0; k < 2; ++k)
+        {
+            ManipulationSetup setup(problem);
+            setup.applyParameters({{"threads", threads}});
+            ASSERT_EQ(solve(setup, 30.0).status, ob::PlannerStatus::EXACT_SOLUTION) << "threads " << threads;
+            std::vector<Eigen::VectorXd> w;
+            for (const PathSegment &s : setup.manipulationPath().segments)
+                w.insert(w.end(), s.waypoints.begin(), s.waypoints.end());
+            runs.push_back(w);
+            nodes.push_back(setup.planner()->statistics().nodes);
+        }
+        EXPECT_EQ(nodes[0], nodes[1]) << "threads " << threads;
+        ASSERT_EQ(runs[0].size(), runs[1].size()) << "threads " << threads;
+        for (std::size_t i = 0; i < runs[0].size(); ++i)
+            EXPECT_EQ(runs[0][i], runs[1][i]) << "threads " << threads << ", waypoint " << i;
     }
-    ASSERT_EQ(runs[0].size(), runs[1].size());
-    for (std::size_t i = 0; i < runs[0].size(); ++i)
-        EXPECT_EQ(runs[0][i], runs[1][i]) << "waypoint " << i;
 }
 
 TEST_F(PlannerTest, SolveClearSolveAndContinue)
@@ -401,13 +410,13 @@ TEST_F(PlannerTest, RoutingParametersAreCheckedAndDeclared)
     for (const char *name :
          {"regrasp_cost", "adaptive_strategy", "transfer_components", "explore_resolution", "ik_seed_ratio",
           "near_sample_ratio", "near_sample_std", "frontier_ratio", "keep_frontier_regrasps", "axis_walk_ratio",
-          "subquery_budget_factor", "subquery_min_time", "subquery_full_ratio", "subquery_full_share", "threads",
+          "subquery_budget_factor", "subquery_min_checks", "subquery_full_ratio", "subquery_full_share", "threads",
           "lazy_transits", "removal_queries"})
         EXPECT_TRUE(ps.hasParam(name)) << name;
     EXPECT_THROW(ps.setParam("explore_resolution", "0"), Exception);
     EXPECT_THROW(ps.setParam("axis_walk_ratio", "-0.5"), Exception);
     EXPECT_THROW(ps.setParam("subquery_budget_factor", "-1"), Exception);
-    EXPECT_THROW(ps.setParam("subquery_min_time", "0"), Exception);
+    EXPECT_THROW(ps.setParam("subquery_min_checks", "0"), Exception);
     EXPECT_THROW(ps.setParam("subquery_full_ratio", "2"), Exception);
     EXPECT_THROW(ps.setParam("subquery_full_share", "-1"), Exception);
     ASSERT_TRUE(ps.setParam("subquery_budget_factor", "0"));

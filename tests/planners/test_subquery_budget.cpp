@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// SubQueryBudget: the adaptive sub-query time budget (closed-form values, the full-budget draws, pooling, errors).
+// SubQueryBudget: the adaptive sub-query work budget (closed-form values, the full-budget draws, pooling, the bounded
+// window of successes, errors). Work is in collision checks; the values below are plain numbers of checks.
 #include <gtest/gtest.h>
 #include <ompl/util/RandomNumbers.h>
 
@@ -14,7 +15,7 @@ using ompl_manip::SubQueryBudget;
 
 namespace
 {
-    /** Records 0.001, 0.002, ..., n * 0.001 s (shuffled order does not matter: inserted descending). */
+    /** Records 0.001, 0.002, ..., n * 0.001 (shuffled order does not matter: inserted descending). */
     void recordRamp(SubQueryBudget &b, int n)
     {
         for (int i = n; i >= 1; --i)
@@ -22,20 +23,20 @@ namespace
     }
 }  // namespace
 
-TEST(SubQueryBudget, FullLimitWithoutSuccessesThenLargestTimeUntilEnough)
+TEST(SubQueryBudget, FullLimitWithoutSuccessesThenLargestWorkUntilEnough)
 {
     SubQueryBudget b;
     b.setFullRatio(0.0);
-    b.setMinTime(0.001);
+    b.setMinWork(0.001);
     ompl::RNG rng(7);
     EXPECT_DOUBLE_EQ(b.budget(0.1, rng), 0.1);  // nothing recorded, no pool: the whole limit
     b.record(0.003);
-    EXPECT_NEAR(b.budget(0.1, rng), 4.0 * 0.003, 1e-12);  // factor 4 x the only time
+    EXPECT_NEAR(b.budget(0.1, rng), 4.0 * 0.003, 1e-12);  // factor 4 x the only work
     b.clear();
-    // fewer than minSamples(): factor x the largest time (a quantile of so few would be one of the smallest)
-    recordRamp(b, static_cast<int>(b.minSamples()) - 1);  // 1..4 ms
+    // fewer than minSamples(): factor x the largest work (a quantile of so few would be one of the smallest)
+    recordRamp(b, static_cast<int>(b.minSamples()) - 1);  // 1..4 (x 0.001)
     EXPECT_NEAR(b.budget(1.0, rng), 4.0 * 0.004, 1e-12);
-    b.record(0.001);  // 5 samples 1, 1, 2, 3, 4 ms: index floor(0.9 * 4) = 3 of the sorted times is 3 ms
+    b.record(0.001);  // 5 samples 1, 1, 2, 3, 4 (x 0.001): index floor(0.9 * 4) = 3 of the sorted values is 3
     EXPECT_NEAR(b.budget(1.0, rng), 4.0 * 0.003, 1e-12);
 }
 
@@ -44,12 +45,12 @@ TEST(SubQueryBudget, FactorTimesNinetyPercentQuantileClamped)
     SubQueryBudget b;
     b.setFullRatio(0.0);
     b.setFactor(2.0);
-    b.setMinTime(0.001);
+    b.setMinWork(0.001);
     ompl::RNG rng(7);
-    recordRamp(b, 11);  // 1..11 ms: index floor(0.9 * 10) = 9 of the sorted times is 10 ms
+    recordRamp(b, 11);  // 1..11 (x 0.001): index floor(0.9 * 10) = 9 of the sorted values is 10
     EXPECT_NEAR(b.budget(1.0, rng), 2.0 * 0.010, 1e-12);
     EXPECT_DOUBLE_EQ(b.budget(0.015, rng), 0.015);  // never above the limit
-    b.setMinTime(0.05);
+    b.setMinWork(0.05);
     EXPECT_DOUBLE_EQ(b.budget(1.0, rng), 0.05);  // never below the minimum
     b.setFactor(0.0);                            // disabled
     EXPECT_DOUBLE_EQ(b.budget(1.0, rng), 1.0);
@@ -62,7 +63,7 @@ TEST(SubQueryBudget, FullRatioDrawsTheWholeLimit)
 {
     SubQueryBudget b;
     b.setFactor(1.0);
-    b.setMinTime(0.001);
+    b.setMinWork(0.001);
     recordRamp(b, 20);
     ompl::RNG rng(3);
     b.setFullRatio(1.0);
@@ -81,7 +82,7 @@ TEST(SubQueryBudget, FullRatioDrawsTheWholeLimit)
         EXPECT_EQ(b.budget(0.1, r1), b.budget(0.1, r2));
 }
 
-TEST(SubQueryBudget, PooledTimesUntilOwnExist)
+TEST(SubQueryBudget, PooledWorkUntilOwnExists)
 {
     auto pooled = std::make_shared<SubQueryBudget>();
     SubQueryBudget transit, transfer;
@@ -89,7 +90,7 @@ TEST(SubQueryBudget, PooledTimesUntilOwnExist)
     {
         b->setFullRatio(0.0);
         b->setFactor(1.0);
-        b->setMinTime(0.001);
+        b->setMinWork(0.001);
     }
     transit.setPooled(pooled);
     transfer.setPooled(pooled);
@@ -97,7 +98,7 @@ TEST(SubQueryBudget, PooledTimesUntilOwnExist)
     for (int i = 0; i < 10; ++i)
         transit.record(0.02);  // also recorded in the pool
     EXPECT_NEAR(transit.budget(1.0, rng), 0.02, 1e-12);
-    EXPECT_NEAR(transfer.budget(1.0, rng), 0.02, 1e-12);  // no transfer success yet: the pool's times
+    EXPECT_NEAR(transfer.budget(1.0, rng), 0.02, 1e-12);  // no transfer success yet: the pool's work
     transfer.record(0.004);
     EXPECT_NEAR(transfer.budget(1.0, rng), 0.004, 1e-12);  // one of its own: no longer the pool's
     for (int i = 0; i < 9; ++i)
@@ -124,7 +125,7 @@ TEST(SubQueryBudget, FullDrawsThinOutWhileTheyLoseAndRecoverWhenTheyWin)
     EXPECT_DOUBLE_EQ(b.fullDrawProbability(), 0.2);
 
     // the draws follow the probability: 4000 budgets after 40 lost draws, p = 0.04 (sd 12.4; 6 sigma)
-    b.setMinTime(0.001);
+    b.setMinWork(0.001);
     recordRamp(b, 20);
     for (int i = 0; i < 40; ++i)
         b.recordFullDraw(false, 0.0);
@@ -134,30 +135,30 @@ TEST(SubQueryBudget, FullDrawsThinOutWhileTheyLoseAndRecoverWhenTheyWin)
     {
         double adaptive = 0.0;
         const double got = b.budget(1.0, rng, &adaptive);
-        EXPECT_NEAR(adaptive, 4.0 * 0.018, 1e-12);  // 20 samples 1..20 ms: index floor(0.9 * 19) = 17 -> 18 ms
+        EXPECT_NEAR(adaptive, 4.0 * 0.018, 1e-12);  // 20 samples 1..20 (x 0.001): index floor(0.9 * 19) = 17 -> 18
         full += got == 1.0 ? 1 : 0;
     }
     EXPECT_NEAR(full, 160, 75);
 }
 
-TEST(SubQueryBudget, LostFullDrawsTakeAtMostTheirShareOfThePlanningTime)
+TEST(SubQueryBudget, LostFullDrawsTakeAtMostTheirShareOfThePlanningWork)
 {
     SubQueryBudget b;
     b.setFullRatio(1.0);   // every query would be a full draw
     b.setFullShare(0.25);  // (binary fractions: the comparisons below are exact)
-    b.setMinTime(0.001);
-    b.record(0.002);  // adaptive budget 4 x 2 ms
+    b.setMinWork(0.001);
+    b.record(0.002);  // adaptive budget 4 x 0.002
     ompl::RNG rng(3);
     double adaptive = 0.0;
     EXPECT_DOUBLE_EQ(b.budget(0.5, rng, &adaptive), 0.5);  // nothing lost yet
     EXPECT_DOUBLE_EQ(adaptive, 0.008);
-    b.recordPlanningTime(0.25);
-    b.recordFullDraw(false, 0.25);  // lost 0.25 s of 0.25 s planned: over the share
+    b.recordPlanningWork(0.25);
+    b.recordFullDraw(false, 0.25);  // lost 0.25 of 0.25 planned: over the share
     EXPECT_FALSE(b.fullDrawAffordable());
     EXPECT_DOUBLE_EQ(b.budget(0.5, rng, &adaptive), 0.008);
-    b.recordPlanningTime(0.5);  // 0.25 <= 0.25 x 0.75? no
+    b.recordPlanningWork(0.5);  // 0.25 <= 0.25 x 0.75? no
     EXPECT_DOUBLE_EQ(b.budget(0.5, rng), 0.008);
-    b.recordPlanningTime(0.25);  // 0.25 <= 0.25 x 1: room for one more
+    b.recordPlanningWork(0.25);  // 0.25 <= 0.25 x 1: room for one more
     EXPECT_TRUE(b.fullDrawAffordable());
     EXPECT_DOUBLE_EQ(b.budget(0.5, rng), 0.5);
     b.recordFullDraw(true, 0.05);  // a win costs nothing against the share
@@ -165,8 +166,8 @@ TEST(SubQueryBudget, LostFullDrawsTakeAtMostTheirShareOfThePlanningTime)
     b.clear();
     b.recordFullDraw(false, 1.0);
     b.setFullShare(1.0);
-    EXPECT_FALSE(b.fullDrawAffordable());  // cleared: nothing planned, 1 s lost
-    b.recordPlanningTime(1.0);
+    EXPECT_FALSE(b.fullDrawAffordable());  // cleared: nothing planned, 1 lost
+    b.recordPlanningWork(1.0);
     EXPECT_TRUE(b.fullDrawAffordable());
     b.setFullShare(0.0);  // no full draw after a lost one
     EXPECT_FALSE(b.fullDrawAffordable());
@@ -179,11 +180,11 @@ TEST(SubQueryBudget, FailuresWithoutASuccessHalveTheBudget)
     for (SubQueryBudget *b : {pooled.get(), &transfer})
     {
         b->setFullRatio(0.0);
-        b->setMinTime(0.01);
+        b->setMinWork(0.01);
     }
     transfer.setPooled(pooled);
     ompl::RNG rng(1);
-    pooled->record(0.05);  // e.g. a transit: factor 4 x 50 ms, capped at the 0.1 s limit
+    pooled->record(0.05);  // e.g. a transit: factor 4 x 0.05, capped at the limit 0.1
     EXPECT_DOUBLE_EQ(transfer.budget(0.1, rng), 0.1);
     transfer.recordFailure();
     EXPECT_DOUBLE_EQ(transfer.budget(0.1, rng), 0.05);
@@ -199,6 +200,7 @@ TEST(SubQueryBudget, FailuresWithoutASuccessHalveTheBudget)
     // without a pool: the whole limit, halved likewise
     SubQueryBudget alone;
     alone.setFullRatio(0.0);
+    alone.setMinWork(0.01);
     EXPECT_DOUBLE_EQ(alone.budget(0.1, rng), 0.1);
     alone.recordFailure();
     EXPECT_DOUBLE_EQ(alone.budget(0.1, rng), 0.05);
@@ -218,11 +220,39 @@ TEST(SubQueryBudget, BadValuesRejectedWithTheirName)
             << e.what();
     }
     EXPECT_THROW(b.setFactor(std::numeric_limits<double>::quiet_NaN()), ompl_manip::Exception);
-    EXPECT_THROW(b.setMinTime(0.0), ompl_manip::Exception);
-    EXPECT_THROW(b.setMinTime(std::numeric_limits<double>::infinity()), ompl_manip::Exception);
+    EXPECT_THROW(b.setMinWork(0.0), ompl_manip::Exception);
+    EXPECT_THROW(b.setMinWork(-5.0), ompl_manip::Exception);
+    EXPECT_THROW(b.setMinWork(std::numeric_limits<double>::infinity()), ompl_manip::Exception);
     EXPECT_THROW(b.setFullRatio(1.5), ompl_manip::Exception);
     EXPECT_THROW(b.setFullRatio(std::numeric_limits<double>::quiet_NaN()), ompl_manip::Exception);
     EXPECT_THROW(b.setFullShare(-0.1), ompl_manip::Exception);
     EXPECT_THROW(b.setFullShare(std::numeric_limits<double>::quiet_NaN()), ompl_manip::Exception);
     EXPECT_DOUBLE_EQ(b.factor(), 4.0);  // unchanged by the rejected values
+}
+
+TEST(SubQueryBudget, QuantileOverTheLastWindowOfSuccesses)
+{
+    SubQueryBudget b;
+    b.setFullRatio(0.0);
+    b.setFactor(1.0);
+    b.setMinWork(1.0);
+    ompl::RNG rng(2);
+    // a window of large successes, then as many small ones: the large ones leave the window one by one
+    for (std::size_t i = 0; i < SubQueryBudget::kWindow; ++i)
+        b.record(1000.0);
+    EXPECT_DOUBLE_EQ(b.budget(1e9, rng), 1000.0);
+    for (std::size_t i = 0; i < SubQueryBudget::kWindow / 2; ++i)
+        b.record(10.0);
+    EXPECT_DOUBLE_EQ(b.budget(1e9, rng), 1000.0);  // half the window still large: its 90 % quantile too
+    for (std::size_t i = 0; i < SubQueryBudget::kWindow / 2; ++i)
+        b.record(10.0);
+    EXPECT_DOUBLE_EQ(b.budget(1e9, rng), 10.0);  // every large one has left
+    // 90 % quantile of the window: 95 % small, 5 % large -> small
+    for (std::size_t i = 0; i < SubQueryBudget::kWindow / 20; ++i)
+        b.record(500.0);
+    EXPECT_DOUBLE_EQ(b.budget(1e9, rng), 10.0);
+    // 15 % large -> the quantile is large
+    for (std::size_t i = 0; i < SubQueryBudget::kWindow / 10; ++i)
+        b.record(500.0);
+    EXPECT_DOUBLE_EQ(b.budget(1e9, rng), 500.0);
 }
