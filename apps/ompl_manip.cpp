@@ -25,7 +25,9 @@
 #include "ompl_manip/path/PathValidator.h"
 #include "ompl_manip/planners/ManipulationPlanner.h"
 #include "ompl_manip/problem/ManipulationProblem.h"
+#include "ompl_manip/tools/Version.h"
 #include "ompl_manip/util/Exception.h"
+#include "ompl_manip_git_commit.h"  // generated at build time: OMPL_MANIP_GIT_COMMIT
 
 namespace
 {
@@ -385,6 +387,8 @@ int main(int argc, char **argv)
         "IROS 2002) on OMPL"};
     app.require_subcommand(1);
     app.footer(EXIT_CODES_HELP);
+    app.set_version_flag("--version", ompl_manip::versionText(OMPL_MANIP_GIT_COMMIT),
+                         "print the ompl_manip and OMPL versions and the git commit built from, then exit");
 
     PlanOptions plan;
     CLI::App *planCmd = app.add_subcommand("plan", "plan a manipulation problem and write the path as JSON");

@@ -6,7 +6,9 @@ file(GLOB_RECURSE OMPL_MANIP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOUR
 foreach(src ${OMPL_MANIP_TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE ompl_manip GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
+  # tinyxml2: test_graph_export reads the GraphML it checks (the libraries link it privately)
+  target_link_libraries(${name} PRIVATE ompl_manip GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json
+                                        tinyxml2::tinyxml2)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_options(${name} PRIVATE -Wall -Wextra)
   target_compile_definitions(${name} PRIVATE

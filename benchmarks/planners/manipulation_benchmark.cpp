@@ -5,45 +5,24 @@
 //
 //   manipulation_benchmark PROBLEM.yaml [--runs N] [--time S] [--out LOG] [--only NAME,NAME...]
 //
-// Writes an OMPL benchmark log (first line fixed to "OMPL version <version>", see docs) that
-// `ompl_benchmark_statistics LOG -d DB` turns into a database for Planner Arena and benchmarks/scripts/report.py.
-#include <ompl/config.h>
+// Writes an OMPL benchmark log with ompl_manip::saveBenchmarkLog (the OMPL version filled in and every status
+// named, see docs/architecture.md) that `ompl_benchmark_statistics LOG -d DB` turns into a database for Planner
+// Arena and benchmarks/scripts/report.py.
 #include <ompl/tools/benchmark/Benchmark.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
 #include <CLI/CLI.hpp>
 #include <atomic>
-#include <fstream>
 #include <iostream>
-#include <sstream>
 
 #include "ompl_manip/planners/ManipulationPlanner.h"
+#include "ompl_manip/tools/BenchmarkLog.h"
 #include "ompl_manip/util/Exception.h"
 #if __has_include("ompl_manip/planners/FiniteManipulationPlanner.h")
 #include "ompl_manip/planners/FiniteManipulationPlanner.h"
 #define OMPL_MANIP_HAVE_FINITE_BASELINE 1
 #endif
-
-namespace
-{
-    /** Debian's OMPL 1.5.2 writes "OMPL version " with an empty version; Planner Arena filters on it. */
-    void fixVersionLine(const std::string &log)
-    {
-        std::ifstream in(log);
-        std::stringstream rest;
-        std::string first;
-        std::getline(in, first);
-        rest << in.rdbuf();
-        in.close();
-        if (first.rfind("OMPL version", 0) == 0)
-            // OMPL_VERSION is "" in Debian's config.h too: build the version from its numeric parts
-            first = "OMPL version " + std::to_string(OMPL_MAJOR_VERSION) + "." + std::to_string(OMPL_MINOR_VERSION) +
-                    "." + std::to_string(OMPL_PATCH_VERSION);
-        std::ofstream out(log);
-        out << first << "\n" << rest.str();
-    }
-}  // namespace
 
 int main(int argc, char **argv)
 {
@@ -139,8 +118,7 @@ int main(int argc, char **argv)
             });
         ompl::tools::Benchmark::Request req(timeLimit, 8192.0, runs, 0.5, true, false, false);
         b.benchmark(req);
-        b.saveResultsToFile(logFile.c_str());
-        fixVersionLine(logFile);
+        ompl_manip::saveBenchmarkLog(b, logFile);
         std::cout << "wrote " << logFile << std::endl;
         return 0;
     }
