@@ -5,6 +5,8 @@
 
 #include <cmath>
 
+#include "ompl_manip/util/Exception.h"
+
 namespace ob = ompl::base;
 
 namespace ompl_manip
@@ -13,6 +15,28 @@ namespace ompl_manip
     {
         using RV = ob::RealVectorStateSpace::StateType;
         using SE3 = ob::SE3StateSpace::StateType;
+
+        /** s1 -> s2 is a transit: the object is static (same pose within tolerances().sameObject) at a placement,
+            written to \e p; \e object is its pose. */
+        bool transitMode(const ManipulationStateSpace &space, const ob::State *s1, const ob::State *s2, Placement &p,
+                         Pose &object)
+        {
+            const ManipulationContext &ctx = space.context();
+            object = space.objectPose(s1);
+            return samePose(object, space.objectPose(s2), ctx.tolerances().sameObject) && ctx.findPlacement(object, p);
+        }
+
+        /** s1 -> s2 is a transfer: the gripper holds the object at the same pose (within tolerances().sameObject),
+            a grasp of some class, written to \e g; \e gripper_T_object is the pose of the object in the gripper. */
+        bool transferMode(const ManipulationStateSpace &space, const ob::State *s1, const ob::State *s2, Grasp &g,
+                          Pose &gripper_T_object)
+        {
+            const ManipulationContext &ctx = space.context();
+            gripper_T_object = ctx.gripperPose(space.joints(s1)).inverse() * space.objectPose(s1);
+            const Pose g2 = ctx.gripperPose(space.joints(s2)).inverse() * space.objectPose(s2);
+            return samePose(gripper_T_object, g2, ctx.tolerances().sameObject) &&
+                   ctx.findGrasp(gripper_T_object.inverse(), g);
+        }
     }  // namespace
 
     ManipulationStateSpace::ManipulationStateSpace(ManipulationContext::ConstPtr context) : context_(std::move(context))
@@ -162,6 +186,16 @@ namespace ompl_manip
             setObjectPose(state, context_->gripperPose(joints(state)) * grasp);
     }
 
+    double ManipulationStateSpace::distance(const ob::State *state1, const ob::State *state2) const
+    {
+        const auto *a = state1->as<ob::CompoundState>();
+        const auto *b = state2->as<ob::CompoundState>();
+        const double joints = getSubspace(0)->distance(a->components[0], b->components[0]);
+        if (classify(state1, state2) != Motion::Other)
+            return joints;
+        return joints + getSubspace(1)->distance(a->components[1], b->components[1]);
+    }
+
     ManipulationValidityChecker::ManipulationValidityChecker(const ob::SpaceInformationPtr &si,
                                                              ManipulationContext::ConstPtr context)
         : ob::StateValidityChecker(si)
@@ -196,23 +230,19 @@ namespace ompl_manip
 
     bool ManipulationMotionValidator::motionObject(const ob::State *s1, const ob::State *s2, ObjectState &object) const
     {
-        const Eigen::VectorXd q1 = space_->joints(s1), q2 = space_->joints(s2);
-        if (!context_->withinBounds(q1) || !context_->withinBounds(q2))
+        if (!context_->withinBounds(space_->joints(s1)) || !context_->withinBounds(space_->joints(s2)))
             return false;
-        const double tol = context_->tolerances().sameObject;
-        const Pose o1 = space_->objectPose(s1), o2 = space_->objectPose(s2);
         Placement p;
-        if (samePose(o1, o2, tol) && context_->findPlacement(o1, p))
+        Grasp g;
+        Pose pose;
+        if (transitMode(*space_, s1, s2, p, pose))
         {
-            object = ObjectState::atRest(o1);
+            object = ObjectState::atRest(pose);
             return true;
         }
-        const Pose g1 = context_->gripperPose(q1).inverse() * o1;
-        const Pose g2 = context_->gripperPose(q2).inverse() * o2;
-        Grasp g;
-        if (samePose(g1, g2, tol) && context_->findGrasp(g1.inverse(), g))
+        if (transferMode(*space_, s1, s2, g, pose))
         {
-            object = ObjectState::attached(g1);
+            object = ObjectState::attached(pose);
             return true;
         }
         return false;
@@ -303,5 +333,45 @@ namespace ompl_manip
         }
         si->freeState(st);
         return pg;
+    }
+
+    ManipulationPath toManipulationPath(const ob::SpaceInformationPtr &si, const ompl::geometric::PathGeometric &path)
+    {
+        const auto *space = si->getStateSpace()->as<ManipulationStateSpace>();
+        ManipulationPath mp;
+        if (path.getStateCount() == 0)
+            return mp;
+        if (path.getStateCount() == 1)
+            throw Exception("toManipulationPath: a path of one state has no motion, so no transit or transfer");
+        for (std::size_t i = 1; i < path.getStateCount(); ++i)
+        {
+            const ob::State *s1 = path.getState(i - 1), *s2 = path.getState(i);
+            Placement p;
+            Grasp g;
+            Pose pose;
+            const bool transit = transitMode(*space, s1, s2, p, pose);
+            const bool transfer =
+                !transit || (!mp.segments.empty() && mp.segments.back().kind == PathSegment::Kind::Transfer);
+            const bool held = transfer && transferMode(*space, s1, s2, g, pose);
+            if (!transit && !held)
+                throw Exception("toManipulationPath: the motion from state " + std::to_string(i - 1) + " to state " +
+                                std::to_string(i) +
+                                " is neither a transit (object static at a placement) nor a transfer (object held "
+                                "at a constant grasp)");
+            // a motion that is both (the robot does not move the object) continues the current segment
+            const PathSegment::Kind kind = held ? PathSegment::Kind::Transfer : PathSegment::Kind::Transit;
+            const Eigen::VectorXd q1 = space->joints(s1), q2 = space->joints(s2);
+            if (mp.segments.empty() || mp.segments.back().kind != kind)
+            {
+                PathSegment seg;
+                seg.kind = kind;
+                seg.placement = p;
+                seg.grasp = g;
+                seg.waypoints.push_back(q1);
+                mp.segments.push_back(std::move(seg));
+            }
+            mp.segments.back().waypoints.push_back(q2);
+        }
+        return mp;
     }
 }  // namespace ompl_manip

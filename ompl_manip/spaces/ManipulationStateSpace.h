@@ -19,7 +19,15 @@ namespace ompl_manip
         object; bounds enclose every placement region and the robot's reach).
         interpolate() is mode-aware: object pose equal at both ends -> transit (joints interpolate, object fixed);
         else gripper^-1 * object equal at both ends -> transfer (joints interpolate, object = FK * grasp);
-        else plain component-wise interpolation (which ManipulationMotionValidator rejects). */
+        else plain component-wise interpolation (which ManipulationMotionValidator rejects).
+        distance() follows the modes too: between the two ends of a transit or a transfer it is the Euclidean
+        distance of the joints (rad/m), so interpolate() moves along its geodesic (distance(a, interpolate(a, b, t))
+        = t * distance(a, b)) and a path's length() is the length of the robot's joint path; between other states
+        it adds the SE3 distance of the object poses (m + rad). That is not a metric (the triangle inequality fails
+        across a grasp), so isMetricSpace() is false, as for OMPL's constrained spaces: PathSimplifier::simplify()
+        then only removes vertices (reduceVertices, collapseCloseVertices), a process that ends, instead of looping
+        on smoothBSpline's subdivisions of a path with many modes. shortcutPath, smoothBSpline and findBetterGoal
+        called directly still keep every motion a valid transit or transfer and never lengthen the path. */
     class ManipulationStateSpace : public ompl::base::CompoundStateSpace
     {
     public:
@@ -60,6 +68,16 @@ namespace ompl_manip
 
         void interpolate(const ompl::base::State *from, const ompl::base::State *to, double t,
                          ompl::base::State *state) const override;
+
+        /** \brief Joint-space distance (rad/m) for a transit or transfer, plus the object's SE3 distance (m + rad)
+            otherwise (see the class comment). */
+        double distance(const ompl::base::State *state1, const ompl::base::State *state2) const override;
+
+        /** \brief false: distance() is mode-aware, not a metric (see the class comment). */
+        bool isMetricSpace() const override
+        {
+            return false;
+        }
 
     private:
         ManipulationContext::ConstPtr context_;
@@ -107,4 +125,14 @@ namespace ompl_manip
         the attached one at the transfer's grasp. */
     std::shared_ptr<ompl::geometric::PathGeometric> toPathGeometric(const ompl::base::SpaceInformationPtr &si,
                                                                     const ManipulationPath &path);
+
+    /** \brief The inverse of toPathGeometric(), for a path on the top-level space of \e si (e.g. after OMPL's
+        PathSimplifier): each motion between consecutive states becomes part of a transit (object static at a
+        placement: PathSegment::placement) or a transfer (object held at a constant grasp: PathSegment::grasp),
+        consecutive motions of one mode form one segment, and a motion that is both (the object does not move
+        and the gripper holds it) continues the current segment. The result can be re-checked by validatePath().
+        An empty path gives an empty ManipulationPath; throws Exception naming the two states if a motion is
+        neither a transit nor a transfer, or if the path has a single state. */
+    ManipulationPath toManipulationPath(const ompl::base::SpaceInformationPtr &si,
+                                        const ompl::geometric::PathGeometric &path);
 }  // namespace ompl_manip

@@ -1,19 +1,29 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The top-level mode-aware space, its checkers, and the CG∩CP constraint spaces, on the pick_place test problem.
+// The top-level mode-aware space, its checkers, and the CG∩CP constraint spaces, on the pick_place test problem;
+// OMPL's path tools (PathSimplifier, SimpleSetup::simplifySolution, PathGeometric::interpolate) on planned paths of
+// the pick_place and regrasp test problems.
 #include <gtest/gtest.h>
 #include <ompl/base/SpaceInformation.h>
+#include <ompl/base/goals/GoalState.h>
+#include <ompl/geometric/PathSimplifier.h>
+#include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
 #include <Eigen/SVD>
 #include <cmath>
+#include <functional>
+#include <map>
 
 #include "ompl_manip/path/PathValidator.h"
+#include "ompl_manip/planners/ManipulationPlanner.h"
 #include "ompl_manip/problem/ManipulationProblem.h"
 #include "ompl_manip/spaces/CGCPSpace.h"
 #include "ompl_manip/spaces/ManipulationStateSpace.h"
+#include "ompl_manip/util/Exception.h"
 #include "test_util.h"
 
 namespace ob = ompl::base;
+namespace og = ompl::geometric;
 using namespace ompl_manip;
 
 namespace
@@ -373,4 +383,243 @@ TEST_F(ModeTest, TransitCollisionFoundByMotionValidator)
     EXPECT_LT(last.second, 1.0);
     EXPECT_TRUE(si->isValid(last.first));
     si->freeState(last.first);
+}
+
+// distance() is the joints' Euclidean distance along a transit or a transfer (interpolate()'s geodesic: the held
+// object's pose is not counted twice), and adds the object's SE3 distance for any other pair; not a metric, so
+// the space says so.
+TEST_F(ModeTest, DistanceIsTheJointDistanceInsideAMode)
+{
+    EXPECT_FALSE(space->isMetricSpace());
+    ob::ScopedState<> a(si), b(si), m(si), c(si);
+    const ManipulationProblem &pb = ctx->problem();
+    space->setAtRest(a.get(), pb.start.robot, pb.start.object);
+    space->setAtRest(b.get(), pb.goal.robot, pb.start.object);
+    EXPECT_NEAR(si->distance(a.get(), b.get()), (pb.goal.robot - pb.start.robot).norm(), 1e-12);
+
+    Eigen::VectorXd q2 = qGrasp;
+    q2[0] += 0.3;
+    q2[2] -= 0.02;
+    space->setAttached(a.get(), qGrasp, grasp);
+    space->setAttached(b.get(), q2, grasp);
+    ASSERT_EQ(space->classify(a.get(), b.get()), ManipulationStateSpace::Motion::Transfer);
+    const double d = si->distance(a.get(), b.get());
+    EXPECT_NEAR(d, (q2 - qGrasp).norm(), 1e-12);
+    for (double t : {0.25, 0.5, 0.9})
+    {
+        space->interpolate(a.get(), b.get(), t, m.get());
+        EXPECT_NEAR(si->distance(a.get(), m.get()), t * d, 1e-9) << t;
+        EXPECT_NEAR(si->distance(m.get(), b.get()), (1.0 - t) * d, 1e-9) << t;
+    }
+    EXPECT_EQ(si->distance(b.get(), a.get()), d);
+    EXPECT_EQ(si->distance(a.get(), a.get()), 0.0);
+
+    // the object at rest at the grasp's placement with the robot at its start (not holding it), vs held after the
+    // robot moved: neither mode
+    space->setAtRest(c.get(), pb.start.robot, placement);
+    ASSERT_EQ(space->classify(c.get(), b.get()), ManipulationStateSpace::Motion::Other);
+    double dt, dr;
+    poseDistance(space->objectPose(c.get()), space->objectPose(b.get()), dt, dr);
+    const double object = si->getStateSpace()->as<ob::CompoundStateSpace>()->getSubspace(1)->distance(
+        c->as<ob::CompoundState>()->components[1], b->as<ob::CompoundState>()->components[1]);
+    EXPECT_GT(object, dt);
+    EXPECT_NEAR(si->distance(c.get(), b.get()), (q2 - pb.start.robot).norm() + object, 1e-12);
+}
+
+namespace
+{
+    /** A planned solution of tests/resources/problems/<name>.yaml (its own seed), planned once per test program. */
+    struct Planned
+    {
+        std::unique_ptr<ManipulationSetup> setup;
+        std::unique_ptr<og::PathGeometric> path;
+    };
+
+    Planned &planned(const std::string &name)
+    {
+        static std::map<std::string, Planned> cache;
+        Planned &p = cache[name];
+        if (!p.setup)
+        {
+            ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+            p.setup = std::make_unique<ManipulationSetup>(
+                loadProblem(ompl_manip_test::resource("problems/" + name + ".yaml")));
+            p.setup->applyParameters();
+            if (p.setup->solve(10.0) == ob::PlannerStatus::EXACT_SOLUTION)
+                p.path = std::make_unique<og::PathGeometric>(p.setup->simpleSetup().getSolutionPath());
+        }
+        return p;
+    }
+
+    /** Transfers separated by a transit, as ManipulationPath::numRegrasps() counts them. */
+    unsigned int regrasps(const ob::SpaceInformationPtr &si, const og::PathGeometric &path)
+    {
+        return toManipulationPath(si, path).numRegrasps();
+    }
+
+    /** A path on the top-level space is a manipulation solution: OMPL's check() (validity checker and the
+        mode-aware motion validator), every motion a transit or a transfer, and, converted back to a
+        ManipulationPath, accepted by the independent validator (start and goal, continuity, placements, grasps,
+        collisions). */
+    void expectManipulationSolution(const ManipulationSetup &setup, const og::PathGeometric &path)
+    {
+        const ob::SpaceInformationPtr &si = setup.spaceInformation();
+        const auto *space = si->getStateSpace()->as<ManipulationStateSpace>();
+        ASSERT_GE(path.getStateCount(), 2u);
+        EXPECT_TRUE(path.check());
+        for (std::size_t i = 1; i < path.getStateCount(); ++i)
+            EXPECT_NE(space->classify(path.getState(i - 1), path.getState(i)), ManipulationStateSpace::Motion::Other)
+                << "states " << i - 1 << " and " << i;
+        ManipulationPath mp;
+        ASSERT_NO_THROW(mp = toManipulationPath(si, path));
+        const PathValidationReport report = validatePath(*setup.problem(), mp);
+        std::string errors;
+        for (const std::string &e : report.errors)
+            errors += e + "\n";
+        EXPECT_TRUE(report.valid) << errors;
+    }
+
+    using PathTool = std::function<void(ManipulationSetup &, og::PathGeometric &)>;
+
+    const std::map<std::string, PathTool> &pathTools()
+    {
+        static const std::map<std::string, PathTool> tools = {
+            {"reduceVertices", [](ManipulationSetup &s, og::PathGeometric &p)
+             { og::PathSimplifier(s.spaceInformation()).reduceVertices(p); }},
+            {"shortcutPath", [](ManipulationSetup &s, og::PathGeometric &p)
+             { og::PathSimplifier(s.spaceInformation()).shortcutPath(p); }},
+            {"collapseCloseVertices", [](ManipulationSetup &s, og::PathGeometric &p)
+             { og::PathSimplifier(s.spaceInformation()).collapseCloseVertices(p); }},
+            {"smoothBSpline", [](ManipulationSetup &s, og::PathGeometric &p)
+             { og::PathSimplifier(s.spaceInformation()).smoothBSpline(p); }},
+            {"smoothBSplineThenCollapse",
+             [](ManipulationSetup &s, og::PathGeometric &p)
+             {
+                 og::PathSimplifier ps(s.spaceInformation());
+                 ps.smoothBSpline(p, 3, p.length() / 100.0);
+                 ps.collapseCloseVertices(p);
+             }},
+            {"findBetterGoal",
+             [](ManipulationSetup &s, og::PathGeometric &p)
+             {
+                 og::PathSimplifier(s.spaceInformation(), s.simpleSetup().getProblemDefinition()->getGoal())
+                     .findBetterGoal(p, ob::plannerNonTerminatingCondition());
+             }},
+            {"perturbPath", [](ManipulationSetup &s, og::PathGeometric &p)
+             { og::PathSimplifier(s.spaceInformation()).perturbPath(p, 0.1); }},
+            {"simplifyMax",
+             [](ManipulationSetup &s, og::PathGeometric &p) {
+                 og::PathSimplifier(s.spaceInformation(), s.simpleSetup().getProblemDefinition()->getGoal())
+                     .simplifyMax(p);
+             }},
+            // SimpleSetup::simplifySolution() as ompl::tools::Benchmark calls it with its default Request
+            {"SimpleSetup::simplifySolution",
+             [](ManipulationSetup &s, og::PathGeometric &p)
+             {
+                 auto pdef = s.simpleSetup().getProblemDefinition();
+                 pdef->clearSolutionPaths();
+                 pdef->addSolutionPath(std::make_shared<og::PathGeometric>(p));
+                 s.simpleSetup().simplifySolution();
+                 p = s.simpleSetup().getSolutionPath();
+             }},
+            {"interpolate", [](ManipulationSetup &, og::PathGeometric &p) { p.interpolate(); }},
+            {"interpolate(500)", [](ManipulationSetup &, og::PathGeometric &p) { p.interpolate(500); }},
+        };
+        return tools;
+    }
+}  // namespace
+
+class PathToolTest : public ::testing::TestWithParam<std::tuple<std::string, std::string>>
+{
+};
+
+// Each of OMPL's path tools on a planned path: the result is still a manipulation solution (no motion crosses a
+// grasp or a release), from the same start to the same goal, no longer (lengths on the space's distance, i.e. of
+// the joint path), and with no more regrasps.
+TEST_P(PathToolTest, KeepsAValidManipulationSolutionNoLonger)
+{
+    const auto &[problem, tool] = GetParam();
+    Planned &p = planned(problem);
+    ASSERT_TRUE(p.path) << problem << " not solved";
+    const ob::SpaceInformationPtr &si = p.setup->spaceInformation();
+    og::PathGeometric path = *p.path;
+    pathTools().at(tool)(*p.setup, path);
+    expectManipulationSolution(*p.setup, path);
+    EXPECT_LE(path.length(), p.path->length() + 1e-9);
+    EXPECT_LE(regrasps(si, path), regrasps(si, *p.path));
+    EXPECT_EQ(si->distance(path.getState(0), p.path->getState(0)), 0.0);
+    EXPECT_EQ(si->distance(path.getStates().back(), p.path->getStates().back()), 0.0);
+    if (tool.rfind("interpolate", 0) == 0)
+    {
+        EXPECT_NEAR(path.length(), p.path->length(), 1e-9);  // interpolation states lie on the motions
+        EXPECT_GT(path.getStateCount(), p.path->getStateCount());
+    }
+    if (tool == "interpolate(500)")
+    {
+        EXPECT_EQ(path.getStateCount(), 500u);
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    PlannedPaths, PathToolTest,
+    ::testing::Combine(::testing::Values("pick_place", "regrasp"),
+                       ::testing::Values("reduceVertices", "shortcutPath", "collapseCloseVertices", "smoothBSpline",
+                                         "smoothBSplineThenCollapse", "findBetterGoal", "perturbPath", "simplifyMax",
+                                         "SimpleSetup::simplifySolution", "interpolate", "interpolate(500)")),
+    [](const auto &info)
+    {
+        std::string name = std::get<0>(info.param) + "_" + std::get<1>(info.param);
+        for (char &c : name)
+            if (std::isalnum(static_cast<unsigned char>(c)) == 0)
+                c = '_';
+        return name;
+    });
+
+// The planner's path and its conversion back: toManipulationPath(toPathGeometric(path)) has the same segments
+// (kinds and waypoints), so the validator sees the same solution; a motion of neither mode is reported by index.
+TEST(ToManipulationPath, InvertsToPathGeometricAndNamesAMixedMotion)
+{
+    Planned &p = planned("regrasp");
+    ASSERT_TRUE(p.path);
+    const ob::SpaceInformationPtr &si = p.setup->spaceInformation();
+    const ManipulationPath &planner = p.setup->manipulationPath();
+    const ManipulationPath back = toManipulationPath(si, *toPathGeometric(si, planner));
+    ASSERT_EQ(back.segments.size(), planner.segments.size());
+    EXPECT_GE(back.numRegrasps(), 1u);
+    for (std::size_t s = 0; s < back.segments.size(); ++s)
+    {
+        const PathSegment &a = back.segments[s], &b = planner.segments[s];
+        EXPECT_EQ(a.kind, b.kind) << s;
+        ASSERT_EQ(a.waypoints.size(), b.waypoints.size()) << s;
+        for (std::size_t i = 0; i < a.waypoints.size(); ++i)
+            EXPECT_LT((a.waypoints[i] - b.waypoints[i]).norm(), 1e-12) << s << " " << i;
+        if (a.kind == PathSegment::Kind::Transit)
+        {
+            EXPECT_EQ(a.placement.region, b.placement.region);
+            EXPECT_NEAR(a.placement.x, b.placement.x, 1e-6);
+            EXPECT_NEAR(a.placement.y, b.placement.y, 1e-6);
+        }
+        else
+        {
+            EXPECT_EQ(a.grasp.graspClass, b.grasp.graspClass);
+            EXPECT_LT((a.grasp.params - b.grasp.params).norm(), 1e-5) << s;
+        }
+    }
+    EXPECT_TRUE(validatePath(*p.setup->problem(), back).valid);
+
+    // the object jumps between the first and the last state
+    og::PathGeometric jump(si, p.path->getState(0), p.path->getStates().back());
+    try
+    {
+        toManipulationPath(si, jump);
+        FAIL() << "no exception";
+    }
+    catch (const ompl_manip::Exception &e)
+    {
+        EXPECT_NE(std::string(e.what()).find("the motion from state 0 to state 1 is neither a transit"),
+                  std::string::npos)
+            << e.what();
+    }
+    EXPECT_THROW(toManipulationPath(si, og::PathGeometric(si, p.path->getState(0))), ompl_manip::Exception);
+    EXPECT_TRUE(toManipulationPath(si, og::PathGeometric(si)).segments.empty());
 }
