@@ -56,6 +56,12 @@ foreach(mod ${OMPL_MANIP_MODULES})
   # DEFINE_SYMBOL "": no <target>_EXPORTS define (nothing uses it), so shared and static objects are the same.
   set_target_properties(${tgt} PROPERTIES EXPORT_NAME ${mod} VERSION ${PROJECT_VERSION}
     SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR} DEFINE_SYMBOL "" INSTALL_RPATH "$ORIGIN")
+  if(BUILD_SHARED_LIBS)
+    # export only ompl_manip's symbols (cmake/ompl_manipExports.map says why); every symbol resolved at link time
+    target_link_options(${tgt} PRIVATE "LINKER:--version-script=${CMAKE_CURRENT_SOURCE_DIR}/cmake/ompl_manipExports.map"
+                        "LINKER:--no-undefined")
+    set_property(TARGET ${tgt} APPEND PROPERTY LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmake/ompl_manipExports.map)
+  endif()
   list(APPEND OMPL_MANIP_MODULE_TARGETS ${tgt})
 endforeach()
 target_compile_definitions(ompl_manip_tools PRIVATE OMPL_MANIP_VERSION="${PROJECT_VERSION}")
