@@ -4,6 +4,8 @@
 #   prefix        install BUILD_DIR into WORK_DIR/prefix (the fixture of the other steps) and check its files
 #   find_package  build tests/install/outside_project with find_package(ompl_manip) and run its programs
 #   pkg_config    build tests/install/pkg_config/main.cpp with `pkg-config --cflags --libs ompl_manip` and run it
+#   benchmark     run outside_project's benchmark_example (ompl::tools::Benchmark, default Request) on
+#                 pick_place.yaml, turn its log into a database with ompl_benchmark_statistics, check it
 #   missing_dependency  find_package(ompl_manip QUIET) with FCL not findable: not found, no error
 set -euo pipefail
 step=$1; build_dir=$2; src_dir=$3; work=$4
@@ -32,6 +34,18 @@ case $step in
     cmake --build "$work/outside" -j2 >/dev/null
     "$work/outside/app"
     (cd "$work/outside" && ./plan_example "$src_dir/tests/resources/problems/pick_place.yaml")
+    ;;
+  benchmark)
+    # Debian's python3 (ompl_benchmark_statistics is Debian's) even when another python3 comes first on PATH
+    py=/usr/bin/python3; [[ -x $py ]] || py=python3
+    mkdir -p "$work/benchmark"
+    cd "$work/benchmark"  # the Request's saveConsoleOutput writes a .console file here
+    rm -f outside.log outside.db
+    "$work/outside/benchmark_example" "$src_dir/tests/resources/problems/pick_place.yaml" outside.log >/dev/null
+    head -1 outside.log
+    ompl_benchmark_statistics outside.log -d outside.db >/dev/null
+    omplv=$(sed -n 's/^OMPL \([0-9.]*\)$/\1/p' <("$prefix/bin/ompl_manip" --version))
+    "$py" "$src_dir/tests/install/check_benchmark_db.py" outside.db "$omplv" 100 Manip-LazyPRM Manip-RRTConnect
     ;;
   pkg_config)
     export PKG_CONFIG_PATH="$prefix/lib/pkgconfig"
