@@ -101,7 +101,27 @@ namespace
                                 const og::PathGeometric &path)
     {
         if (!path.check())
+        {
+            for (std::size_t i = 0; i < path.getStateCount(); ++i)
+            {
+                if (!si->isValid(path.getState(i)))
+                    return "PathGeometric::check(): state " + std::to_string(i) + " of " +
+                           std::to_string(path.getStateCount()) + " is invalid";
+                if (i > 0 && !si->checkMotion(path.getState(i - 1), path.getState(i)))
+                {
+                    using Motion = ompl_manip::ManipulationStateSpace::Motion;
+                    const Motion m = si->getStateSpace()->as<ompl_manip::ManipulationStateSpace>()->classify(
+                        path.getState(i - 1), path.getState(i));
+                    return "PathGeometric::check(): the motion from state " + std::to_string(i - 1) + " to " +
+                           std::to_string(i) + " of " + std::to_string(path.getStateCount()) + " (" +
+                           (m == Motion::Transit    ? "transit"
+                            : m == Motion::Transfer ? "transfer"
+                                                    : "neither mode") +
+                           ") is invalid";
+                }
+            }
             return "PathGeometric::check() failed";
+        }
         try
         {
             const ompl_manip::PathValidationReport report =

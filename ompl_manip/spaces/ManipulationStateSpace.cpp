@@ -3,7 +3,9 @@
 
 #include <ompl/base/SpaceInformation.h>
 
+#include <array>
 #include <cmath>
+#include <optional>
 
 #include "ompl_manip/util/Exception.h"
 
@@ -16,25 +18,86 @@ namespace ompl_manip
         using RV = ob::RealVectorStateSpace::StateType;
         using SE3 = ob::SE3StateSpace::StateType;
 
-        /** s1 -> s2 is a transit: the object is static (same pose within tolerances().sameObject) at a placement,
+        /** Gripper poses of the states s1 and s2 (end 1 and 2), each computed (forward kinematics) when first
+            asked for. */
+        class GripperPoses
+        {
+        public:
+            GripperPoses(const ManipulationStateSpace &space, const ob::State *s1, const ob::State *s2)
+                : space_(space), states_{s1, s2}
+            {
+            }
+            const Pose &operator()(int end)
+            {
+                std::optional<Pose> &g = poses_[end - 1];
+                if (!g)
+                    g = space_.context().gripperPose(space_.joints(states_[end - 1]));
+                return *g;
+            }
+
+        private:
+            const ManipulationStateSpace &space_;
+            std::array<const ob::State *, 2> states_;
+            std::array<std::optional<Pose>, 2> poses_;
+        };
+
+        /** The object stays put between two states with object poses \e o1, \e o2 and gripper poses \e g1, \e g2
+            (world frame): the object poses agree within \e tol, and so do, within tol / 2, the gripper poses
+            computed from either object pose at each end (o1 * o2^-1 * g vs g). The second test bounds what the
+            independent validator checks at a grasp or release, the gripper against the placement's object pose
+            times the grasp: a difference of the object poses turned by a lever arm can exceed it, and OMPL's
+            smoothing found such pairs (a short transfer's first state, moved by less than tol, taken for a
+            transit). Bit-equal poses (a transit's states copy the object pose) pass without the gripper poses. */
+        bool sameObjectPose(const Pose &o1, const Pose &o2, GripperPoses &gripper, double tol)
+        {
+            if (o1.matrix() == o2.matrix())
+                return true;
+            if (!samePose(o1, o2, tol))
+                return false;
+            const Pose d = o1 * o2.inverse();
+            for (int end : {1, 2})
+            {
+                const Pose g = gripper(end);
+                if (!samePose(d * g, g, 0.5 * tol))
+                    return false;
+            }
+            return true;
+        }
+
+        /** The gripper holds the object the same way at two states whose object poses in the gripper frame are
+            \e gTo1, \e gTo2: they agree within \e tol, and the relative pose gTo2 * gTo1^-1 (what the validator
+            compares at a release, the gripper against the object's rest pose times the grasp of the other end) is
+            the identity within tol / 2 either way. */
+        bool sameGrasp(const Pose &gTo1, const Pose &gTo2, double tol)
+        {
+            if (!samePose(gTo1, gTo2, tol))
+                return false;
+            const Pose d = gTo2 * gTo1.inverse();
+            return samePose(d, Pose::Identity(), 0.5 * tol) && samePose(d.inverse(), Pose::Identity(), 0.5 * tol);
+        }
+
+        /** s1 -> s2 is a transit: the object is static (sameObjectPose, tolerances().sameObject) at a placement,
             written to \e p; \e object is its pose. */
         bool transitMode(const ManipulationStateSpace &space, const ob::State *s1, const ob::State *s2, Placement &p,
                          Pose &object)
         {
             const ManipulationContext &ctx = space.context();
             object = space.objectPose(s1);
-            return samePose(object, space.objectPose(s2), ctx.tolerances().sameObject) && ctx.findPlacement(object, p);
+            GripperPoses gripper(space, s1, s2);
+            return sameObjectPose(object, space.objectPose(s2), gripper, ctx.tolerances().sameObject) &&
+                   ctx.findPlacement(object, p);
         }
 
-        /** s1 -> s2 is a transfer: the gripper holds the object at the same pose (within tolerances().sameObject),
-            a grasp of some class, written to \e g; \e gripper_T_object is the pose of the object in the gripper. */
+        /** s1 -> s2 is a transfer: the gripper holds the object the same way (sameGrasp,
+            tolerances().sameObject) at a grasp of some class, written to \e g; \e gripper_T_object is the pose of
+            the object in the gripper. */
         bool transferMode(const ManipulationStateSpace &space, const ob::State *s1, const ob::State *s2, Grasp &g,
                           Pose &gripper_T_object)
         {
             const ManipulationContext &ctx = space.context();
             gripper_T_object = ctx.gripperPose(space.joints(s1)).inverse() * space.objectPose(s1);
             const Pose g2 = ctx.gripperPose(space.joints(s2)).inverse() * space.objectPose(s2);
-            return samePose(gripper_T_object, g2, ctx.tolerances().sameObject) &&
+            return sameGrasp(gripper_T_object, g2, ctx.tolerances().sameObject) &&
                    ctx.findGrasp(gripper_T_object.inverse(), g);
         }
     }  // namespace
@@ -142,12 +205,12 @@ namespace ompl_manip
     {
         const double tol = context_->tolerances().sameObject;
         const Pose oa = objectPose(a), ob_ = objectPose(b);
-        if (samePose(oa, ob_, tol))
+        GripperPoses gripper(*this, a, b);
+        if (sameObjectPose(oa, ob_, gripper, tol))
             return Motion::Transit;
-        const Eigen::VectorXd qa = joints(a), qb = joints(b);
-        const Pose ga = context_->gripperPose(qa).inverse() * oa;
-        const Pose gb = context_->gripperPose(qb).inverse() * ob_;
-        if (samePose(ga, gb, tol))
+        const Pose ga = gripper(1).inverse() * oa;
+        const Pose gb = gripper(2).inverse() * ob_;
+        if (sameGrasp(ga, gb, tol))
         {
             if (gripper_T_object != nullptr)
                 *gripper_T_object = ga;

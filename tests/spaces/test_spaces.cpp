@@ -385,6 +385,40 @@ TEST_F(ModeTest, TransitCollisionFoundByMotionValidator)
     si->freeState(last.first);
 }
 
+// A pair whose object poses (or grasps) agree within tolerances().sameObject is one mode only if the gripper poses
+// computed from either end agree within half of it: what the independent validator compares at a grasp or a
+// release. Otherwise a held state whose object was carried less than the tolerance passed for a transit from the
+// placement (and a state whose gripper moved away from the grasp for a transfer), a mode change in mid-motion
+// that OMPL's smoothing found.
+TEST_F(ModeTest, ACarryShorterThanTheToleranceIsNoTransit)
+{
+    const double tol = ctx->tolerances().sameObject;
+    const ManipulationProblem &pb = ctx->problem();
+    ob::ScopedState<> rest(si), grasped(si), lifted(si), above(si), carried(si);
+    space->setAtRest(rest.get(), pb.start.robot, placement);  // the gripper away from the object
+    space->setAtRest(grasped.get(), qGrasp, placement);       // the gripper at the grasp
+    Eigen::VectorXd q = qGrasp;
+    q[2] += 0.75 * tol;  // wrist_slide: gripper and object 0.75 * tol higher
+    space->setAttached(lifted.get(), q, grasp);
+    ASSERT_TRUE(samePose(space->objectPose(rest.get()), space->objectPose(lifted.get()), tol));
+    EXPECT_EQ(space->classify(rest.get(), lifted.get()), ManipulationStateSpace::Motion::Other);
+    EXPECT_FALSE(si->checkMotion(rest.get(), lifted.get()));
+    EXPECT_EQ(space->classify(grasped.get(), lifted.get()), ManipulationStateSpace::Motion::Transfer);
+    EXPECT_TRUE(si->checkMotion(grasped.get(), lifted.get()));
+
+    // the gripper 0.75 * tol above the grasp, the object at rest, vs the object carried away at the grasp
+    space->setAtRest(above.get(), q, placement);
+    Eigen::VectorXd q3 = qGrasp;
+    q3[0] += 0.2;
+    space->setAttached(carried.get(), q3, grasp);
+    const Pose gAbove = ctx->gripperPose(q).inverse() * space->objectPose(above.get());
+    const Pose gCarried = ctx->gripperPose(q3).inverse() * space->objectPose(carried.get());
+    ASSERT_TRUE(samePose(gAbove, gCarried, tol));
+    EXPECT_EQ(space->classify(above.get(), carried.get()), ManipulationStateSpace::Motion::Other);
+    EXPECT_FALSE(si->checkMotion(above.get(), carried.get()));
+    EXPECT_EQ(space->classify(grasped.get(), carried.get()), ManipulationStateSpace::Motion::Transfer);
+}
+
 // distance() is the joints' Euclidean distance along a transit or a transfer (interpolate()'s geodesic: the held
 // object's pose is not counted twice), and adds the object's SE3 distance for any other pair; not a metric, so
 // the space says so.
