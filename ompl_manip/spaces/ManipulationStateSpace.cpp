@@ -50,6 +50,8 @@ namespace ompl_manip
             transit). Bit-equal poses (a transit's states copy the object pose) pass without the gripper poses. */
         bool sameObjectPose(const Pose &o1, const Pose &o2, GripperPoses &gripper, double tol)
         {
+            if (!o1.matrix().allFinite() || !o2.matrix().allFinite())
+                return false;  // samePose() takes a NaN translation for a match
             if (o1.matrix() == o2.matrix())
                 return true;
             if (!samePose(o1, o2, tol))
@@ -70,7 +72,7 @@ namespace ompl_manip
             the identity within tol / 2 either way. */
         bool sameGrasp(const Pose &gTo1, const Pose &gTo2, double tol)
         {
-            if (!samePose(gTo1, gTo2, tol))
+            if (!gTo1.matrix().allFinite() || !gTo2.matrix().allFinite() || !samePose(gTo1, gTo2, tol))
                 return false;
             const Pose d = gTo2 * gTo1.inverse();
             return samePose(d, Pose::Identity(), 0.5 * tol) && samePose(d.inverse(), Pose::Identity(), 0.5 * tol);

@@ -12,6 +12,7 @@
 #include <Eigen/SVD>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <map>
 
 #include "ompl_manip/path/PathValidator.h"
@@ -417,6 +418,31 @@ TEST_F(ModeTest, ACarryShorterThanTheToleranceIsNoTransit)
     EXPECT_EQ(space->classify(above.get(), carried.get()), ManipulationStateSpace::Motion::Other);
     EXPECT_FALSE(si->checkMotion(above.get(), carried.get()));
     EXPECT_EQ(space->classify(grasped.get(), carried.get()), ManipulationStateSpace::Motion::Transfer);
+}
+
+// A NaN in the joints or in the object pose makes a state invalid and a motion to it invalid: no exception out of
+// the checkers OMPL's planners and path tools call.
+TEST_F(ModeTest, NonFiniteStatesAreInvalid)
+{
+    const ManipulationProblem &pb = ctx->problem();
+    ob::ScopedState<> good(si), badJoints(si), badObject(si);
+    space->setAtRest(good.get(), pb.start.robot, pb.start.object);
+    ASSERT_TRUE(si->isValid(good.get()));
+    Eigen::VectorXd q = pb.start.robot;
+    q[1] = std::numeric_limits<double>::quiet_NaN();
+    space->setAtRest(badJoints.get(), q, pb.start.object);
+    space->setAtRest(badObject.get(), pb.start.robot, pb.start.object);
+    badObject->as<ob::CompoundState>()->as<ob::SE3StateSpace::StateType>(1)->setX(
+        std::numeric_limits<double>::quiet_NaN());
+    for (const ob::State *bad : {badJoints.get(), badObject.get()})
+    {
+        EXPECT_NO_THROW(EXPECT_FALSE(si->isValid(bad)));
+        EXPECT_NO_THROW(EXPECT_FALSE(si->checkMotion(good.get(), bad)));
+        EXPECT_NO_THROW(EXPECT_FALSE(si->checkMotion(bad, good.get())));
+        std::pair<ob::State *, double> last(si->allocState(), -1.0);
+        EXPECT_NO_THROW(EXPECT_FALSE(si->checkMotion(good.get(), bad, last)));
+        si->freeState(last.first);
+    }
 }
 
 // distance() is the joints' Euclidean distance along a transit or a transfer (interpolate()'s geodesic: the held
