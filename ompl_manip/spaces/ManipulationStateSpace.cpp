@@ -3,7 +3,11 @@
 
 #include <ompl/base/SpaceInformation.h>
 
+#include <array>
 #include <cmath>
+#include <optional>
+
+#include "ompl_manip/util/Exception.h"
 
 namespace ob = ompl::base;
 
@@ -13,6 +17,91 @@ namespace ompl_manip
     {
         using RV = ob::RealVectorStateSpace::StateType;
         using SE3 = ob::SE3StateSpace::StateType;
+
+        /** Gripper poses of the states s1 and s2 (end 1 and 2), each computed (forward kinematics) when first
+            asked for. */
+        class GripperPoses
+        {
+        public:
+            GripperPoses(const ManipulationStateSpace &space, const ob::State *s1, const ob::State *s2)
+                : space_(space), states_{s1, s2}
+            {
+            }
+            const Pose &operator()(int end)
+            {
+                std::optional<Pose> &g = poses_[end - 1];
+                if (!g)
+                    g = space_.context().gripperPose(space_.joints(states_[end - 1]));
+                return *g;
+            }
+
+        private:
+            const ManipulationStateSpace &space_;
+            std::array<const ob::State *, 2> states_;
+            std::array<std::optional<Pose>, 2> poses_;
+        };
+
+        /** The object stays put between two states with object poses \e o1, \e o2 and gripper poses \e g1, \e g2
+            (world frame): the object poses agree within \e tol, and so do, within tol / 2, the gripper poses
+            computed from either object pose at each end (o1 * o2^-1 * g vs g). The second test bounds what the
+            independent validator checks at a grasp or release, the gripper against the placement's object pose
+            times the grasp: a difference of the object poses turned by a lever arm can exceed it, and OMPL's
+            smoothing found such pairs (a short transfer's first state, moved by less than tol, taken for a
+            transit). Bit-equal poses (a transit's states copy the object pose) pass without the gripper poses. */
+        bool sameObjectPose(const Pose &o1, const Pose &o2, GripperPoses &gripper, double tol)
+        {
+            if (!o1.matrix().allFinite() || !o2.matrix().allFinite())
+                return false;  // samePose() takes a NaN translation for a match
+            if (o1.matrix() == o2.matrix())
+                return true;
+            if (!samePose(o1, o2, tol))
+                return false;
+            const Pose d = o1 * o2.inverse();
+            for (int end : {1, 2})
+            {
+                const Pose g = gripper(end);
+                if (!samePose(d * g, g, 0.5 * tol))
+                    return false;
+            }
+            return true;
+        }
+
+        /** The gripper holds the object the same way at two states whose object poses in the gripper frame are
+            \e gTo1, \e gTo2: they agree within \e tol, and the relative pose gTo2 * gTo1^-1 (what the validator
+            compares at a release, the gripper against the object's rest pose times the grasp of the other end) is
+            the identity within tol / 2 either way. */
+        bool sameGrasp(const Pose &gTo1, const Pose &gTo2, double tol)
+        {
+            if (!gTo1.matrix().allFinite() || !gTo2.matrix().allFinite() || !samePose(gTo1, gTo2, tol))
+                return false;
+            const Pose d = gTo2 * gTo1.inverse();
+            return samePose(d, Pose::Identity(), 0.5 * tol) && samePose(d.inverse(), Pose::Identity(), 0.5 * tol);
+        }
+
+        /** s1 -> s2 is a transit: the object is static (sameObjectPose, tolerances().sameObject) at a placement,
+            written to \e p; \e object is its pose. */
+        bool transitMode(const ManipulationStateSpace &space, const ob::State *s1, const ob::State *s2, Placement &p,
+                         Pose &object)
+        {
+            const ManipulationContext &ctx = space.context();
+            object = space.objectPose(s1);
+            GripperPoses gripper(space, s1, s2);
+            return sameObjectPose(object, space.objectPose(s2), gripper, ctx.tolerances().sameObject) &&
+                   ctx.findPlacement(object, p);
+        }
+
+        /** s1 -> s2 is a transfer: the gripper holds the object the same way (sameGrasp,
+            tolerances().sameObject) at a grasp of some class, written to \e g; \e gripper_T_object is the pose of
+            the object in the gripper. */
+        bool transferMode(const ManipulationStateSpace &space, const ob::State *s1, const ob::State *s2, Grasp &g,
+                          Pose &gripper_T_object)
+        {
+            const ManipulationContext &ctx = space.context();
+            gripper_T_object = ctx.gripperPose(space.joints(s1)).inverse() * space.objectPose(s1);
+            const Pose g2 = ctx.gripperPose(space.joints(s2)).inverse() * space.objectPose(s2);
+            return sameGrasp(gripper_T_object, g2, ctx.tolerances().sameObject) &&
+                   ctx.findGrasp(gripper_T_object.inverse(), g);
+        }
     }  // namespace
 
     ManipulationStateSpace::ManipulationStateSpace(ManipulationContext::ConstPtr context) : context_(std::move(context))
@@ -118,12 +207,12 @@ namespace ompl_manip
     {
         const double tol = context_->tolerances().sameObject;
         const Pose oa = objectPose(a), ob_ = objectPose(b);
-        if (samePose(oa, ob_, tol))
+        GripperPoses gripper(*this, a, b);
+        if (sameObjectPose(oa, ob_, gripper, tol))
             return Motion::Transit;
-        const Eigen::VectorXd qa = joints(a), qb = joints(b);
-        const Pose ga = context_->gripperPose(qa).inverse() * oa;
-        const Pose gb = context_->gripperPose(qb).inverse() * ob_;
-        if (samePose(ga, gb, tol))
+        const Pose ga = gripper(1).inverse() * oa;
+        const Pose gb = gripper(2).inverse() * ob_;
+        if (sameGrasp(ga, gb, tol))
         {
             if (gripper_T_object != nullptr)
                 *gripper_T_object = ga;
@@ -162,6 +251,16 @@ namespace ompl_manip
             setObjectPose(state, context_->gripperPose(joints(state)) * grasp);
     }
 
+    double ManipulationStateSpace::distance(const ob::State *state1, const ob::State *state2) const
+    {
+        const auto *a = state1->as<ob::CompoundState>();
+        const auto *b = state2->as<ob::CompoundState>();
+        const double joints = getSubspace(0)->distance(a->components[0], b->components[0]);
+        if (classify(state1, state2) != Motion::Other)
+            return joints;
+        return joints + getSubspace(1)->distance(a->components[1], b->components[1]);
+    }
+
     ManipulationValidityChecker::ManipulationValidityChecker(const ob::SpaceInformationPtr &si,
                                                              ManipulationContext::ConstPtr context)
         : ob::StateValidityChecker(si)
@@ -196,23 +295,19 @@ namespace ompl_manip
 
     bool ManipulationMotionValidator::motionObject(const ob::State *s1, const ob::State *s2, ObjectState &object) const
     {
-        const Eigen::VectorXd q1 = space_->joints(s1), q2 = space_->joints(s2);
-        if (!context_->withinBounds(q1) || !context_->withinBounds(q2))
+        if (!context_->withinBounds(space_->joints(s1)) || !context_->withinBounds(space_->joints(s2)))
             return false;
-        const double tol = context_->tolerances().sameObject;
-        const Pose o1 = space_->objectPose(s1), o2 = space_->objectPose(s2);
         Placement p;
-        if (samePose(o1, o2, tol) && context_->findPlacement(o1, p))
+        Grasp g;
+        Pose pose;
+        if (transitMode(*space_, s1, s2, p, pose))
         {
-            object = ObjectState::atRest(o1);
+            object = ObjectState::atRest(pose);
             return true;
         }
-        const Pose g1 = context_->gripperPose(q1).inverse() * o1;
-        const Pose g2 = context_->gripperPose(q2).inverse() * o2;
-        Grasp g;
-        if (samePose(g1, g2, tol) && context_->findGrasp(g1.inverse(), g))
+        if (transferMode(*space_, s1, s2, g, pose))
         {
-            object = ObjectState::attached(g1);
+            object = ObjectState::attached(pose);
             return true;
         }
         return false;
@@ -303,5 +398,45 @@ namespace ompl_manip
         }
         si->freeState(st);
         return pg;
+    }
+
+    ManipulationPath toManipulationPath(const ob::SpaceInformationPtr &si, const ompl::geometric::PathGeometric &path)
+    {
+        const auto *space = si->getStateSpace()->as<ManipulationStateSpace>();
+        ManipulationPath mp;
+        if (path.getStateCount() == 0)
+            return mp;
+        if (path.getStateCount() == 1)
+            throw Exception("toManipulationPath: a path of one state has no motion, so no transit or transfer");
+        for (std::size_t i = 1; i < path.getStateCount(); ++i)
+        {
+            const ob::State *s1 = path.getState(i - 1), *s2 = path.getState(i);
+            Placement p;
+            Grasp g;
+            Pose pose;
+            const bool transit = transitMode(*space, s1, s2, p, pose);
+            const bool transfer =
+                !transit || (!mp.segments.empty() && mp.segments.back().kind == PathSegment::Kind::Transfer);
+            const bool held = transfer && transferMode(*space, s1, s2, g, pose);
+            if (!transit && !held)
+                throw Exception("toManipulationPath: the motion from state " + std::to_string(i - 1) + " to state " +
+                                std::to_string(i) +
+                                " is neither a transit (object static at a placement) nor a transfer (object held "
+                                "at a constant grasp)");
+            // a motion that is both (the robot does not move the object) continues the current segment
+            const PathSegment::Kind kind = held ? PathSegment::Kind::Transfer : PathSegment::Kind::Transit;
+            const Eigen::VectorXd q1 = space->joints(s1), q2 = space->joints(s2);
+            if (mp.segments.empty() || mp.segments.back().kind != kind)
+            {
+                PathSegment seg;
+                seg.kind = kind;
+                seg.placement = p;
+                seg.grasp = g;
+                seg.waypoints.push_back(q1);
+                mp.segments.push_back(std::move(seg));
+            }
+            mp.segments.back().waypoints.push_back(q2);
+        }
+        return mp;
     }
 }  // namespace ompl_manip
