@@ -18,9 +18,18 @@ robot:
   # Required. "${OMPL_MANIP_SHARED_DATA}" expands to that environment variable (default: the build-time data
   # directory), e.g. ${OMPL_MANIP_SHARED_DATA}/robots/ur5/robots/ur_description/urdf/ur5_gripper.urdf.
   urdf: package://ompl_manip_tests/urdf/test_scara_4dof.urdf
-  srdf: test_scara_4dof.srdf       # optional: its <disable_collisions> pairs are used (found via resource_paths)
+  srdf: [test_scara_4dof.srdf]     # optional: one SRDF or a list, read in order (found via resource_paths):
+                                   # <disable_collisions>, <virtual_joint> (planar/floating base) and <group>
   base_pose: {xyz: [0, 0, 0], quat: [1, 0, 0, 0]}   # optional: pose of the robot's root link in the world
-  group:                           # required: the joints that plan
+  tools:                           # optional: bodies fixed to a link (e.g. a gripper for a robot that has none)
+    - name: camera                 # a one-link tool made of shapes (or 'urdf: FILE': its links join the robot)
+      parent: forearm              # the link it is fixed to ...
+      origin: {xyz: [0.1, 0, 0.04]}                 # ... at this pose of the tool link in the parent link frame
+      shapes:
+        - box: [0.04, 0.03, 0.03]
+  ignore_collisions: []            # optional: links whose collision geometry is dropped (e.g. safety zones)
+  joint_limits: {elbow: [-2.5, 2.5]}                # optional: new [lower, upper] of joints (planar parts: J/x ...)
+  group:                           # required: the joints that plan (or {srdf_group: NAME} from the SRDF)
     base_link: base_link           # required: the chain from base_link ...
     tip_link: gripper              # required: ... to tip_link
     extra_joints: []               # optional: URDF joints planned in addition (e.g. a mobile base), listed first
@@ -68,6 +77,15 @@ grasps:                            # required, at least one continuous grasp cla
     base: {rpy: [0, 0, 3.14159265358979]}
     params:
       - {name: along, translate: x, interval: [-0.25, 0.25]}
+  # A grasp about an axis that does not pass through the gripper frame (as around a cylinder): move to a point of
+  # the axis, rotate about it, then go out to the gripper frame by a fixed translation (an interval with
+  # lower == upper). Here the frame turns about the bar's long axis (x) and stays 0.02 m from it. (This 4-DOF
+  # robot cannot roll its hand, so only roll = 0 is reachable: the class shows the form.)
+  - name: around
+    params:
+      - {name: along, translate: x, interval: [-0.25, 0.25]}   # a point of the axis
+      - {name: roll, rotate: x, interval: [-0.6, 0.6]}         # about the axis ...
+      - {name: standoff, translate: z, interval: [0.02, 0.02]} # ... then 0.02 m out along the turned z (fixed)
 
 placements:                        # required, at least one continuous placement region
   # World pose of the object: support * Trans(x, y, clearance) * Rz(theta) * stable.
@@ -78,6 +96,8 @@ placements:                        # required, at least one continuous placement
     y: [-0.9, 1.1]
     theta: [-3.14159265358979, 3.14159265358979]   # rotation about the support's z axis, radians
     clearance: 0.002               # optional (default 0.001): the object is held this high above the surface
+    support_body: table            # optional: the scene body it rests on (default: any); the centre of the
+                                   # object's bounding box must be over it everywhere in the region
 
 start:                             # required
   robot: [-1.5, 1.2, 0.05, 0.0]    # group variables, in PlanningGroup order (extra joints, then base -> tip)

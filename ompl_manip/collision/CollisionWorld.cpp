@@ -13,6 +13,7 @@
 #include <fcl/narrowphase/distance_request.h>
 #include <fcl/narrowphase/distance_result.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -559,6 +560,20 @@ namespace ompl_manip
             return fcl::obbDisjoint<double>(R, T, ga.aabbHalf, gb.aabbHalf);
         }
 
+        const char *ownerName(Owner o)
+        {
+            switch (o)
+            {
+                case Owner::Robot:
+                    return "link";
+                case Owner::Scene:
+                    return "scene body";
+                case Owner::Object:
+                    return "object";
+            }
+            return "";
+        }
+
         /** \brief FCL test of one pair after its boxes; fills \e report on a collision. */
         bool collidePair(const WorldImpl &w, DataImpl &d, const Pair &p, CollisionReport *report)
         {
@@ -576,6 +591,8 @@ namespace ompl_manip
                 report->bodyB = w.geoms[p.b].bodyName;
                 report->geometryA = w.geoms[p.a].label;
                 report->geometryB = w.geoms[p.b].label;
+                report->kindA = ownerName(w.geoms[p.a].owner);
+                report->kindB = ownerName(w.geoms[p.b].owner);
             }
             return true;
         }
@@ -610,6 +627,63 @@ namespace ompl_manip
         clearReport(report);
         place(*group_, *impl_, data, q, object);
         return anyCollision(*impl_, data.impl(), object.mode, report);
+    }
+
+    std::vector<CollisionReport> CollisionWorld::collidingPairs(CollisionData &data,
+                                                                const Eigen::Ref<const Eigen::VectorXd> &q,
+                                                                const ObjectState &object) const
+    {
+        checkData(*impl_, data.impl());
+        checkConfig(*group_, q, "configuration");
+        checkObject(object_, object);
+        place(*group_, *impl_, data, q, object);
+        std::vector<CollisionReport> out;
+        CollisionReport report;
+        for (const Impl::Pair &p : impl_->pairs[Impl::modeIndex(object.mode)])
+            if (collidePair(*impl_, data.impl(), p, &report))
+                out.push_back(report);
+        return out;
+    }
+
+    std::vector<std::string> CollisionWorld::sceneBodiesOnSegment(const Eigen::Vector3d &a,
+                                                                  const Eigen::Vector3d &b) const
+    {
+        if (!a.allFinite() || !b.allFinite())
+            throw Exception("sceneBodiesOnSegment: a non-finite end point");
+        // A box 10 um thick along the segment: FCL checks a box against every shape and BVH.
+        const Eigen::Vector3d d = b - a;
+        const double length = std::max(d.norm(), 1e-5);
+        const fcl::Boxd rod(1e-5, 1e-5, length);
+        Pose pose = Pose::Identity();
+        pose.translation() = 0.5 * (a + b);
+        if (d.norm() > 0.0)
+            pose.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), d).toRotationMatrix();
+        fcl_tables::Solver solver;
+        fcl::CollisionRequestd request;
+        std::vector<std::string> out;
+        const Impl &w = *impl_;
+        for (std::size_t s = 0; s < w.sceneBodies.size(); ++s)
+            for (std::uint32_t i = w.sceneBodies[s].first; i < w.sceneBodies[s].second; ++i)
+            {
+                const Geom &g = w.geoms[i];
+                fcl::CollisionResultd result;
+                const bool bvh = g.fcl->getObjectType() == fcl::OT_BVH;
+                const fcl_tables::CollideFunction f =
+                    bvh ? fcl_tables::collideFunction(g.fcl->getNodeType(), fcl::GEOM_BOX)
+                        : fcl_tables::collideFunction(fcl::GEOM_BOX, g.fcl->getNodeType());
+                if (f == nullptr)
+                    throw Exception("FCL 0.7 has no collision function between a box and " + describe(g));
+                if (bvh)
+                    f(g.fcl.get(), g.origin, &rod, pose, &solver, request, result);
+                else
+                    f(&rod, pose, g.fcl.get(), g.origin, &solver, request, result);
+                if (result.isCollision())
+                {
+                    out.push_back(g.bodyName);
+                    break;
+                }
+            }
+        return out;
     }
 
     double CollisionWorld::clearance(CollisionData &data, const Eigen::Ref<const Eigen::VectorXd> &q,

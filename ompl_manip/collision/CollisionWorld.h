@@ -69,6 +69,8 @@ namespace ompl_manip
         std::string bodyA, bodyB;
         /** \brief Label of each geometry ("link 'forearm_link' collision 0", or the CollisionGeometry's label). */
         std::string geometryA, geometryB;
+        /** \brief What each side is: "link", "scene body" or "object". */
+        std::string kindA, kindB;
     };
 
     class CollisionData;
@@ -122,6 +124,17 @@ namespace ompl_manip
             Computes forward kinematics into data. Joint limits are not checked here. */
         bool inCollision(CollisionData &data, const Eigen::Ref<const Eigen::VectorXd> &q, const ObjectState &object,
                          CollisionReport *report = nullptr) const;
+
+        /** \brief Every checked geometry pair in collision at group configuration \e q with the object in \e object
+            (not only the first one inCollision() stops at), in checking order; empty when the state is
+            collision-free. For messages ("Invalid start") and authoring tools. */
+        std::vector<CollisionReport> collidingPairs(CollisionData &data, const Eigen::Ref<const Eigen::VectorXd> &q,
+                                                    const ObjectState &object) const;
+
+        /** \brief Names of the scene bodies whose geometry the straight segment from \e a to \e b (world frame, m)
+            touches: solid boxes, spheres, cylinders; meshes by their triangles. In scene order, each once. Used to
+            check that a placement's object rests on something. */
+        std::vector<std::string> sceneBodiesOnSegment(const Eigen::Vector3d &a, const Eigen::Vector3d &b) const;
 
         /** \brief Smallest distance (m) over all checked pairs; <= 0 when in collision (this implementation returns
             exactly 0 then; +infinity when no pair is checked). */

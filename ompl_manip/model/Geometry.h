@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <memory>
 #include <string>
 #include <vector>
@@ -75,6 +76,13 @@ namespace ompl_manip
     {
         std::vector<SceneBody> bodies;
     };
+
+    /** \brief Axis-aligned box around \e g in the frame that holds it (its \e origin applied; for a cylinder the box
+        around its own bounding box). */
+    Eigen::AlignedBox3d boundingBox(const CollisionGeometry &g);
+
+    /** \brief Axis-aligned box around all geometries of \e body, in the body frame (empty box for no geometry). */
+    Eigen::AlignedBox3d boundingBox(const RigidBody &body);
 
     using RigidBodyPtr = std::shared_ptr<const RigidBody>;
     using ScenePtr = std::shared_ptr<const Scene>;

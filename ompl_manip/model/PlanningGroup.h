@@ -28,6 +28,21 @@ namespace ompl_manip
                       const Pose &rootPose = Pose::Identity(), const Pose &tipOffset = Pose::Identity(),
                       const std::vector<std::string> &gripperLinks = {});
 
+        /** \brief The chain and extra joints that make a PlanningGroup of an SRDF group's variables. */
+        struct Chain
+        {
+            std::string baseLink, tipLink;
+            /** \brief Elementary joint names, in the model's joint order. */
+            std::vector<std::string> extraJoints;
+        };
+        /** \brief The planning group of SRDF group \e group (RobotModel::srdfGroupJoints(), as MoveIt reads it):
+            its tip is \e tipLink, or when empty the tip link of the group's last <chain> (or of a subgroup's); the
+            chain runs up from the tip through the group's joints (and joints without a variable) to the first joint
+            with a variable outside the group, or to the root; every other variable of the group is an extra joint.
+            So a group made of a planar virtual joint and an arm chain plans x, y, theta, then the arm. Throws
+            Exception for an unknown group or a group without a chain when \e tipLink is empty. */
+        static Chain srdfGroupChain(const RobotModel &model, const std::string &group, const std::string &tipLink = "");
+
         const RobotModel &model() const
         {
             return *model_;
@@ -101,6 +116,10 @@ namespace ompl_manip
         void checkConfiguration(const Eigen::VectorXd &q, const std::string &what, double tolerance = 1e-9) const;
 
     private:
+        void addVariables(const std::vector<std::string> &extraJoints);
+        void setFixedConfiguration(Eigen::VectorXd fixedConfiguration);
+        void setGripperLinks(const std::vector<std::string> &gripperLinks);
+
         RobotModel::ConstPtr model_;
         std::vector<int> variables_;
         Eigen::VectorXd lower_, upper_;

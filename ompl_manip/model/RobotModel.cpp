@@ -3,6 +3,7 @@
 
 #include <tinyxml2.h>
 
+#include <algorithm>
 #include <cmath>
 #include <deque>
 #include <filesystem>
@@ -10,6 +11,7 @@
 #include <map>
 #include <sstream>
 
+#include "ompl_manip/model/Format.h"
 #include "ompl_manip/model/UrdfReader.h"
 #include "ompl_manip/util/Exception.h"
 
@@ -34,9 +36,7 @@ namespace
 
     std::string num(double v)
     {
-        std::ostringstream os;
-        os << v;
-        return os.str();
+        return ompl_manip::formatNumber(v, 6);
     }
 
     /** \brief Two unit vectors u, v with (u, v, n) right-handed and orthonormal: u is the coordinate axis least
@@ -246,35 +246,198 @@ namespace
         }
     };
 
-    void applySrdf(ompl_manip::RobotModel &model, const std::string &srdfPath)
+    std::vector<std::string> linkNames(const ompl_manip::detail::UrdfInfo &info)
     {
-        const std::string text = ompl_manip::detail::readTextFile(srdfPath, "SRDF");
-        tinyxml2::XMLDocument doc;
-        ompl_manip::detail::parseXml(doc, text, srdfPath);
-        const tinyxml2::XMLElement *robot = doc.RootElement();
-        if (robot == nullptr || std::string(robot->Name()) != "robot")
-            throw InputError(srdfPath, "", "expected root element <robot>", robot != nullptr ? robot->GetLineNum() : 0);
-        for (const tinyxml2::XMLElement *d = robot->FirstChildElement("disable_collisions"); d != nullptr;
-             d = d->NextSiblingElement("disable_collisions"))
+        std::vector<std::string> names;
+        for (const auto &l : info.links)
+            names.push_back(l.name);
+        return names;
+    }
+
+    bool hasLink(const ompl_manip::detail::UrdfInfo &info, const std::string &name)
+    {
+        for (const auto &l : info.links)
+            if (l.name == name)
+                return true;
+        return false;
+    }
+
+    bool hasJoint(const ompl_manip::detail::UrdfInfo &info, const std::string &name)
+    {
+        for (const auto &j : info.joints)
+            if (j.name == name)
+                return true;
+        return false;
+    }
+
+    /** \brief An SRDF <virtual_joint>: its parent frame becomes the root link, joined to the old root. */
+    void addVirtualJoint(ompl_manip::detail::UrdfInfo &info, const ompl_manip::SrdfVirtualJoint &vj,
+                         const std::string &srdf)
+    {
+        const std::string key = "virtual_joint '" + vj.name + "'";
+        if (vj.childLink != info.rootLink)
+            throw InputError(srdf, key + " child_link",
+                             "expected the root link '" + info.rootLink + "' of robot '" + info.robotName + "', got '" +
+                                 vj.childLink + "'",
+                             vj.line);
+        if (hasLink(info, vj.parentFrame))
+            throw InputError(srdf, key + " parent_frame",
+                             "'" + vj.parentFrame + "' is a link of robot '" + info.robotName +
+                                 "'; the parent frame of a virtual joint is outside the robot (e.g. world)",
+                             vj.line);
+        if (hasJoint(info, vj.name))
+            throw InputError(srdf, key, "robot '" + info.robotName + "' already has a joint named '" + vj.name + "'",
+                             vj.line);
+        ompl_manip::detail::UrdfJointInfo j;
+        j.name = vj.name;
+        j.type = vj.type;
+        j.parent = vj.parentFrame;
+        j.child = vj.childLink;
+        j.axis = vj.type == "planar" ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitX();
+        j.line = vj.line;
+        info.joints.insert(info.joints.begin(), j);
+        ompl_manip::detail::UrdfLinkInfo root;
+        root.name = vj.parentFrame;
+        info.links.insert(info.links.begin(), root);
+        info.rootLink = vj.parentFrame;
+    }
+
+    /** \brief Adds the links and joints of \e tool to \e info, its (root) link fixed to its parent link. */
+    void attachTool(ompl_manip::detail::UrdfInfo &info, const ompl_manip::AttachedTool &tool, const std::string &file,
+                    const ompl_manip::ResourceResolver &resolver)
+    {
+        const std::string key = tool.key.empty() ? "tool '" + tool.name + "'" : tool.key;
+        if (tool.name.empty())
+            throw InputError(file, key, "a tool needs a name");
+        if (!hasLink(info, tool.parentLink))
+            throw InputError(file, key + ".parent",
+                             "robot '" + info.robotName + "' has no link '" + tool.parentLink +
+                                 "' (links: " + ompl_manip::joinNames(linkNames(info)) + ")");
+        if (!tool.origin.matrix().allFinite())
+            throw InputError(file, key + ".origin", "expected a finite pose");
+        ompl_manip::detail::UrdfInfo part;
+        if (!tool.urdf.empty())
         {
-            int idx[2];
-            const char *attrs[2] = {"link1", "link2"};
-            for (int k = 0; k < 2; ++k)
-            {
-                const char *name = d->Attribute(attrs[k]);
-                if (name == nullptr)
-                    throw InputError(srdfPath, std::string("disable_collisions ") + attrs[k], "missing attribute",
-                                     d->GetLineNum());
-                idx[k] = model.findLink(name);
-                if (idx[k] < 0)
-                    throw InputError(srdfPath, std::string("disable_collisions ") + attrs[k],
-                                     std::string("unknown link '") + name + "' (robot '" + model.name() +
-                                         "' has: " + listNames(model.links()) + ")",
-                                     d->GetLineNum());
-            }
-            if (idx[0] != idx[1])
-                model.disableCollision(idx[0], idx[1]);
+            const std::string xml = ompl_manip::detail::readTextFile(tool.urdf, "URDF");
+            std::error_code ec;
+            const fs::path abs = fs::absolute(tool.urdf, ec);
+            part = ompl_manip::detail::readUrdf(xml, tool.urdf, (ec ? fs::path(tool.urdf) : abs).parent_path().string(),
+                                                resolver);
         }
+        else
+        {
+            if (tool.geometry.empty())
+                throw InputError(file, key, "tool '" + tool.name + "' has no geometry and no URDF");
+            ompl_manip::detail::UrdfLinkInfo link;
+            link.name = tool.name;
+            link.collisions = tool.geometry;
+            part.links.push_back(link);
+            part.rootLink = tool.name;
+        }
+        ompl_manip::detail::UrdfJointInfo mount;
+        mount.name = tool.name + "_mount";
+        mount.type = "fixed";
+        mount.parent = tool.parentLink;
+        mount.child = part.rootLink;
+        mount.origin = tool.origin;
+        part.joints.insert(part.joints.begin(), mount);
+        for (const auto &l : part.links)
+            if (hasLink(info, l.name))
+                throw InputError(file, key,
+                                 "tool link '" + l.name + "' has the name of a link of robot '" + info.robotName + "'");
+        for (const auto &j : part.joints)
+            if (hasJoint(info, j.name))
+                throw InputError(
+                    file, key, "tool joint '" + j.name + "' has the name of a joint of robot '" + info.robotName + "'");
+        info.links.insert(info.links.end(), part.links.begin(), part.links.end());
+        info.joints.insert(info.joints.end(), part.joints.begin(), part.joints.end());
+    }
+
+    void ignoreCollisions(ompl_manip::detail::UrdfInfo &info, const std::string &link, const std::string &key,
+                          const std::string &file)
+    {
+        for (auto &l : info.links)
+            if (l.name == link)
+            {
+                l.collisions.clear();
+                return;
+            }
+        throw InputError(file, key.empty() ? "ignored collision link" : key,
+                         "robot '" + info.robotName + "' has no link '" + link +
+                             "' (links: " + ompl_manip::joinNames(linkNames(info)) + ")");
+    }
+
+    /** \brief Replaces the bounds of the variable of joint \e o.joint. */
+    void overrideLimits(TreeBuilder &b, const ompl_manip::JointLimitsOverride &o, const std::string &file)
+    {
+        const std::string key = o.key.empty() ? "joint limits '" + o.joint + "'" : o.key;
+        if (!std::isfinite(o.lower) || !std::isfinite(o.upper) || o.lower > o.upper)
+            throw InputError(
+                file, key,
+                "expected finite [lower, upper] with lower <= upper, got [" + num(o.lower) + ", " + num(o.upper) + "]");
+        for (Variable &v : b.variables)
+            if (v.name == o.joint)
+            {
+                v.lower = o.lower;
+                v.upper = o.upper;
+                v.bounded = true;
+                return;
+            }
+        std::vector<std::string> parts, all;
+        for (const Joint &j : b.joints)
+        {
+            if (j.urdfName == o.joint && j.variable >= 0)
+                parts.push_back(j.name);
+            if (j.name == o.joint)
+                throw InputError(file, key,
+                                 "joint '" + o.joint + "' has no degree of freedom of its own (fixed or mimic)");
+            if (j.variable >= 0)
+                all.push_back(j.name);
+        }
+        if (!parts.empty())
+            throw InputError(file, key,
+                             "joint '" + o.joint + "' has several degrees of freedom (" + ompl_manip::joinNames(parts) +
+                                 "): give the limits of each by name");
+        throw InputError(file, key,
+                         "robot '" + b.info.robotName + "' has no joint '" + o.joint +
+                             "' (joints with a degree of freedom: " + ompl_manip::joinNames(all) + ")");
+    }
+
+    ompl_manip::RobotModel::ConstPtr build(ompl_manip::detail::UrdfInfo info, const std::string &sourceName,
+                                           const ompl_manip::ResourceResolver &resolver,
+                                           const ompl_manip::RobotModelOptions &options)
+    {
+        std::vector<ompl_manip::SrdfInfo> srdfs;
+        for (const std::string &f : options.srdfFiles)
+            srdfs.push_back(ompl_manip::readSrdfFile(f));
+        for (const auto &srdf : srdfs)
+            for (const auto &vj : srdf.virtualJoints)
+                addVirtualJoint(info, vj, srdf.file);
+        for (const auto &tool : options.tools)
+            attachTool(info, tool, options.sourceFile, resolver);
+        for (const auto &[link, key] : options.ignoredCollisionLinks)
+            ignoreCollisions(info, link, key, options.sourceFile);
+        ompl_manip::detail::checkTree(info, sourceName);
+
+        TreeBuilder b(info, sourceName);
+        const int root = b.addLink(info.rootLink, -1, false);
+        b.expand(root);
+        b.resolveMimics();
+        for (const auto &o : options.jointLimits)
+            overrideLimits(b, o, options.sourceFile);
+        auto model = std::make_shared<ompl_manip::RobotModel>(info.robotName, std::move(b.links), std::move(b.joints),
+                                                              std::move(b.variables), sourceName);
+        for (const auto &srdf : srdfs)
+            model->applySrdf(srdf);
+        model->checkSrdfSubgroups();
+        return model;
+    }
+
+    std::string parentDir(const std::string &path)
+    {
+        std::error_code ec;
+        const fs::path abs = fs::absolute(path, ec);
+        return (ec ? fs::path(path) : abs).parent_path().string();
     }
 }  // namespace
 
@@ -286,10 +449,17 @@ ompl_manip::RobotModel::RobotModel(std::string name, std::vector<Link> links, st
     , variables_(std::move(variables))
     , sourceFile_(std::move(sourceFile))
 {
+    checkLinks();
+    checkJoints();
+    checkVariables();
+    computeAdjacency();
+}
+
+void ompl_manip::RobotModel::checkLinks() const
+{
     const std::string who = "robot '" + name_ + "': ";
     const int nl = static_cast<int>(links_.size());
     const int nj = static_cast<int>(joints_.size());
-    const int nv = static_cast<int>(variables_.size());
     if (nl == 0)
         throw Exception(who + "has no link");
     if (links_[0].parentJoint != -1)
@@ -313,7 +483,15 @@ ompl_manip::RobotModel::RobotModel(std::string name, std::vector<Link> links, st
                 throw Exception(who + "link '" + link.name + "' has a mesh shape without a mesh");
         }
     }
-    names.clear();
+}
+
+void ompl_manip::RobotModel::checkJoints() const
+{
+    const std::string who = "robot '" + name_ + "': ";
+    const int nl = static_cast<int>(links_.size());
+    const int nj = static_cast<int>(joints_.size());
+    const int nv = static_cast<int>(variables_.size());
+    std::map<std::string, int> names;
     for (int j = 0; j < nj; ++j)
     {
         const Joint &joint = joints_[j];
@@ -332,20 +510,25 @@ ompl_manip::RobotModel::RobotModel(std::string name, std::vector<Link> links, st
             throw Exception(jw + "has a non-unit axis");
         if (joint.type == Joint::Type::Fixed && (joint.variable != -1 || joint.mimicVariable != -1))
             throw Exception(jw + "is fixed but has a variable");
-        if (joint.type != Joint::Type::Fixed)
-        {
-            const bool mimic = joint.mimicVariable >= 0;
-            if (mimic == (joint.variable >= 0))
-                throw Exception(jw + "must have either a variable or a mimicked variable");
-            if (joint.variable >= nv || joint.mimicVariable >= nv)
-                throw Exception(jw + "has an invalid variable index");
-            if (joint.variable >= 0 && variables_[joint.variable].joint != j)
-                throw Exception(jw + "and its variable disagree");
-            if (!std::isfinite(joint.mimicMultiplier) || !std::isfinite(joint.mimicOffset))
-                throw Exception(jw + "has a non-finite mimic multiplier or offset");
-        }
+        if (joint.type == Joint::Type::Fixed)
+            continue;
+        const bool mimic = joint.mimicVariable >= 0;
+        if (mimic == (joint.variable >= 0))
+            throw Exception(jw + "must have either a variable or a mimicked variable");
+        if (joint.variable >= nv || joint.mimicVariable >= nv)
+            throw Exception(jw + "has an invalid variable index");
+        if (joint.variable >= 0 && variables_[joint.variable].joint != j)
+            throw Exception(jw + "and its variable disagree");
+        if (!std::isfinite(joint.mimicMultiplier) || !std::isfinite(joint.mimicOffset))
+            throw Exception(jw + "has a non-finite mimic multiplier or offset");
     }
-    for (int v = 0; v < nv; ++v)
+}
+
+void ompl_manip::RobotModel::checkVariables() const
+{
+    const std::string who = "robot '" + name_ + "': ";
+    const int nj = static_cast<int>(joints_.size());
+    for (int v = 0; v < static_cast<int>(variables_.size()); ++v)
     {
         const Variable &var = variables_[v];
         const std::string vw = who + "variable '" + var.name + "' ";
@@ -356,8 +539,12 @@ ompl_manip::RobotModel::RobotModel(std::string name, std::vector<Link> links, st
         if (var.lower > var.upper)
             throw Exception(vw + "has lower bound " + num(var.lower) + " > upper bound " + num(var.upper));
     }
+}
 
-    // Adjacency: links joined by one joint, seen through links without geometry (MoveIt's rule).
+void ompl_manip::RobotModel::computeAdjacency()
+{
+    // Links joined by one joint, seen through links without geometry (MoveIt's rule).
+    const int nl = static_cast<int>(links_.size());
     for (int a = 0; a < nl; ++a)
     {
         if (links_[a].collisions.empty())
@@ -392,10 +579,18 @@ ompl_manip::RobotModel::ConstPtr ompl_manip::RobotModel::loadUrdfFile(const std:
                                                                       const ResourceResolver &resolver,
                                                                       const std::string &srdfPath)
 {
+    RobotModelOptions options;
+    if (!srdfPath.empty())
+        options.srdfFiles.push_back(srdfPath);
+    return load(urdfPath, resolver, options);
+}
+
+ompl_manip::RobotModel::ConstPtr ompl_manip::RobotModel::load(const std::string &urdfPath,
+                                                              const ResourceResolver &resolver,
+                                                              const RobotModelOptions &options)
+{
     const std::string xml = detail::readTextFile(urdfPath, "URDF");
-    std::error_code ec;
-    const fs::path abs = fs::absolute(urdfPath, ec);
-    return loadUrdfString(xml, urdfPath, (ec ? fs::path(urdfPath) : abs).parent_path().string(), resolver, srdfPath);
+    return build(detail::readUrdf(xml, urdfPath, parentDir(urdfPath), resolver), urdfPath, resolver, options);
 }
 
 ompl_manip::RobotModel::ConstPtr ompl_manip::RobotModel::loadUrdfString(const std::string &xml,
@@ -404,16 +599,127 @@ ompl_manip::RobotModel::ConstPtr ompl_manip::RobotModel::loadUrdfString(const st
                                                                         const ResourceResolver &resolver,
                                                                         const std::string &srdfPath)
 {
-    const detail::UrdfInfo info = detail::readUrdf(xml, sourceName, baseDir, resolver);
-    TreeBuilder b(info, sourceName);
-    const int root = b.addLink(info.rootLink, -1, false);
-    b.expand(root);
-    b.resolveMimics();
-    auto model = std::make_shared<RobotModel>(info.robotName, std::move(b.links), std::move(b.joints),
-                                              std::move(b.variables), sourceName);
+    RobotModelOptions options;
     if (!srdfPath.empty())
-        applySrdf(*model, srdfPath);
-    return model;
+        options.srdfFiles.push_back(srdfPath);
+    return build(detail::readUrdf(xml, sourceName, baseDir, resolver), sourceName, resolver, options);
+}
+
+void ompl_manip::RobotModel::applySrdf(const SrdfInfo &srdf)
+{
+    auto linkOf = [&](const std::string &name, const std::string &key, int line)
+    {
+        const int l = findLink(name);
+        if (l < 0)
+            throw InputError(srdf.file, key,
+                             "unknown link '" + name + "' (robot '" + name_ + "' has: " + listNames(links_) + ")",
+                             line);
+        return l;
+    };
+    for (const SrdfDisabledPair &d : srdf.disabledPairs)
+    {
+        const int a = linkOf(d.link1, "disable_collisions link1", d.line);
+        const int b = linkOf(d.link2, "disable_collisions link2", d.line);
+        if (a != b)
+            disableCollision(a, b);
+    }
+    for (const SrdfGroup &g : srdf.groups)
+    {
+        const std::string key = "group '" + g.name + "'";
+        for (const SrdfGroup &other : srdfGroups_)
+            if (other.name == g.name)
+                throw InputError(srdf.file, key, "duplicate group name (also in " + other.file + ")", g.line);
+        for (const auto &[base, tip] : g.chains)
+        {
+            const int b = linkOf(base, key + " <chain> base_link", g.line);
+            const int t = linkOf(tip, key + " <chain> tip_link", g.line);
+            if (!isDescendant(t, b))
+                throw InputError(srdf.file, key + " <chain>",
+                                 "base link '" + base + "' is not an ancestor of tip link '" + tip + "'", g.line);
+        }
+        for (const std::string &j : g.joints)
+            if (findJoint(j) < 0)
+                throw InputError(srdf.file, key + " <joint>",
+                                 "unknown joint '" + j + "' (robot '" + name_ + "' has: " + listNames(joints_) + ")",
+                                 g.line);
+        for (const std::string &l : g.links)
+            linkOf(l, key + " <link>", g.line);
+        srdfGroups_.push_back(g);
+    }
+}
+
+void ompl_manip::RobotModel::checkSrdfSubgroups() const
+{
+    std::vector<bool> in(joints_.size(), false);
+    for (const SrdfGroup &g : srdfGroups_)
+    {
+        std::vector<std::string> visiting;
+        addGroupJoints(g, in, visiting);
+    }
+}
+
+void ompl_manip::RobotModel::addGroupJoints(const SrdfGroup &group, std::vector<bool> &in,
+                                            std::vector<std::string> &visiting) const
+{
+    const std::string key = "group '" + group.name + "'";
+    if (std::find(visiting.begin(), visiting.end(), group.name) != visiting.end())
+        throw InputError(group.file, key + " <group>",
+                         "groups include each other in a cycle: " + joinNames(visiting) + ", " + group.name,
+                         group.line);
+    visiting.push_back(group.name);
+    auto addUrdfJoint = [&](int j)
+    {
+        for (int k : jointsOfUrdfJoint(joints_[j].urdfName))
+            in[k] = true;
+    };
+    for (const std::string &j : group.joints)
+        addUrdfJoint(findJoint(j));
+    for (const std::string &l : group.links)
+    {
+        const int link = findLink(l);
+        if (links_[link].parentJoint >= 0)
+            addUrdfJoint(links_[link].parentJoint);
+    }
+    for (const auto &[base, tip] : group.chains)
+        for (int l = findLink(tip), b = findLink(base); l != b; l = joints_[links_[l].parentJoint].parentLink)
+            in[links_[l].parentJoint] = true;
+    for (const std::string &sub : group.subgroups)
+    {
+        const SrdfGroup *found = nullptr;
+        std::vector<std::string> names;
+        for (const SrdfGroup &g : srdfGroups_)
+        {
+            names.push_back(g.name);
+            if (g.name == sub)
+                found = &g;
+        }
+        if (found == nullptr)
+            throw InputError(group.file, key + " <group>",
+                             "unknown group '" + sub + "' (groups: " + joinNames(names) + ")", group.line);
+        addGroupJoints(*found, in, visiting);
+    }
+    visiting.pop_back();
+}
+
+std::vector<int> ompl_manip::RobotModel::srdfGroupJoints(const std::string &name) const
+{
+    std::vector<std::string> names;
+    for (const SrdfGroup &g : srdfGroups_)
+    {
+        names.push_back(g.name);
+        if (g.name != name)
+            continue;
+        std::vector<bool> in(joints_.size(), false);
+        std::vector<std::string> visiting;
+        addGroupJoints(g, in, visiting);
+        std::vector<int> r;
+        for (std::size_t j = 0; j < in.size(); ++j)
+            if (in[j])
+                r.push_back(static_cast<int>(j));
+        return r;
+    }
+    throw Exception("robot '" + name_ + "' has no SRDF group '" + name +
+                    "' (groups: " + (names.empty() ? std::string("none") : joinNames(names)) + ")");
 }
 
 int ompl_manip::RobotModel::findLink(const std::string &name) const

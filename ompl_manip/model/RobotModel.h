@@ -9,6 +9,7 @@
 
 #include "ompl_manip/model/Geometry.h"
 #include "ompl_manip/model/ResourceResolver.h"
+#include "ompl_manip/model/Srdf.h"
 
 namespace ompl_manip
 {
@@ -75,6 +76,51 @@ namespace ompl_manip
         bool bounded{true};
     };
 
+    /** \brief A tool body fixed to a link of the robot (a suction cup, a parallel gripper made of boxes), for a robot
+        whose URDF has none. Its links become robot links (forward kinematics, collision, gripper links). */
+    struct AttachedTool
+    {
+        /** \brief A geometry tool is one link named \e name; a URDF tool keeps the names of its links. Either way the
+            tool's (root) link hangs from \e parentLink by a fixed joint named "NAME_mount". */
+        std::string name;
+        std::string parentLink;
+        /** \brief Pose of the tool's (root) link frame in the \e parentLink frame. */
+        Pose origin{Pose::Identity()};
+        /** \brief The tool's geometry in its link frame (a one-link tool); empty when \e urdf is given. */
+        std::vector<CollisionGeometry> geometry;
+        /** \brief Or a URDF file: its links and joints join the robot (meshes resolved as for the robot). */
+        std::string urdf;
+        /** \brief Where the tool was given (e.g. "robot.tools[0]"), the key of error messages. */
+        std::string key;
+    };
+
+    /** \brief New limits [lower, upper] (rad or m) of a joint's variable, replacing the URDF's (or bounding an
+        unbounded one: a continuous joint, a part "J/x" of a planar or floating joint). */
+    struct JointLimitsOverride
+    {
+        /** \brief Name of a joint with one variable (for planar/floating joints the part, e.g. "base/x"). */
+        std::string joint;
+        double lower{0.0};
+        double upper{0.0};
+        /** \brief Where it was given (e.g. "robot.joint_limits.base_x"), the key of error messages. */
+        std::string key;
+    };
+
+    /** \brief What RobotModel::load() applies to a URDF, in this order: the SRDFs' virtual joints, the tools, the
+        ignored collision geometry, the joint limits, then the SRDFs' disabled pairs and groups. */
+    struct RobotModelOptions
+    {
+        /** \brief SRDF files, read in order (virtual joints, groups, disabled collision pairs). */
+        std::vector<std::string> srdfFiles;
+        std::vector<AttachedTool> tools;
+        /** \brief Links whose collision geometry is dropped (e.g. safety-zone volumes of a vendor URDF); each pair of
+            a link name and the key it was given at. */
+        std::vector<std::pair<std::string, std::string>> ignoredCollisionLinks;
+        std::vector<JointLimitsOverride> jointLimits;
+        /** \brief The file these options come from (e.g. the problem YAML), named in their error messages. */
+        std::string sourceFile;
+    };
+
     /** \brief Immutable kinematic tree with collision geometry, loaded from URDF (+ optional SRDF).
         Joints are stored in topological order: a joint's parent link's own parent joint has a smaller index.
         Link 0 is the root. Shared between threads; per-thread buffers live in KinematicsData. */
@@ -98,6 +144,14 @@ namespace ompl_manip
             missing meshes, NaN values or invalid limits. */
         static ConstPtr loadUrdfFile(const std::string &urdfPath, const ResourceResolver &resolver = ResourceResolver(),
                                      const std::string &srdfPath = "");
+        /** \brief Loads \e urdfPath as loadUrdfFile() does and applies \e options (RobotModelOptions). An SRDF
+            <virtual_joint> (as MoveIt reads it: \e child_link must be the URDF's root link) adds its parent_frame as
+            the new root link and the joint between: planar joints give "NAME/x", "NAME/y" (unbounded, sampled in
+            [-10, 10] m) and "NAME/theta" (continuous), floating joints as described at Joint. Errors in an option
+            throw InputError naming options.sourceFile and the option's key ("robot.tools[0].parent: robot 'iiwa' has
+            no link 'flange' (links: ...)"); errors inside a URDF or SRDF name that file. */
+        static ConstPtr load(const std::string &urdfPath, const ResourceResolver &resolver,
+                             const RobotModelOptions &options);
         /** \brief Same from a string; \e sourceName is used in messages and \e baseDir to resolve relative URIs. */
         static ConstPtr loadUrdfString(const std::string &xml, const std::string &sourceName,
                                        const std::string &baseDir,
@@ -157,12 +211,36 @@ namespace ompl_manip
         /** \brief Adds an SRDF-style disabled pair (used by the loader). */
         void disableCollision(int a, int b);
 
+        /** \brief The SRDF <group>s read, in order. */
+        const std::vector<SrdfGroup> &srdfGroups() const
+        {
+            return srdfGroups_;
+        }
+        /** \brief Indices of the elementary joints of SRDF group \e name, as MoveIt reads a group: a <joint> member
+            (a URDF or virtual joint name) and the parent joint of a <link> member are in it with every elementary
+            joint of the same URDF joint; a <chain> adds the joints from its base link down to its tip link; a
+            <group> member adds that group's joints. Sorted, without duplicates; fixed joints included. Throws
+            Exception "robot 'ur5' has no SRDF group 'X' (groups: ...)". */
+        std::vector<int> srdfGroupJoints(const std::string &name) const;
+        /** \brief Reads the disabled pairs and the groups of \e srdf (used by the loader); throws InputError naming the
+            SRDF file, the element and its line for an unknown link or joint, a chain whose base is not an ancestor of
+            its tip, or a duplicate group name. Subgroups are checked by checkSrdfSubgroups(). */
+        void applySrdf(const SrdfInfo &srdf);
+        /** \brief Throws InputError when a group names an unknown subgroup or groups include each other in a cycle. */
+        void checkSrdfSubgroups() const;
+
         /** \brief All zeros, clamped into bounds. */
         Eigen::VectorXd defaultConfiguration() const;
         /** \brief True if link \e descendant is \e ancestor or lies below it in the tree. */
         bool isDescendant(int descendant, int ancestor) const;
 
     private:
+        void checkLinks() const;
+        void checkJoints() const;
+        void checkVariables() const;
+        void computeAdjacency();
+        void addGroupJoints(const SrdfGroup &group, std::vector<bool> &in, std::vector<std::string> &visiting) const;
+
         std::string name_;
         std::vector<Link> links_;
         std::vector<Joint> joints_;
@@ -170,5 +248,6 @@ namespace ompl_manip
         std::string sourceFile_;
         std::set<std::pair<int, int>> disabled_;
         std::set<std::pair<int, int>> adjacent_;
+        std::vector<SrdfGroup> srdfGroups_;
     };
 }  // namespace ompl_manip

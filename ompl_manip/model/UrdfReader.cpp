@@ -5,12 +5,14 @@
 #include <tinyxml2.h>
 #include <urdf_parser/urdf_parser.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <mutex>
+#include <set>
 #include <sstream>
 
 #include "ompl_manip/model/MeshLoader.h"
@@ -264,6 +266,188 @@ std::string ompl_manip::detail::readTextFile(const std::string &path, const std:
     return ss.str();
 }
 
+namespace
+{
+    using ompl_manip::CollisionGeometry;
+    using ompl_manip::detail::UrdfInfo;
+    using ompl_manip::detail::UrdfJointInfo;
+    using ompl_manip::detail::UrdfLinkInfo;
+
+    /** \brief One <collision> element's geometry (a mesh loaded through \e res). */
+    CollisionGeometry readCollision(const urdf::Collision &c, const std::string &key, const std::string &sourceName,
+                                    int line, const ompl_manip::ResourceResolver &res, const std::string &referring)
+    {
+        CollisionGeometry g;
+        g.origin = toPose(c.origin);
+        switch (c.geometry->type)
+        {
+            case urdf::Geometry::BOX:
+            {
+                const auto *b = static_cast<const urdf::Box *>(c.geometry.get());
+                g.shape = ompl_manip::Shape::box(Eigen::Vector3d(b->dim.x, b->dim.y, b->dim.z));
+                break;
+            }
+            case urdf::Geometry::SPHERE:
+                g.shape = ompl_manip::Shape::sphere(static_cast<const urdf::Sphere *>(c.geometry.get())->radius);
+                break;
+            case urdf::Geometry::CYLINDER:
+            {
+                const auto *cy = static_cast<const urdf::Cylinder *>(c.geometry.get());
+                g.shape = ompl_manip::Shape::cylinder(cy->radius, cy->length);
+                break;
+            }
+            case urdf::Geometry::MESH:
+            {
+                const auto *m = static_cast<const urdf::Mesh *>(c.geometry.get());
+                std::string path;
+                try
+                {
+                    path = res.resolve(m->filename, referring);
+                }
+                catch (const InputError &e)
+                {
+                    throw InputError(sourceName, key + " <mesh>", e.message(), line);
+                }
+                try
+                {
+                    g.shape = ompl_manip::Shape::fromMesh(
+                        ompl_manip::loadMesh(path, Eigen::Vector3d(m->scale.x, m->scale.y, m->scale.z)));
+                }
+                catch (const InputError &e)
+                {
+                    throw InputError(sourceName, key + " <mesh>", "mesh '" + m->filename + "': " + e.what(), line);
+                }
+                break;
+            }
+            default:
+                throw InputError(sourceName, key, "unsupported geometry type", line);
+        }
+        return g;
+    }
+
+    const char *jointTypeName(int type)
+    {
+        switch (type)
+        {
+            case urdf::Joint::REVOLUTE:
+                return "revolute";
+            case urdf::Joint::CONTINUOUS:
+                return "continuous";
+            case urdf::Joint::PRISMATIC:
+                return "prismatic";
+            case urdf::Joint::FIXED:
+                return "fixed";
+            case urdf::Joint::PLANAR:
+                return "planar";
+            case urdf::Joint::FLOATING:
+                return "floating";
+            default:
+                return nullptr;
+        }
+    }
+
+    UrdfJointInfo readJoint(const urdf::Joint &j, const std::string &jname, int line, const std::string &sourceName)
+    {
+        UrdfJointInfo ji;
+        ji.name = jname;
+        ji.line = line;
+        ji.parent = j.parent_link_name;
+        ji.child = j.child_link_name;
+        ji.origin = toPose(j.parent_to_joint_origin_transform);
+        const char *type = jointTypeName(j.type);
+        if (type == nullptr)
+            throw InputError(sourceName, "joint '" + jname + "'", "unknown joint type", line);
+        ji.type = type;
+        Eigen::Vector3d axis(j.axis.x, j.axis.y, j.axis.z);
+        if (ji.type == "fixed" || ji.type == "floating")
+            axis = Eigen::Vector3d::UnitX();
+        else if (axis.norm() < 1e-12)
+            throw InputError(sourceName, "joint '" + jname + "' <axis> xyz", "expected a non-zero axis", line);
+        ji.axis = axis.normalized();
+        if (j.limits)
+        {
+            ji.hasLimits = true;
+            ji.lower = j.limits->lower;
+            ji.upper = j.limits->upper;
+        }
+        if (j.mimic)
+        {
+            ji.hasMimic = true;
+            ji.mimicJoint = j.mimic->joint_name;
+            ji.mimicMultiplier = j.mimic->multiplier;
+            ji.mimicOffset = j.mimic->offset;
+        }
+        if (!ji.origin.matrix().allFinite())
+            throw InputError(sourceName, "joint '" + jname + "' <origin>", "non-finite origin", line);
+        return ji;
+    }
+}  // namespace
+
+void ompl_manip::detail::checkTree(const UrdfInfo &info, const std::string &sourceName)
+{
+    // Each link has at most one parent joint.
+    std::map<std::string, const UrdfJointInfo *> parentOf;
+    std::map<std::string, std::vector<std::string>> children;
+    for (const UrdfJointInfo &j : info.joints)
+    {
+        const auto [it, inserted] = parentOf.emplace(j.child, &j);
+        if (!inserted)
+            throw InputError(sourceName, "link '" + j.child + "'",
+                             "has two parent joints, '" + it->second->name + "' and '" + j.name +
+                                 "' (the links of a URDF form a tree: each link has at most one parent)",
+                             j.line);
+        children[j.parent].push_back(j.child);
+    }
+    if (parentOf.count(info.rootLink) != 0)
+        throw InputError(sourceName, "link '" + info.rootLink + "'",
+                         "the root link has a parent joint '" + parentOf.at(info.rootLink)->name + "'",
+                         parentOf.at(info.rootLink)->line);
+    // Every link hangs below the root; a link that does not lies on, or below, a cycle of joints.
+    std::set<std::string> reached{info.rootLink};
+    std::vector<std::string> todo{info.rootLink};
+    while (!todo.empty())
+    {
+        const std::string l = todo.back();
+        todo.pop_back();
+        for (const std::string &c : children[l])
+            if (reached.insert(c).second)
+                todo.push_back(c);
+    }
+    for (const UrdfJointInfo &j : info.joints)
+    {
+        if (reached.count(j.child) != 0)
+            continue;
+        // Walk up the parents from this link until a link repeats: from there on the walk is the cycle.
+        std::vector<std::string> walk{j.child};
+        std::map<std::string, std::size_t> at{{j.child, 0}};
+        std::size_t first = 0;
+        while (true)
+        {
+            const auto p = parentOf.find(walk.back());
+            if (p == parentOf.end())
+                throw InputError(sourceName, "link '" + walk.back() + "'",
+                                 "is not connected to the root link '" + info.rootLink + "'");
+            const std::string up = p->second->parent;
+            const auto seen = at.find(up);
+            if (seen != at.end())
+            {
+                first = seen->second;
+                break;
+            }
+            at.emplace(up, walk.size());
+            walk.push_back(up);
+        }
+        std::string cycle;
+        for (std::size_t k = walk.size(); k-- > first;)
+            cycle += walk[k] + " -> ";
+        cycle += walk.back();
+        const UrdfJointInfo *closing = parentOf.at(walk[first]);
+        throw InputError(sourceName, "joint '" + closing->name + "'",
+                         "the joints form a cycle of links " + cycle + " (the links of a URDF form a tree)",
+                         closing->line);
+    }
+}
+
 ompl_manip::detail::UrdfInfo ompl_manip::detail::readUrdf(const std::string &xml, const std::string &sourceName,
                                                           const std::string &baseDir, const ResourceResolver &resolver)
 {
@@ -297,113 +481,15 @@ ompl_manip::detail::UrdfInfo ompl_manip::detail::readUrdf(const std::string &xml
             const urdf::CollisionSharedPtr &c = link->collision_array[i];
             if (!c || !c->geometry)
                 continue;
-            CollisionGeometry g;
-            g.origin = toPose(c->origin);
-            g.label = "link '" + lname + "' collision " + std::to_string(i);
             const std::string key = "link '" + lname + "' <collision> " + std::to_string(i);
-            switch (c->geometry->type)
-            {
-                case urdf::Geometry::BOX:
-                {
-                    const auto *b = static_cast<const urdf::Box *>(c->geometry.get());
-                    g.shape = Shape::box(Eigen::Vector3d(b->dim.x, b->dim.y, b->dim.z));
-                    break;
-                }
-                case urdf::Geometry::SPHERE:
-                    g.shape = Shape::sphere(static_cast<const urdf::Sphere *>(c->geometry.get())->radius);
-                    break;
-                case urdf::Geometry::CYLINDER:
-                {
-                    const auto *cy = static_cast<const urdf::Cylinder *>(c->geometry.get());
-                    g.shape = Shape::cylinder(cy->radius, cy->length);
-                    break;
-                }
-                case urdf::Geometry::MESH:
-                {
-                    const auto *m = static_cast<const urdf::Mesh *>(c->geometry.get());
-                    std::string path;
-                    try
-                    {
-                        path = res.resolve(m->filename, referring);
-                    }
-                    catch (const InputError &e)
-                    {
-                        throw InputError(sourceName, key + " <mesh>", e.message(), line);
-                    }
-                    try
-                    {
-                        g.shape = Shape::fromMesh(loadMesh(path, Eigen::Vector3d(m->scale.x, m->scale.y, m->scale.z)));
-                    }
-                    catch (const InputError &e)
-                    {
-                        throw InputError(sourceName, key + " <mesh>", "mesh '" + m->filename + "': " + e.what(), line);
-                    }
-                    break;
-                }
-                default:
-                    throw InputError(sourceName, key, "unsupported geometry type", line);
-            }
-            li.collisions.push_back(std::move(g));
+            li.collisions.push_back(readCollision(*c, key, sourceName, line, res, referring));
+            li.collisions.back().label = "link '" + lname + "' collision " + std::to_string(i);
         }
         info.links.push_back(std::move(li));
     }
-
     for (const auto &[jname, line] : dom.joints)
-    {
-        urdf::JointConstSharedPtr j = model->getJoint(jname);
-        if (!j)
-            continue;
-        UrdfJointInfo ji;
-        ji.name = jname;
-        ji.line = line;
-        ji.parent = j->parent_link_name;
-        ji.child = j->child_link_name;
-        ji.origin = toPose(j->parent_to_joint_origin_transform);
-        switch (j->type)
-        {
-            case urdf::Joint::REVOLUTE:
-                ji.type = "revolute";
-                break;
-            case urdf::Joint::CONTINUOUS:
-                ji.type = "continuous";
-                break;
-            case urdf::Joint::PRISMATIC:
-                ji.type = "prismatic";
-                break;
-            case urdf::Joint::FIXED:
-                ji.type = "fixed";
-                break;
-            case urdf::Joint::PLANAR:
-                ji.type = "planar";
-                break;
-            case urdf::Joint::FLOATING:
-                ji.type = "floating";
-                break;
-            default:
-                throw InputError(sourceName, "joint '" + jname + "'", "unknown joint type", line);
-        }
-        Eigen::Vector3d axis(j->axis.x, j->axis.y, j->axis.z);
-        if (ji.type == "fixed" || ji.type == "floating")
-            axis = Eigen::Vector3d::UnitX();
-        else if (axis.norm() < 1e-12)
-            throw InputError(sourceName, "joint '" + jname + "' <axis> xyz", "expected a non-zero axis", line);
-        ji.axis = axis.normalized();
-        if (j->limits)
-        {
-            ji.hasLimits = true;
-            ji.lower = j->limits->lower;
-            ji.upper = j->limits->upper;
-        }
-        if (j->mimic)
-        {
-            ji.hasMimic = true;
-            ji.mimicJoint = j->mimic->joint_name;
-            ji.mimicMultiplier = j->mimic->multiplier;
-            ji.mimicOffset = j->mimic->offset;
-        }
-        if (!ji.origin.matrix().allFinite())
-            throw InputError(sourceName, "joint '" + jname + "' <origin>", "non-finite origin", line);
-        info.joints.push_back(std::move(ji));
-    }
+        if (urdf::JointConstSharedPtr j = model->getJoint(jname))
+            info.joints.push_back(readJoint(*j, jname, line, sourceName));
+    checkTree(info, sourceName);
     return info;
 }

@@ -67,5 +67,9 @@ namespace ompl_manip
             URIs are resolved from \e baseDir. Throws InputError. */
         UrdfInfo readUrdf(const std::string &xml, const std::string &sourceName, const std::string &baseDir,
                           const ResourceResolver &resolver);
+
+        /** \brief Throws InputError naming \e sourceName unless the joints of \e info form a tree below its root link:
+            no link has two parent joints, the root has none, and no links form a cycle apart from the root. */
+        void checkTree(const UrdfInfo &info, const std::string &sourceName);
     }  // namespace detail
 }  // namespace ompl_manip

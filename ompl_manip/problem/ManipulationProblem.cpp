@@ -1,10 +1,12 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "ompl_manip/problem/ManipulationProblem.h"
 
+#include <algorithm>
 #include <cassert>
 #include <cmath>
 #include <sstream>
 
+#include "ompl_manip/model/Format.h"
 #include "ompl_manip/util/Exception.h"
 
 namespace ompl_manip
@@ -31,10 +33,7 @@ namespace ompl_manip
 
         std::string num(double v)
         {
-            std::ostringstream s;
-            s.precision(10);
-            s << v;
-            return s.str();
+            return formatNumber(v);
         }
 
         std::string interval(double lo, double hi)
@@ -55,18 +54,30 @@ namespace ompl_manip
                    std::abs(R.determinant() - 1.0) < 1e-6;
         }
 
-        void checkInterval(const std::string &file, const std::string &key, double lo, double hi)
+        void checkInterval(const std::string &file, const std::string &key, double lo, double hi, bool angle = false)
         {
             if (!std::isfinite(lo) || !std::isfinite(hi))
                 throw InputError(file, key, "expected finite [lower, upper], got " + interval(lo, hi));
+            if (std::abs(lo) > kMaxMagnitude || std::abs(hi) > kMaxMagnitude)
+                throw InputError(
+                    file, key,
+                    "expected values of magnitude at most " + num(kMaxMagnitude) + ", got " + interval(lo, hi));
             if (lo > hi)
                 throw InputError(file, key, "expected [lower, upper] with lower <= upper, got " + interval(lo, hi));
+            if (angle && hi - lo > 2.0 * M_PI + 1e-9)
+                throw InputError(file, key,
+                                 "expected an interval at most 2 pi wide (a rotation repeats every 2 pi), got " +
+                                     interval(lo, hi) + " (width " + num(hi - lo) + ")");
         }
 
         void checkPose(const std::string &file, const std::string &key, const Pose &p)
         {
             if (!finitePose(p))
                 throw InputError(file, key, "expected a finite pose, got " + toString(p));
+            if (p.translation().cwiseAbs().maxCoeff() > kMaxMagnitude)
+                throw InputError(
+                    file, key,
+                    "expected a translation of magnitude at most " + num(kMaxMagnitude) + ", got " + toString(p));
             if (!properRotation(p))
                 throw InputError(file, key, "expected a rotation (orthonormal, determinant 1)");
         }
@@ -77,12 +88,9 @@ namespace ompl_manip
             const std::size_t n = pb.group->dimension();
             if (static_cast<std::size_t>(s.robot.size()) != n)
             {
-                std::string names;
-                for (const auto &v : pb.group->variableNames())
-                    names += (names.empty() ? "" : ", ") + v;
-                throw InputError(
-                    file, what + ".robot",
-                    "expected " + std::to_string(n) + " values (" + names + "), got " + std::to_string(s.robot.size()));
+                throw InputError(file, what + ".robot",
+                                 "expected " + std::to_string(n) + " values (" + joinNames(pb.group->variableNames()) +
+                                     "), got " + std::to_string(s.robot.size()));
             }
             for (std::size_t i = 0; i < n; ++i)
             {
@@ -116,6 +124,110 @@ namespace ompl_manip
                     throw InputError(file, key,
                                      std::string(names[k]) + " = " + num(vals[k]) + " is outside region '" + r.name +
                                          "' " + names[k] + " interval " + interval(los[k], his[k]));
+            }
+        }
+
+        /** \brief Index of the first entry before \e i named like entry \e i, or -1. */
+        template <typename T>
+        int earlierNamed(const std::vector<T> &v, std::size_t i)
+        {
+            for (std::size_t j = 0; j < i; ++j)
+                if (v[j].name == v[i].name)
+                    return static_cast<int>(j);
+            return -1;
+        }
+
+        void checkGraspClass(const ManipulationProblem &pb, std::size_t i)
+        {
+            const std::string &file = pb.sourceFile;
+            const GraspClass &g = pb.grasps[i];
+            const std::string key = "grasps[" + std::to_string(i) + "]";
+            if (earlierNamed(pb.grasps, i) >= 0)
+                throw InputError(file, key + ".name", "duplicate grasp class name '" + g.name + "'");
+            checkPose(file, key + ".base", g.base);
+            for (std::size_t k = 0; k < g.params.size(); ++k)
+            {
+                const GraspParameter &p = g.params[k];
+                const std::string pk = key + ".params[" + std::to_string(k) + "]";
+                if (p.axis < 0 || p.axis > 2)
+                    throw InputError(file, pk, "expected axis 0, 1 or 2 (x, y, z), got " + std::to_string(p.axis));
+                checkInterval(file, pk + ".interval", p.lower, p.upper, p.kind == GraspParameter::Kind::Rotation);
+            }
+        }
+
+        void checkPlacementRegion(const ManipulationProblem &pb, std::size_t i)
+        {
+            const std::string &file = pb.sourceFile;
+            const PlacementRegion &r = pb.placements[i];
+            const std::string key = "placements[" + std::to_string(i) + "]";
+            if (earlierNamed(pb.placements, i) >= 0)
+                throw InputError(file, key + ".name", "duplicate placement region name '" + r.name + "'");
+            checkPose(file, key + ".support", r.support);
+            checkPose(file, key + ".stable", r.stable);
+            checkInterval(file, key + ".x", r.xMin, r.xMax);
+            checkInterval(file, key + ".y", r.yMin, r.yMax);
+            checkInterval(file, key + ".theta", r.thetaMin, r.thetaMax, true);
+            if (!std::isfinite(r.clearance) || r.clearance < 0.0 || r.clearance > kMaxMagnitude)
+                throw InputError(file, key + ".clearance",
+                                 "expected a finite number >= 0 (m), got " + num(r.clearance));
+            if (r.supportBody.empty())
+                return;
+            std::vector<std::string> names;
+            for (const SceneBody &b : pb.scene->bodies)
+            {
+                if (b.body.name == r.supportBody)
+                    return;
+                names.push_back(b.body.name);
+            }
+            throw InputError(file, key + ".support_body",
+                             "no scene body is named '" + r.supportBody +
+                                 "' (scene bodies: " + (names.empty() ? std::string("none") : joinNames(names)) + ")");
+        }
+
+        /** \brief Sizes of the body's shapes within kMaxMagnitude (a shape too large to be a scene is a typo). */
+        void checkBody(const std::string &file, const std::string &key, const RigidBody &body)
+        {
+            const Eigen::AlignedBox3d box = boundingBox(body);
+            if (!box.isEmpty() &&
+                (!box.min().allFinite() || !box.max().allFinite() || box.min().cwiseAbs().maxCoeff() > kMaxMagnitude ||
+                 box.max().cwiseAbs().maxCoeff() > kMaxMagnitude))
+                throw InputError(file, key,
+                                 "body '" + body.name + "' extends beyond " + num(kMaxMagnitude) +
+                                     " m from its frame (a size or an origin is too large)");
+        }
+
+        /** \brief The support rule of kSupportAbove for region \e i. */
+        void checkSupport(const ManipulationProblem &pb, std::size_t i)
+        {
+            const PlacementRegion &r = pb.placements[i];
+            const Eigen::Vector3d centre = boundingBox(*pb.object).center();
+            const Eigen::Vector3d up = r.support.linear().col(2);
+            const int steps = std::max(1, static_cast<int>(std::ceil((r.thetaMax - r.thetaMin) / kSupportThetaStep)));
+            for (int k = 0; k <= steps; ++k)
+            {
+                const double theta = r.thetaMin + (r.thetaMax - r.thetaMin) * k / steps;
+                for (double x : {r.xMin, r.xMax})
+                    for (double y : {r.yMin, r.yMax})
+                    {
+                        const Eigen::Vector3d c = r.objectPose(x, y, theta) * centre;
+                        // The point of the support plane under (or over) the centre.
+                        const Eigen::Vector3d onPlane = c - up * up.dot(c - r.support.translation());
+                        const std::vector<std::string> bodies = pb.collision->sceneBodiesOnSegment(
+                            onPlane + kSupportAbove * up, onPlane - kSupportBelow * up);
+                        if (r.supportBody.empty()
+                                ? !bodies.empty()
+                                : std::find(bodies.begin(), bodies.end(), r.supportBody) != bodies.end())
+                            continue;
+                        throw InputError(
+                            pb.sourceFile, "placements[" + std::to_string(i) + "]",
+                            "the object is not supported at x = " + num(x) + ", y = " + num(y) + ", theta = " +
+                                num(theta) + ": the centre of its bounding box is over (" + num(onPlane.x()) + ", " +
+                                num(onPlane.y()) + ", " + num(onPlane.z()) + ") in the world, and " +
+                                (r.supportBody.empty() ? std::string("no scene body")
+                                                       : "scene body '" + r.supportBody + "'") +
+                                " is within " + num(kSupportBelow * 1000) + " mm below the support plane there" +
+                                (bodies.empty() ? std::string() : " (only " + joinNames(bodies) + ")"));
+                    }
             }
         }
     }  // namespace
@@ -277,37 +389,15 @@ namespace ompl_manip
                              "expected a positive number of seconds, got " + num(timeLimit));
 
         for (std::size_t i = 0; i < grasps.size(); ++i)
-        {
-            const GraspClass &g = grasps[i];
-            const std::string key = "grasps[" + std::to_string(i) + "]";
-            for (std::size_t j = 0; j < i; ++j)
-                if (grasps[j].name == g.name)
-                    throw InputError(file, key + ".name", "duplicate grasp class name '" + g.name + "'");
-            checkPose(file, key + ".base", g.base);
-            for (std::size_t k = 0; k < g.params.size(); ++k)
-            {
-                const GraspParameter &p = g.params[k];
-                const std::string pk = key + ".params[" + std::to_string(k) + "]";
-                if (p.axis < 0 || p.axis > 2)
-                    throw InputError(file, pk, "expected axis 0, 1 or 2 (x, y, z), got " + std::to_string(p.axis));
-                checkInterval(file, pk + ".interval", p.lower, p.upper);
-            }
-        }
+            checkGraspClass(*this, i);
         for (std::size_t i = 0; i < placements.size(); ++i)
+            checkPlacementRegion(*this, i);
+        checkBody(file, "object", *object);
+        for (std::size_t i = 0; i < scene->bodies.size(); ++i)
         {
-            const PlacementRegion &r = placements[i];
-            const std::string key = "placements[" + std::to_string(i) + "]";
-            for (std::size_t j = 0; j < i; ++j)
-                if (placements[j].name == r.name)
-                    throw InputError(file, key + ".name", "duplicate placement region name '" + r.name + "'");
-            checkPose(file, key + ".support", r.support);
-            checkPose(file, key + ".stable", r.stable);
-            checkInterval(file, key + ".x", r.xMin, r.xMax);
-            checkInterval(file, key + ".y", r.yMin, r.yMax);
-            checkInterval(file, key + ".theta", r.thetaMin, r.thetaMax);
-            if (!std::isfinite(r.clearance) || r.clearance < 0.0)
-                throw InputError(file, key + ".clearance",
-                                 "expected a finite number >= 0 (m), got " + num(r.clearance));
+            const std::string key = "scene[" + std::to_string(i) + "]";
+            checkPose(file, key + ".pose", scene->bodies[i].pose);
+            checkBody(file, key, scene->bodies[i].body);
         }
         checkState(*this, "start", start);
         checkState(*this, "goal", goal);
@@ -324,5 +414,7 @@ namespace ompl_manip
         {
             throw InputError(file, "", std::string("cannot build the collision world: ") + e.what());
         }
+        for (std::size_t i = 0; i < placements.size(); ++i)
+            checkSupport(*this, i);
     }
 }  // namespace ompl_manip

@@ -65,6 +65,9 @@ namespace ompl_manip
         double xMin{0}, xMax{0}, yMin{0}, yMax{0}, thetaMin{0}, thetaMax{0};
         /** \brief Height (m) the object is held above the support, so that resting is not a collision. */
         double clearance{0.001};
+        /** \brief Name of the scene body the object rests on in this region; "" for any scene body. Checked by
+            ManipulationProblem::finalize() (see checkSupport()). */
+        std::string supportBody;
 
         Pose objectPose(double x, double y, double theta) const;
         /** \brief Derivative twists (d translation, angular velocity) of world_T_object w.r.t. (x, y, theta),
@@ -77,6 +80,17 @@ namespace ompl_manip
             x, y, theta unchanged. */
         bool project(const Pose &worldPose, double &x, double &y, double &theta, double tolerance = 1e-6) const;
     };
+
+    /** \brief Largest magnitude accepted for a number of a problem (a coordinate, a length, an interval end, a joint
+        value: metres or radians); larger values are input errors, not planning problems. */
+    constexpr double kMaxMagnitude = 1e6;
+
+    /** \brief The support rule of a placement region: the vertical segment (along the support frame's z) through
+        the centre of the object's bounding box, from 1 mm above to 5 mm below the support plane, must touch a scene
+        body (or region.supportBody) at each corner (x, y) of the rectangle, for theta at both ends of its interval
+        and at steps of at most 0.1 rad between. For a uniform object whose centre of mass is that centre, resting
+        on a convex support top, this says the object does not tip over an edge anywhere in the region. */
+    constexpr double kSupportAbove = 0.001, kSupportBelow = 0.005, kSupportThetaStep = 0.1;
 
     /** \brief A placement: region index and (x, y, theta). */
     struct Placement
@@ -132,8 +146,10 @@ namespace ompl_manip
         /** \brief Pose of the gripper in the object frame for a grasp. */
         Pose gripperInObject(const Grasp &g) const;
 
-        /** \brief Checks consistency (sizes, NaN, intervals, indices, start/goal inside bounds and regions) and
-            builds the collision world. Throws InputError naming sourceFile and the offending key. */
+        /** \brief Checks consistency (sizes, NaN, magnitudes up to kMaxMagnitude, intervals, theta and rotation
+            intervals at most 2 pi wide, indices, start/goal inside bounds and regions), builds the collision world
+            and checks that each placement region's object is supported (kSupportAbove). Throws InputError naming
+            sourceFile and the offending key. */
         void finalize();
     };
 

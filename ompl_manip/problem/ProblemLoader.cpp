@@ -12,6 +12,7 @@
 #include <tuple>
 
 #include "ompl_manip/model/BodyLoader.h"
+#include "ompl_manip/model/Format.h"
 #include "ompl_manip/model/MeshLoader.h"
 #include "ompl_manip/model/ResourceResolver.h"
 #include "ompl_manip/problem/ManipulationProblem.h"
@@ -29,20 +30,9 @@ namespace ompl_manip
     {
         const char *const kSharedDataVar = "OMPL_MANIP_SHARED_DATA";
 
-        std::string joinNames(const std::vector<std::string> &names)
-        {
-            std::string s;
-            for (const auto &n : names)
-                s += (s.empty() ? "" : ", ") + n;
-            return s;
-        }
-
         std::string num(double v)
         {
-            std::ostringstream s;
-            s.precision(10);
-            s << v;
-            return s.str();
+            return formatNumber(v);
         }
 
         /** Reads one problem file; every error names the file, the key path and the 1-based line. */
@@ -102,7 +92,8 @@ namespace ompl_manip
                     case YAML::NodeType::Null:
                         return "null";
                     case YAML::NodeType::Scalar:
-                        return "'" + n.Scalar() + "'";
+                        // A long scalar (a whole document that is not a map) is cut to what identifies it.
+                        return "'" + (n.Scalar().size() > 60 ? n.Scalar().substr(0, 57) + "..." : n.Scalar()) + "'";
                     case YAML::NodeType::Sequence:
                         return "a list";
                     case YAML::NodeType::Map:
@@ -177,6 +168,10 @@ namespace ompl_manip
                 }
                 if (!std::isfinite(v))
                     fail(key, "expected a finite number, got '" + n.Scalar() + "'", n);
+                if (std::abs(v) > kMaxMagnitude)
+                    fail(key,
+                         "expected a number of magnitude at most " + num(kMaxMagnitude) + ", got '" + n.Scalar() + "'",
+                         n);
                 return v;
             }
             double getPositive(const YAML::Node &n, const std::string &key) const
@@ -347,6 +342,15 @@ namespace ompl_manip
             // ---- sections
             void readResources(const YAML::Node &root);
             void readRobot(const YAML::Node &n, ManipulationProblem &pb);
+            std::vector<std::string> readFiles(const YAML::Node &n, const std::string &key);
+            RobotModel::ConstPtr readRobotModel(const YAML::Node &n);
+            AttachedTool readTool(const YAML::Node &n, const std::string &key);
+            static std::vector<std::string> nonVirtualLinks(const RobotModel &model);
+            std::string linkName(const RobotModel &model, const YAML::Node &ln, const std::string &k) const;
+            static std::string jointNames(const RobotModel &model);
+            PlanningGroup::Chain readChain(const YAML::Node &g, const RobotModel &model);
+            Eigen::VectorXd readFixed(const YAML::Node &g, const RobotModel &model,
+                                      std::vector<std::pair<int, std::string>> &fixedVars);
             std::vector<CollisionGeometry> readShapes(const YAML::Node &n, const std::string &key,
                                                       const std::string &owner);
             RigidBody readBody(const YAML::Node &n, const std::string &key, bool withPose, Pose *pose);
@@ -385,47 +389,145 @@ namespace ompl_manip
             }
         }
 
-        void Reader::readRobot(const YAML::Node &n, ManipulationProblem &pb)
+        /** A list of names, or one name. */
+        std::vector<std::string> Reader::readFiles(const YAML::Node &n, const std::string &key)
         {
-            const std::string key = "robot";
-            checkMap(n, key, {"urdf", "srdf", "base_pose", "group", "gripper"});
-            const std::string urdf = resolveFile(require(n, key, "urdf"), "robot.urdf");
-            std::string srdf;
+            std::vector<std::string> files;
+            if (!n.IsSequence())
+                files.push_back(resolveFile(n, key));
+            else
+                for (std::size_t i = 0; i < n.size(); ++i)
+                    files.push_back(resolveFile(n[i], index(key, i)));
+            return files;
+        }
+
+        RobotModel::ConstPtr Reader::readRobotModel(const YAML::Node &n)
+        {
+            RobotModelOptions options;
+            options.sourceFile = file_;
+            const std::string urdf = resolveFile(require(n, "robot", "urdf"), "robot.urdf");
             if (n["srdf"])
-                srdf = resolveFile(n["srdf"], "robot.srdf");
-            RobotModel::ConstPtr model = RobotModel::loadUrdfFile(urdf, resolver_, srdf);
-            pb.robot = model;
-
-            const Pose rootPose = n["base_pose"] ? getPose(n["base_pose"], "robot.base_pose") : Pose::Identity();
-
-            const YAML::Node g = require(n, key, "group");
-            checkMap(g, "robot.group", {"base_link", "tip_link", "extra_joints", "fixed"});
-            auto linkName = [&](const YAML::Node &ln, const std::string &k)
+                options.srdfFiles = readFiles(n["srdf"], "robot.srdf");
+            if (const YAML::Node tools = n["tools"])
             {
-                const std::string name = getString(ln, k);
-                if (model->findLink(name) < 0)
+                sequence(tools, "robot.tools");
+                for (std::size_t i = 0; i < tools.size(); ++i)
+                    options.tools.push_back(readTool(tools[i], index("robot.tools", i)));
+            }
+            if (const YAML::Node ig = n["ignore_collisions"])
+            {
+                sequence(ig, "robot.ignore_collisions");
+                for (std::size_t i = 0; i < ig.size(); ++i)
                 {
-                    std::vector<std::string> names;
-                    for (const auto &l : model->links())
-                        if (!l.isVirtual)
-                            names.push_back(l.name);
-                    fail(k,
-                         "robot '" + model->name() + "' has no link '" + name + "' (links: " + joinNames(names) + ")",
-                         ln);
+                    const std::string k = index("robot.ignore_collisions", i);
+                    record(k, ig[i]);
+                    options.ignoredCollisionLinks.emplace_back(getString(ig[i], k), k);
                 }
-                return name;
-            };
-            auto jointNames = [&]()
+            }
+            if (const YAML::Node jl = n["joint_limits"])
             {
-                std::vector<std::string> names;
-                for (const auto &j : model->joints())
-                    if (names.empty() || names.back() != j.urdfName)
-                        names.push_back(j.urdfName);
-                return joinNames(names);
-            };
-            const std::string baseLink = linkName(require(g, "robot.group", "base_link"), "robot.group.base_link");
-            const std::string tipLink = linkName(require(g, "robot.group", "tip_link"), "robot.group.tip_link");
-            std::vector<std::string> extra;
+                if (!jl.IsMap())
+                    fail("robot.joint_limits", "expected a map {joint name: [lower, upper]}, got " + describe(jl), jl);
+                for (auto it = jl.begin(); it != jl.end(); ++it)
+                {
+                    JointLimitsOverride o;
+                    o.joint = it->first.Scalar();
+                    o.key = "robot.joint_limits." + o.joint;
+                    for (const auto &other : options.jointLimits)
+                        if (other.joint == o.joint)
+                            fail(o.key, "duplicate key '" + o.joint + "'", it->first);
+                    record(o.key, it->second);
+                    std::tie(o.lower, o.upper) = getInterval(it->second, o.key);
+                    options.jointLimits.push_back(o);
+                }
+            }
+            try
+            {
+                return RobotModel::load(urdf, resolver_, options);
+            }
+            catch (const InputError &e)
+            {
+                if (e.file() == file_ && e.line() == 0)
+                    throw InputError(file_, e.key(), e.message(), lineFor(e.key()));
+                throw;
+            }
+        }
+
+        AttachedTool Reader::readTool(const YAML::Node &n, const std::string &key)
+        {
+            checkMap(n, key, {"name", "parent", "origin", "shapes", "urdf"});
+            AttachedTool tool;
+            tool.key = key;
+            tool.name = getString(require(n, key, "name"), child(key, "name"));
+            tool.parentLink = getString(require(n, key, "parent"), child(key, "parent"));
+            if (n["origin"])
+                tool.origin = getPose(n["origin"], child(key, "origin"));
+            if ((n["urdf"] ? 1 : 0) + (n["shapes"] ? 1 : 0) != 1)
+                fail(key, "expected exactly one of 'urdf' or 'shapes'", n);
+            if (n["urdf"])
+                tool.urdf = resolveFile(n["urdf"], child(key, "urdf"));
+            else
+                tool.geometry = readShapes(n["shapes"], child(key, "shapes"), "tool '" + tool.name + "'");
+            return tool;
+        }
+
+        std::vector<std::string> Reader::nonVirtualLinks(const RobotModel &model)
+        {
+            std::vector<std::string> names;
+            for (const auto &l : model.links())
+                if (!l.isVirtual)
+                    names.push_back(l.name);
+            return names;
+        }
+
+        std::string Reader::linkName(const RobotModel &model, const YAML::Node &ln, const std::string &k) const
+        {
+            const std::string name = getString(ln, k);
+            if (model.findLink(name) < 0)
+                fail(k,
+                     "robot '" + model.name() + "' has no link '" + name +
+                         "' (links: " + joinNames(nonVirtualLinks(model)) + ")",
+                     ln);
+            return name;
+        }
+
+        std::string Reader::jointNames(const RobotModel &model)
+        {
+            std::vector<std::string> names;
+            for (const auto &j : model.joints())
+                if (names.empty() || names.back() != j.urdfName)
+                    names.push_back(j.urdfName);
+            return joinNames(names);
+        }
+
+        PlanningGroup::Chain Reader::readChain(const YAML::Node &g, const RobotModel &model)
+        {
+            const std::string gk = "robot.group";
+            checkMap(g, gk, {"base_link", "tip_link", "extra_joints", "srdf_group", "fixed"});
+            PlanningGroup::Chain c;
+            if (const YAML::Node sg = g["srdf_group"])
+            {
+                for (const char *other : {"base_link", "extra_joints"})
+                    if (g[other])
+                        fail(child(gk, other), std::string("'") + other + "' cannot be given with 'srdf_group'",
+                             g[other]);
+                const std::string name = getString(sg, child(gk, "srdf_group"));
+                const std::string tip = g["tip_link"] ? linkName(model, g["tip_link"], child(gk, "tip_link")) : "";
+                try
+                {
+                    return PlanningGroup::srdfGroupChain(model, name, tip);
+                }
+                catch (const InputError &)
+                {
+                    throw;
+                }
+                catch (const Exception &e)
+                {
+                    fail(child(gk, "srdf_group"), e.what(), sg);
+                }
+            }
+            c.baseLink = linkName(model, require(g, gk, "base_link"), child(gk, "base_link"));
+            c.tipLink = linkName(model, require(g, gk, "tip_link"), child(gk, "tip_link"));
             if (const YAML::Node ej = g["extra_joints"])
             {
                 sequence(ej, "robot.group.extra_joints");
@@ -433,47 +535,66 @@ namespace ompl_manip
                 {
                     const std::string k = index("robot.group.extra_joints", i);
                     const std::string name = getString(ej[i], k);
-                    if (model->jointsOfUrdfJoint(name).empty())
+                    if (model.jointsOfUrdfJoint(name).empty())
                         fail(k,
-                             "robot '" + model->name() + "' has no joint '" + name + "' (joints: " + jointNames() + ")",
+                             "robot '" + model.name() + "' has no joint '" + name + "' (joints: " + jointNames(model) +
+                                 ")",
                              ej[i]);
-                    extra.push_back(name);
+                    c.extraJoints.push_back(name);
                 }
             }
-            Eigen::VectorXd fixed = model->defaultConfiguration();
-            std::vector<std::pair<int, std::string>> fixedVars;  // variable, key
-            if (const YAML::Node fx = g["fixed"])
+            return c;
+        }
+
+        Eigen::VectorXd Reader::readFixed(const YAML::Node &g, const RobotModel &model,
+                                          std::vector<std::pair<int, std::string>> &fixedVars)
+        {
+            Eigen::VectorXd fixed = model.defaultConfiguration();
+            const YAML::Node fx = g["fixed"];
+            if (!fx)
+                return fixed;
+            if (!fx.IsMap())
+                fail("robot.group.fixed", "expected a map {joint name: value}, got " + describe(fx), fx);
+            for (auto it = fx.begin(); it != fx.end(); ++it)
             {
-                if (!fx.IsMap())
-                    fail("robot.group.fixed", "expected a map {joint name: value}, got " + describe(fx), fx);
-                for (auto it = fx.begin(); it != fx.end(); ++it)
-                {
-                    const std::string name = it->first.Scalar();
-                    const std::string k = "robot.group.fixed." + name;
-                    record(k, it->second);
-                    const int j = model->findJoint(name);
-                    if (j < 0)
-                        fail(k,
-                             "robot '" + model->name() + "' has no joint '" + name + "' (joints: " + jointNames() + ")",
-                             it->first);
-                    const Joint &joint = model->joints()[static_cast<std::size_t>(j)];
-                    if (joint.variable < 0)
-                        fail(k, "joint '" + name + "' has no degree of freedom of its own (fixed or mimic joint)",
-                             it->first);
-                    if (model->jointsOfUrdfJoint(joint.urdfName).size() > 1 && joint.name != name)
-                        fail(k, "joint '" + name + "' has several degrees of freedom; fix its parts by name",
-                             it->first);
-                    const double v = getDouble(it->second, k);
-                    const Variable &var = model->variables()[static_cast<std::size_t>(joint.variable)];
-                    if (var.bounded && (v < var.lower - 1e-9 || v > var.upper + 1e-9))
-                        fail(k,
-                             "value " + num(v) + " is outside the limits [" + num(var.lower) + ", " + num(var.upper) +
-                                 "] of joint '" + name + "'",
-                             it->second);
-                    fixed[joint.variable] = v;
-                    fixedVars.emplace_back(joint.variable, k);
-                }
+                const std::string name = it->first.Scalar();
+                const std::string k = "robot.group.fixed." + name;
+                record(k, it->second);
+                const int j = model.findJoint(name);
+                if (j < 0)
+                    fail(k,
+                         "robot '" + model.name() + "' has no joint '" + name + "' (joints: " + jointNames(model) + ")",
+                         it->first);
+                const Joint &joint = model.joints()[static_cast<std::size_t>(j)];
+                if (joint.variable < 0)
+                    fail(k, "joint '" + name + "' has no degree of freedom of its own (fixed or mimic joint)",
+                         it->first);
+                if (model.jointsOfUrdfJoint(joint.urdfName).size() > 1 && joint.name != name)
+                    fail(k, "joint '" + name + "' has several degrees of freedom; fix its parts by name", it->first);
+                const double v = getDouble(it->second, k);
+                const Variable &var = model.variables()[static_cast<std::size_t>(joint.variable)];
+                if (var.bounded && (v < var.lower - 1e-9 || v > var.upper + 1e-9))
+                    fail(k,
+                         "value " + num(v) + " is outside the limits [" + num(var.lower) + ", " + num(var.upper) +
+                             "] of joint '" + name + "'",
+                         it->second);
+                fixed[joint.variable] = v;
+                fixedVars.emplace_back(joint.variable, k);
             }
+            return fixed;
+        }
+
+        void Reader::readRobot(const YAML::Node &n, ManipulationProblem &pb)
+        {
+            checkMap(n, "robot",
+                     {"urdf", "srdf", "base_pose", "tools", "ignore_collisions", "joint_limits", "group", "gripper"});
+            RobotModel::ConstPtr model = readRobotModel(n);
+            pb.robot = model;
+            const Pose rootPose = n["base_pose"] ? getPose(n["base_pose"], "robot.base_pose") : Pose::Identity();
+            const YAML::Node g = require(n, "robot", "group");
+            const PlanningGroup::Chain chain = readChain(g, *model);
+            std::vector<std::pair<int, std::string>> fixedVars;  // variable, key
+            const Eigen::VectorXd fixed = readFixed(g, *model, fixedVars);
 
             Pose tipOffset = Pose::Identity();
             std::vector<std::string> gripperLinks;
@@ -486,14 +607,14 @@ namespace ompl_manip
                 {
                     sequence(gl, "robot.gripper.links", false);
                     for (std::size_t i = 0; i < gl.size(); ++i)
-                        gripperLinks.push_back(linkName(gl[i], index("robot.gripper.links", i)));
+                        gripperLinks.push_back(linkName(*model, gl[i], index("robot.gripper.links", i)));
                 }
             }
 
             try
             {
-                pb.group = std::make_shared<PlanningGroup>(model, baseLink, tipLink, extra, fixed, rootPose, tipOffset,
-                                                           gripperLinks);
+                pb.group = std::make_shared<PlanningGroup>(model, chain.baseLink, chain.tipLink, chain.extraJoints,
+                                                           fixed, rootPose, tipOffset, gripperLinks);
             }
             catch (const InputError &)
             {
@@ -658,7 +779,7 @@ namespace ompl_manip
             {
                 const std::string k = index("placements", i);
                 const YAML::Node p = n[i];
-                checkMap(p, k, {"name", "support", "stable", "x", "y", "theta", "clearance"});
+                checkMap(p, k, {"name", "support", "stable", "x", "y", "theta", "clearance", "support_body"});
                 PlacementRegion r;
                 r.name = getString(require(p, k, "name"), child(k, "name"));
                 for (const auto &other : pb.placements)
@@ -678,6 +799,8 @@ namespace ompl_manip
                         fail(child(k, "clearance"), "expected a height >= 0 (m), got " + num(r.clearance),
                              p["clearance"]);
                 }
+                if (p["support_body"])
+                    r.supportBody = getString(p["support_body"], child(k, "support_body"));
                 pb.placements.push_back(r);
             }
         }

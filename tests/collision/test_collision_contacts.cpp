@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <set>
 
 #include "collision/collision_test_models.h"
@@ -217,4 +218,45 @@ TEST_F(ContactFixture, BadCallsThrow)
     EXPECT_THROW(other.inCollision(otherData, Eigen::Vector2d(0, 0), ObjectState::attached(Pose::Identity())),
                  Exception);
     EXPECT_THROW(CollisionWorld(nullptr, nullptr, nullptr), Exception);
+}
+
+TEST_F(ContactFixture, CollidingPairsListsEveryPairNotOnlyTheFirst)
+{
+    // z = -0.4 lowers l2 into the base; the mug at rest at (0, 0, 0.1) touches both: every pair is listed, each with
+    // the kind of its sides.
+    const ObjectState mugInBase = ObjectState::atRest(translation(0, 0, 0.1));
+    const std::vector<CollisionReport> all = world->collidingPairs(data, Eigen::Vector2d(0, -0.4), mugInBase);
+    std::set<std::set<std::string>> pairs;
+    for (const CollisionReport &r : all)
+    {
+        EXPECT_TRUE(r.collision);
+        pairs.insert(names(r));
+        for (const auto &[body, kind] : {std::make_pair(r.bodyA, r.kindA), std::make_pair(r.bodyB, r.kindB)})
+            EXPECT_EQ(kind, body == "mug" ? "object" : (body == "shelf" || body == "pedestal" ? "scene body" : "link"));
+    }
+    EXPECT_EQ(pairs, (std::set<std::set<std::string>>{{"base", "l2"}, {"mug", "base"}, {"mug", "l2"}}));
+    // The first of them is the one inCollision() reports; a free state has none.
+    CollisionReport first;
+    ASSERT_TRUE(world->inCollision(data, Eigen::Vector2d(0, -0.4), mugInBase, &first));
+    EXPECT_EQ(names(first), names(all.front()));
+    EXPECT_TRUE(world->collidingPairs(data, Eigen::Vector2d(0, 0), ObjectState::absent()).empty());
+}
+
+TEST_F(ContactFixture, SegmentsTouchSceneBodies)
+{
+    // The shelf is the 0.05 cube at (0.3, 0, 0.05); the pedestal spans x, y in [-0.15, 0.15], z in [-0.13, -0.09].
+    EXPECT_EQ(world->sceneBodiesOnSegment({0.3, 0, 0.2}, {0.3, 0, 0.074}), (std::vector<std::string>{"shelf"}));
+    EXPECT_TRUE(world->sceneBodiesOnSegment({0.3, 0, 0.2}, {0.3, 0, 0.076}).empty());
+    EXPECT_EQ(world->sceneBodiesOnSegment({0.1, 0, 0.2}, {0.1, 0, -0.1}), (std::vector<std::string>{"pedestal"}));
+    EXPECT_EQ(world->sceneBodiesOnSegment({0.3, 0, 0.05}, {0.1, 0, -0.1}),
+              (std::vector<std::string>{"shelf", "pedestal"}));  // in scene order, each once
+    // A segment inside a solid box touches it; a point-like one too.
+    EXPECT_EQ(world->sceneBodiesOnSegment({0, 0, -0.1}, {0, 0, -0.1}), (std::vector<std::string>{"pedestal"}));
+    // Meshes are their triangles: a segment through the cup's floor touches it, one in its empty inside does not.
+    const auto cup = std::make_shared<CollisionWorld>(
+        groupOf(twoSlideRobot()), mug(),
+        sceneOf({{"cup", geometry(Shape::fromMesh(cupMesh()), translation(2, 0, 0))}}));
+    EXPECT_EQ(cup->sceneBodiesOnSegment({2, 0, 0.05}, {2, 0, -0.01}), (std::vector<std::string>{"cup"}));
+    EXPECT_TRUE(cup->sceneBodiesOnSegment({2, 0, 0.1}, {2, 0, 0.2}).empty());
+    EXPECT_THROW(cup->sceneBodiesOnSegment({2, 0, NAN}, {2, 0, 0.2}), Exception);
 }

@@ -283,6 +283,11 @@ TEST(BodyLoader, OnlyFixedJointsAndSomeGeometry)
     EXPECT_EQ(
         errorOf([&] { loadRigidBodyUrdfString(R"(<robot name="ghost"><link name="a"/></robot>)", "ghost.urdf", ""); }),
         "ghost.urdf: body 'ghost' has no <collision> geometry");
+    // Links in a cycle (formerly an endless loop): the file, the line and a joint of the cycle.
+    const std::string cycle = resource("bad/object_cycle.urdf");
+    EXPECT_EQ(
+        errorOf([&] { loadRigidBodyUrdf(cycle); }),
+        cycle + ":7: joint 'b_c': the joints form a cycle of links b -> c -> b (the links of a URDF form a tree)");
 }
 
 TEST(BodyLoader, ConcurrentLoadsShareCachedMeshes)

@@ -245,3 +245,45 @@ TEST(ModelErrors, BadMimicJoints)
         "</robot>";
     EXPECT_EQ(loadString(cycle).message, "mimic joints form a cycle");
 }
+
+TEST(ModelErrors, LinksThatAreNotATreeNameTheFileAndTheJoint)
+{
+    auto errorOf = [](const std::string &file)
+    {
+        try
+        {
+            RobotModel::loadUrdfFile(file);
+        }
+        catch (const InputError &e)
+        {
+            return e;
+        }
+        return InputError("", "", "no error");
+    };
+    // A cycle of links apart from the root (each has one parent), formerly an endless recursion (SIGSEGV).
+    const std::string cycle = resource("bad/robot_cycle.urdf");
+    InputError e = errorOf(cycle);
+    EXPECT_EQ(e.file(), cycle);
+    EXPECT_EQ(e.line(), 8);
+    EXPECT_EQ(e.key(), "joint 'b_c'");
+    EXPECT_EQ(e.message(), "the joints form a cycle of links d -> b -> c -> d (the links of a URDF form a tree)");
+    // The root leads into a cycle: the link entered twice has two parents.
+    const std::string twoParentsCycle = resource("bad/robot_cycle_two_parents.urdf");
+    e = errorOf(twoParentsCycle);
+    EXPECT_EQ(e.file(), twoParentsCycle);
+    EXPECT_EQ(e.key(), "link 'b'");
+    EXPECT_EQ(e.message().rfind("has two parent joints, 'a_b' and 'd_b'", 0), 0u) << e.what();
+    // A link with two parents and no cycle (formerly "two links are named 'forearm'", without the file).
+    const std::string twoParents = resource("bad/two_parents.urdf");
+    EXPECT_STREQ(errorOf(twoParents).what(),
+                 (twoParents + ":13: link 'forearm': has two parent joints, 'elbow' and 'shortcut' (the links of a "
+                               "URDF form a tree: each link has at most one parent)")
+                     .c_str());
+    // Every link has a parent: urdfdom finds no root.
+    const Caught loop = loadString(
+        "<robot name=\"r\"><link name=\"a\"/><link name=\"b\"/>"
+        "<joint name=\"ab\" type=\"fixed\"><parent link=\"a\"/><child link=\"b\"/></joint>"
+        "<joint name=\"ba\" type=\"fixed\"><parent link=\"b\"/><child link=\"a\"/></joint></robot>");
+    EXPECT_EQ(loop.file, "bad.urdf");
+    EXPECT_NE(loop.message.find("root"), std::string::npos) << loop.what;
+}

@@ -11,6 +11,7 @@
 #include <functional>
 #include <string>
 
+#include "ompl_manip/collision/CollisionWorld.h"
 #include "ompl_manip/problem/ManipulationProblem.h"
 #include "ompl_manip/util/Exception.h"
 #include "test_util.h"
@@ -20,6 +21,21 @@ namespace fs = std::filesystem;
 
 namespace
 {
+    /** The InputError \e f throws (an error "no InputError" when it throws none). */
+    template <typename F>
+    InputError thrown(F f)
+    {
+        try
+        {
+            f();
+        }
+        catch (const InputError &e)
+        {
+            return e;
+        }
+        return InputError("", "", "no InputError");
+    }
+
     /** A valid problem; the error tests change one thing in it. The URDF path is filled in by text(). */
     const char *const kBase = R"(name: base
 robot:
@@ -51,7 +67,7 @@ placements:
     stable: {xyz: [0, 0, 0.02], rpy: [0, 0, 0]}
     x: [-0.9, 1.1]
     y: [-0.9, 1.1]
-    theta: [-3.2, 3.2]
+    theta: [-3.14159265358979, 3.14159265358979]
     clearance: 0.002
 start:
   robot: [-1.5, 1.2, 0.05, 0.0]
@@ -188,9 +204,16 @@ TEST_F(ProblemLoaderTest, DocumentedExampleLoads)
         zmax = std::max(zmax, v.z());
     EXPECT_NEAR(zmax, 0.2, 1e-6);                            // scale [1, 1, 2] applied (assimp stores floats)
     EXPECT_EQ(pb->scene->bodies[3].body.name, "spare_bar");  // URDF body renamed by the problem
-    ASSERT_EQ(pb->grasps.size(), 2u);
+    ASSERT_EQ(pb->grasps.size(), 3u);
     EXPECT_EQ(pb->grasps[1].dimension(), 1u);
     EXPECT_NEAR(pb->grasps[1].base.linear()(0, 0), -1.0, 1e-12);
+    // The grasp about an offset axis: at roll r the gripper frame is 0.02 m from the bar's axis, at (0, -0.02 sin r,
+    // 0.02 cos r) for along = 0.
+    const Pose around = pb->grasps[2].gripperInObject(Eigen::Vector3d(0.0, 0.5, 0.02));
+    EXPECT_LT((around.translation() - Eigen::Vector3d(0, -0.02 * std::sin(0.5), 0.02 * std::cos(0.5))).norm(), 1e-12);
+    EXPECT_GE(pb->robot->findLink("camera"), 0);
+    EXPECT_EQ(pb->group->upperBounds()[1], 2.5);
+    EXPECT_EQ(pb->placements[0].supportBody, "table");
     EXPECT_EQ(pb->seed, 42u);
     EXPECT_EQ(pb->plannerParams.at("max_nodes"), "200");
     EXPECT_TRUE(pb->collisionOptions.robotMeshesAsConvexHulls);
@@ -342,7 +365,7 @@ TEST_F(ProblemLoaderTest, EmptyOrInvertedIntervals)
     t = edit("    y: [-0.9, 1.1]\n", "    y: []\n");
     expectError(t, "placements[0].y", "expected [lower, upper] with lower <= upper, got an empty list",
                 lineOf(t, "y: []"));
-    t = edit("    theta: [-3.2, 3.2]\n", "    theta: [1, 2, 3]\n");
+    t = edit("    theta: [-3.14159265358979, 3.14159265358979]\n", "    theta: [1, 2, 3]\n");
     expectError(t, "placements[0].theta", "expected [lower, upper] with lower <= upper, got a list of 3 values",
                 lineOf(t, "theta: [1, 2, 3]"));
     t = edit("    clearance: 0.002\n", "    clearance: -0.002\n");
@@ -385,7 +408,8 @@ TEST_F(ProblemLoaderTest, StartAndGoalSizesLimitsAndRegions)
     t = edit("x: 0.45, y: -0.25", "x: 1.5, y: -0.25");
     expectError(t, "start.object.x", "x = 1.5 is outside region 'table' x interval [-0.9, 1.1]", lineOf(t, "x: 1.5"));
     t = edit("theta: -0.6}", "theta: -3.5}");
-    expectError(t, "goal.object.theta", "theta = -3.5 is outside region 'table' theta interval [-3.2, 3.2]",
+    expectError(t, "goal.object.theta",
+                "theta = -3.5 is outside region 'table' theta interval [-3.141592654, 3.141592654]",
                 lineOf(t, "theta: -3.5"));
 }
 
@@ -508,4 +532,167 @@ goal:
     EXPECT_NEAR(pb->group->rootPose().translation().z(), 0.01, 1e-15);
     EXPECT_NEAR(pb->placements[0].clearance, 0.001, 1e-15);  // documented default
     EXPECT_TRUE(pb->collision);
+}
+
+TEST_F(ProblemLoaderTest, HugeValuesAndWideAnglesNameTheKey)
+{
+    // Formerly OMPL's "Bounds for real vector space seem to be incorrect" without a key.
+    std::string t = edit("    x: [-0.9, 1.1]\n", "    x: [-1e308, 1e308]\n");
+    expectError(t, "placements[0].x[0]", "expected a number of magnitude at most 1000000, got '-1e308'",
+                lineOf(t, "1e308"));
+    t = edit("{box: [0.6, 0.04, 0.04]}", "{box: [0.6, 1e308, 0.04]}");
+    expectError(t, "object.shapes[0].box[1]", "expected a number of magnitude at most 1000000, got '1e308'",
+                lineOf(t, "1e308"));
+    t = edit("interval: [-0.25, 0.25]", "interval: [-0.25, 1e308]");
+    expectError(t, "grasps[0].params[0].interval[1]", "magnitude at most 1000000", lineOf(t, "1e308"));
+    t = edit("  time_limit: 5\n", "  time_limit: 1e308\n");
+    expectError(t, "planner.time_limit", "magnitude at most 1000000", lineOf(t, "1e308"));
+    // A placement theta interval wider than 2 pi (even 1e6) is an error; [-pi, pi] is the widest.
+    t = edit("    theta: [-3.14159265358979, 3.14159265358979]\n", "    theta: [-3.2, 3.2]\n");
+    expectError(t, "placements[0].theta",
+                "expected an interval at most 2 pi wide (a rotation repeats every 2 pi), got [-3.2, 3.2] (width 6.4)",
+                lineOf(t, "[-3.2, 3.2]"));
+    t = edit("    theta: [-3.14159265358979, 3.14159265358979]\n", "    theta: [0, 1e6]\n");
+    expectError(t, "placements[0].theta", "at most 2 pi wide", lineOf(t, "[0, 1e6]"));
+    t = edit("{name: yaw, rotate: z, interval: [-0.5, 0.5]}", "{name: yaw, rotate: z, interval: [-4, 4]}");
+    expectError(t, "grasps[0].params[1].interval", "at most 2 pi wide", lineOf(t, "[-4, 4]"));
+    // finalize() applies the same limits to problems built in code.
+    auto pb = loadProblem(write(base()));
+    ManipulationProblem copy = *pb;
+    copy.placements[0].yMax = 1e300;
+    const InputError e = thrown([&] { copy.finalize(); });
+    EXPECT_EQ(e.key(), "placements[0].y");
+    EXPECT_EQ(e.message(), "expected values of magnitude at most 1000000, got [-0.9, 1e+300]");
+}
+
+TEST_F(ProblemLoaderTest, UrdfsThatAreNotTreesNameTheUrdf)
+{
+    const std::string urdf = fs::absolute(ompl_manip_test::resource("urdf/test_scara_4dof.urdf")).string();
+    const std::string cycle = ompl_manip_test::resource("bad/robot_cycle.urdf");
+    for (const std::string &bad : {cycle, ompl_manip_test::resource("bad/two_parents.urdf")})
+    {
+        const std::string path = write(edit(urdf, bad));
+        const InputError e = thrown([&] { loadProblem(path); });
+        EXPECT_EQ(e.file(), bad) << e.what();
+        EXPECT_GT(e.line(), 0);
+    }
+    const std::string objectCycle = ompl_manip_test::resource("bad/object_cycle.urdf");
+    const std::string path =
+        write(edit("  shapes:\n    - {box: [0.6, 0.04, 0.04]}", "  urdf: " + fs::absolute(objectCycle).string()));
+    const InputError e = thrown([&] { loadProblem(path); });
+    EXPECT_EQ(e.key(), "joint 'b_c'");
+    EXPECT_NE(e.message().find("cycle of links b -> c -> b"), std::string::npos) << e.what();
+}
+
+TEST_F(ProblemLoaderTest, ToolsIgnoredCollisionsAndJointLimits)
+{
+    const std::string robotKeys = R"(  tools:
+    - name: cup
+      parent: gripper
+      origin: {xyz: [0, 0, -0.02]}
+      shapes:
+        - {cylinder: {radius: 0.01, length: 0.02}}
+    - name: hook
+      parent: upper_arm
+      urdf: @HOOK@
+  ignore_collisions: [forearm]
+  joint_limits: {elbow: [-1.5, 2.0], finger_joint: [-0.01, 0.0]}
+  group:
+)";
+    std::string keys = robotKeys;
+    keys.replace(keys.find("@HOOK@"), 6,
+                 fs::absolute(ompl_manip_test::resource("urdf/object_two_links.urdf")).string());
+    const std::string text = edit("  group:\n", keys);
+    const auto pb = loadProblem(write(text));
+    const RobotModel &m = *pb->robot;
+    const int cup = m.findLink("cup");
+    ASSERT_GE(cup, 0);
+    EXPECT_GE(m.findLink("handle"), 0);
+    EXPECT_TRUE(pb->group->isGripperLink(cup));
+    EXPECT_TRUE(m.links()[m.linkIndex("forearm")].collisions.empty());
+    EXPECT_EQ(pb->group->lowerBounds()[1], -1.5);
+    EXPECT_EQ(pb->group->upperBounds()[1], 2.0);
+    // The collision world checks the cup: with the gripper lowered to the table (quill down), the cup hits it.
+    CollisionData data(*pb->collision);
+    Eigen::VectorXd q = pb->start.robot;
+    q[2] = 0.3;  // the cup's centre at z = -0.025, in the table top
+    bool cupInTable = false;
+    for (const CollisionReport &r : pb->collision->collidingPairs(data, q, ObjectState::absent()))
+        cupInTable = cupInTable || (r.bodyA == "cup" && r.bodyB == "table") || (r.bodyA == "table" && r.bodyB == "cup");
+    EXPECT_TRUE(cupInTable);
+    EXPECT_FALSE(pb->collision->inCollision(data, pb->start.robot, ObjectState::absent()));
+
+    // Errors name the key and its line.
+    std::string t = edit("parent: gripper", "parent: flange", text);
+    expectError(t, "robot.tools[0].parent", "robot 'test_scara_4dof' has no link 'flange' (links: base_link, ",
+                lineOf(t, "parent: flange"));
+    t = edit("ignore_collisions: [forearm]", "ignore_collisions: [safety_zone]", text);
+    expectError(t, "robot.ignore_collisions[0]", "has no link 'safety_zone'", lineOf(t, "safety_zone"));
+    t = edit("elbow: [-1.5, 2.0]", "elbo: [-1.5, 2.0]", text);
+    expectError(t, "robot.joint_limits.elbo", "robot 'test_scara_4dof' has no joint 'elbo'", lineOf(t, "elbo:"));
+    t = edit("elbow: [-1.5, 2.0]", "elbow: [2.0, -1.5]", text);
+    expectError(t, "robot.joint_limits.elbow", "expected [lower, upper] with lower <= upper, got [2, -1.5]",
+                lineOf(t, "elbow: [2.0"));
+    t = edit("      parent: gripper\n", "      parent: gripper\n      urdf: x.urdf\n", text);
+    expectError(t, "robot.tools[0]", "expected exactly one of 'urdf' or 'shapes'", 0);
+    // The start must lie inside the new limits.
+    t = edit("elbow: [-1.5, 2.0]", "elbow: [1.3, 2.0]", text);
+    expectError(t, "start.robot[1]", "value 1.2 of 'elbow' is outside its limits [1.3, 2]", 0);
+}
+
+TEST_F(ProblemLoaderTest, SrdfListsAndSrdfGroups)
+{
+    const std::string srdfText = R"(<robot name="test_scara_4dof">
+  <virtual_joint name="rail" type="planar" parent_frame="world" child_link="base_link"/>
+  <group name="arm"><chain base_link="base_link" tip_link="gripper"/></group>
+  <group name="mobile"><joint name="rail"/><group name="arm"/></group>
+</robot>
+)";
+    std::ofstream(dir_ / "mobile.srdf") << srdfText;
+    const std::string scaraSrdf = fs::absolute(ompl_manip_test::resource("urdf/test_scara_4dof.srdf")).string();
+    std::string text = edit("    base_link: base_link\n    tip_link: gripper\n", "    srdf_group: mobile\n");
+    text = edit("  group:\n", "  srdf: [" + scaraSrdf + ", mobile.srdf]\n  joint_limits: {rail/x: [-3, 3]}\n  group:\n",
+                text);
+    text = edit("robot: [-1.5, 1.2, 0.05, 0.0]", "robot: [0.5, 0, 0, -1.5, 1.2, 0.05, 0.0]", text);
+    text = edit("robot: [1.8, -0.8, 0.05, 0.0]", "robot: [0, 0.5, 0, 1.8, -0.8, 0.05, 0.0]", text);
+    const auto pb = loadProblem(write(text));
+    EXPECT_EQ(pb->group->variableNames(), (std::vector<std::string>{"rail/x", "rail/y", "rail/theta", "shoulder",
+                                                                    "elbow", "wrist_slide", "wrist"}));
+    EXPECT_TRUE(pb->group->bounded(0));
+    EXPECT_FALSE(pb->group->bounded(1));
+    EXPECT_EQ(pb->robot->disabledPairs().size(), 1u);  // from the first SRDF
+    std::string t = edit("srdf_group: mobile", "srdf_group: legs", text);
+    expectError(t, "robot.group.srdf_group", "robot 'test_scara_4dof' has no SRDF group 'legs' (groups: arm, mobile)",
+                lineOf(t, "legs"));
+    t = edit("srdf_group: mobile", "srdf_group: mobile\n    base_link: base_link", text);
+    expectError(t, "robot.group.base_link", "'base_link' cannot be given with 'srdf_group'", lineOf(t, "base_link: b"));
+    t = edit("mobile.srdf]", "nowhere.srdf]", text);
+    expectError(t, "robot.srdf[1]", "file not found: " + (dir_ / "nowhere.srdf").string(), lineOf(t, "nowhere"));
+}
+
+TEST_F(ProblemLoaderTest, PlacementsMustBeSupported)
+{
+    // The table top spans x, y in [-1.0, 1.4]: a region reaching x = 1.5 puts the bar's centre beyond its edge.
+    std::string t = edit("    x: [-0.9, 1.1]\n", "    x: [-0.9, 1.5]\n");
+    expectError(
+        t, "placements[0]",
+        "the object is not supported at x = 1.5, y = -0.9, theta = -3.141592654: the centre of its bounding box "
+        "is over (1.5, -0.9, 0) in the world, and no scene body is within 5 mm below the support plane there",
+        lineOf(t, "- name: table\n    support"));
+    // Raised 1 cm over the table, the support plane has nothing under it.
+    t = edit("    support: {xyz: [0, 0, 0], rpy: [0, 0, 0]}", "    support: {xyz: [0, 0, 0.01], rpy: [0, 0, 0]}");
+    t = edit("    theta: [-3.14159265358979, 3.14159265358979]", "    theta: [0, 0.5]", t);
+    t = edit("theta: 0.4}", "theta: 0.3}", t);
+    t = edit("theta: -0.6}", "theta: 0.1}", t);
+    expectError(t, "placements[0]", "the object is not supported at x = -0.9, y = -0.9, theta = 0:", 0);
+    // support_body names the body that must be under it.
+    std::string s = edit("    clearance: 0.002\n", "    clearance: 0.002\n    support_body: table\n");
+    EXPECT_EQ(loadProblem(write(s))->placements[0].supportBody, "table");
+    s = edit("support_body: table", "support_body: shelf", s);
+    expectError(s, "placements[0].support_body", "no scene body is named 'shelf' (scene bodies: table)",
+                lineOf(s, "shelf"));
+    s = edit("scene:\n", "scene:\n  - name: post\n    shapes: [{sphere: 0.01}]\n    pose: {xyz: [3, 3, 3]}\n");
+    s = edit("    clearance: 0.002\n", "    clearance: 0.002\n    support_body: post\n", s);
+    expectError(s, "placements[0]", "and scene body 'post' is within 5 mm below the support plane there (only table)",
+                0);
 }
