@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "check.h"
 #include "ompl_manip/io/GraphExport.h"
 #include "ompl_manip/io/HtmlReplay.h"
 #include "ompl_manip/path/ManipulationPath.h"
@@ -48,7 +49,8 @@ namespace
         "  2  bad input: unreadable/malformed problem or path file, bad option or parameter (message names the "
         "file and key)\n"
         "  3  validate: the path is invalid (each error is printed)\n"
-        "  4  plan: invalid start or goal (planner status INVALID_START / INVALID_GOAL)\n";
+        "  4  plan: invalid start or goal (planner status INVALID_START / INVALID_GOAL); check: a checked state is "
+        "invalid\n";
 
     std::string fmt(double v, int precision = 6)
     {
@@ -441,6 +443,8 @@ int main(int argc, char **argv)
         ->allow_extra_args(false);
     paramsCmd->footer(EXIT_CODES_HELP);
 
+    const std::function<int()> runCheck = ompl_manip_cli::addCheckCommand(app, EXIT_CODES_HELP);
+
     try
     {
         app.parse(argc, argv);
@@ -461,6 +465,8 @@ int main(int argc, char **argv)
             return runInfo(iProblem);
         if (*paramsCmd)
             return runParams(pProblem, pParams);
+        if (app.got_subcommand("check"))
+            return runCheck();
     }
     catch (const ompl_manip::Exception &e)
     {
