@@ -310,60 +310,60 @@ namespace ompl_manip
         }
     }  // namespace
 
-    CollisionWorld::CollisionWorld(PlanningGroup::ConstPtr group, RigidBodyPtr object, ScenePtr scene,
-                                   CollisionOptions options)
-        : group_(std::move(group))
-        , object_(std::move(object))
-        , scene_(std::move(scene))
-        , options_(options)
-        , impl_(std::make_unique<Impl>())
+    namespace
     {
-        if (!group_)
-            throw Exception("CollisionWorld: the planning group is null");
-        const RobotModel &model = group_->model();
-        Impl &w = *impl_;
-        GeometryFactory factory;
-
-        // Which links move with the group variables (joints are in topological order).
-        std::vector<bool> groupVariable(model.numVariables(), false);
-        for (int v : group_->variables())
-            groupVariable[static_cast<std::size_t>(v)] = true;
-        std::vector<bool> movingLink(model.links().size(), false);
-        for (const Joint &j : model.joints())
+        /** \brief Which links move with the group variables (joints are in topological order). */
+        std::vector<bool> movingLinks(const PlanningGroup &group)
         {
-            const bool driven = (j.variable >= 0 && groupVariable[static_cast<std::size_t>(j.variable)]) ||
-                                (j.mimicVariable >= 0 && groupVariable[static_cast<std::size_t>(j.mimicVariable)]);
-            movingLink[static_cast<std::size_t>(j.childLink)] =
-                movingLink[static_cast<std::size_t>(j.parentLink)] || driven;
+            const RobotModel &model = group.model();
+            std::vector<bool> groupVariable(model.numVariables(), false);
+            for (int v : group.variables())
+                groupVariable[static_cast<std::size_t>(v)] = true;
+            std::vector<bool> moving(model.links().size(), false);
+            for (const Joint &j : model.joints())
+            {
+                const bool driven = (j.variable >= 0 && groupVariable[static_cast<std::size_t>(j.variable)]) ||
+                                    (j.mimicVariable >= 0 && groupVariable[static_cast<std::size_t>(j.mimicVariable)]);
+                moving[static_cast<std::size_t>(j.childLink)] =
+                    moving[static_cast<std::size_t>(j.parentLink)] || driven;
+            }
+            return moving;
         }
 
-        for (std::size_t l = 0; l < model.links().size(); ++l)
+        void addRobotGeoms(CollisionWorld::Impl &w, const PlanningGroup &group, const CollisionOptions &options,
+                           GeometryFactory &factory)
         {
-            const Link &link = model.links()[l];
-            for (std::size_t c = 0; c < link.collisions.size(); ++c)
+            const RobotModel &model = group.model();
+            const std::vector<bool> movingLink = movingLinks(group);
+            for (std::size_t l = 0; l < model.links().size(); ++l)
             {
-                const CollisionGeometry &cg = link.collisions[c];
-                Geom g;
-                g.owner = Owner::Robot;
-                g.body = static_cast<int>(l);
-                g.origin = cg.origin;
-                g.moving = movingLink[l];
-                g.bodyName = link.name;
-                g.label = cg.label.empty() ? "link " + quote(link.name) + " collision " + std::to_string(c) : cg.label;
-                // Gripper meshes stay exact: the hull of open fingers would fill the space where the object sits
-                // when it is grasped or released (an at-rest object between the fingers is checked against them).
-                const bool hull = options_.robotMeshesAsConvexHulls && !group_->isGripperLink(static_cast<int>(l));
-                g.fcl = factory.make(cg.shape, hull, g.label);
-                (g.moving ? w.movingRobot : w.staticRobot).push_back(static_cast<std::uint32_t>(w.geoms.size()));
-                w.geoms.push_back(std::move(g));
+                const Link &link = model.links()[l];
+                for (std::size_t c = 0; c < link.collisions.size(); ++c)
+                {
+                    const CollisionGeometry &cg = link.collisions[c];
+                    Geom g;
+                    g.owner = Owner::Robot;
+                    g.body = static_cast<int>(l);
+                    g.origin = cg.origin;
+                    g.moving = movingLink[l];
+                    g.bodyName = link.name;
+                    g.label =
+                        cg.label.empty() ? "link " + quote(link.name) + " collision " + std::to_string(c) : cg.label;
+                    // Gripper meshes stay exact: the hull of open fingers would fill the space where the object sits
+                    // when it is grasped or released (an at-rest object between the fingers is checked against them).
+                    const bool hull = options.robotMeshesAsConvexHulls && !group.isGripperLink(static_cast<int>(l));
+                    g.fcl = factory.make(cg.shape, hull, g.label);
+                    (g.moving ? w.movingRobot : w.staticRobot).push_back(static_cast<std::uint32_t>(w.geoms.size()));
+                    w.geoms.push_back(std::move(g));
+                }
             }
         }
-        const auto robotEnd = static_cast<std::uint32_t>(w.geoms.size());
-        if (scene_)
+
+        void addSceneGeoms(CollisionWorld::Impl &w, const Scene &scene, GeometryFactory &factory)
         {
-            for (std::size_t s = 0; s < scene_->bodies.size(); ++s)
+            for (std::size_t s = 0; s < scene.bodies.size(); ++s)
             {
-                const SceneBody &body = scene_->bodies[s];
+                const SceneBody &body = scene.bodies[s];
                 const auto first = static_cast<std::uint32_t>(w.geoms.size());
                 for (std::size_t c = 0; c < body.body.geometries.size(); ++c)
                 {
@@ -382,65 +382,91 @@ namespace ompl_manip
                 w.sceneBodies.emplace_back(first, static_cast<std::uint32_t>(w.geoms.size()));
             }
         }
-        w.objectBegin = static_cast<std::uint32_t>(w.geoms.size());
-        if (object_)
+
+        void addObjectGeoms(CollisionWorld::Impl &w, const RigidBody &object, GeometryFactory &factory)
         {
-            if (object_->geometries.empty())
-                throw Exception("CollisionWorld: object " + quote(object_->name) + " has no collision geometry");
-            for (std::size_t c = 0; c < object_->geometries.size(); ++c)
+            if (object.geometries.empty())
+                throw Exception("CollisionWorld: object " + quote(object.name) + " has no collision geometry");
+            for (std::size_t c = 0; c < object.geometries.size(); ++c)
             {
-                const CollisionGeometry &cg = object_->geometries[c];
+                const CollisionGeometry &cg = object.geometries[c];
                 Geom g;
                 g.owner = Owner::Object;
                 g.origin = cg.origin;
-                g.bodyName = object_->name;
+                g.bodyName = object.name;
                 g.label =
-                    cg.label.empty() ? "object " + quote(object_->name) + " collision " + std::to_string(c) : cg.label;
+                    cg.label.empty() ? "object " + quote(object.name) + " collision " + std::to_string(c) : cg.label;
                 g.fcl = factory.make(cg.shape, false, g.label);
                 w.geoms.push_back(std::move(g));
             }
         }
-        const auto end = static_cast<std::uint32_t>(w.geoms.size());
+
+        /** \brief The pairs of each mode. Robot links that no group variable moves and the scene form the fixed
+            world: pairs among them are never checked (their state cannot change during planning), but each of them
+            is checked against every moving link. \e robotEnd: the first geometry after the robot's. */
+        void buildPairs(CollisionWorld::Impl &w, const PlanningGroup &group, std::uint32_t robotEnd)
+        {
+            using Impl = CollisionWorld::Impl;
+            const auto end = static_cast<std::uint32_t>(w.geoms.size());
+            std::vector<Pair> robotPairs;
+            for (std::uint32_t i : w.movingRobot)
+                for (std::uint32_t s = robotEnd; s < w.objectBegin; ++s)
+                    robotPairs.push_back(makePair(w.geoms, i, s));
+            for (std::uint32_t i = 0; i < robotEnd; ++i)
+                for (std::uint32_t j = i + 1; j < robotEnd; ++j)
+                {
+                    const Geom &a = w.geoms[i], &b = w.geoms[j];
+                    if (a.body == b.body || (!a.moving && !b.moving))
+                        continue;
+                    if (group.model().selfCollisionEnabled(a.body, b.body))
+                        robotPairs.push_back(makePair(w.geoms, i, j));
+                }
+            for (auto &p : w.pairs)
+                p = robotPairs;
+            for (std::uint32_t o = w.objectBegin; o < end; ++o)
+            {
+                for (std::uint32_t s = robotEnd; s < w.objectBegin; ++s)
+                {
+                    const Pair p = makePair(w.geoms, o, s);
+                    w.pairs[Impl::modeIndex(ObjectState::Mode::AtRest)].push_back(p);
+                    w.pairs[Impl::modeIndex(ObjectState::Mode::Attached)].push_back(p);
+                }
+                for (std::uint32_t r = 0; r < robotEnd; ++r)
+                {
+                    const Pair p = makePair(w.geoms, o, r);
+                    w.pairs[Impl::modeIndex(ObjectState::Mode::AtRest)].push_back(p);
+                    if (!group.isGripperLink(w.geoms[r].body))
+                        w.pairs[Impl::modeIndex(ObjectState::Mode::Attached)].push_back(p);
+                }
+            }
+        }
+    }  // namespace
+
+    CollisionWorld::CollisionWorld(PlanningGroup::ConstPtr group, RigidBodyPtr object, ScenePtr scene,
+                                   CollisionOptions options)
+        : group_(std::move(group))
+        , object_(std::move(object))
+        , scene_(std::move(scene))
+        , options_(options)
+        , impl_(std::make_unique<Impl>())
+    {
+        if (!group_)
+            throw Exception("CollisionWorld: the planning group is null");
+        Impl &w = *impl_;
+        GeometryFactory factory;
+        addRobotGeoms(w, *group_, options_, factory);
+        const auto robotEnd = static_cast<std::uint32_t>(w.geoms.size());
+        if (scene_)
+            addSceneGeoms(w, *scene_, factory);
+        w.objectBegin = static_cast<std::uint32_t>(w.geoms.size());
+        if (object_)
+            addObjectGeoms(w, *object_, factory);
         for (Geom &g : w.geoms)
         {
             g.aabbCentre = g.fcl->aabb_local.center();
             g.aabbHalf = 0.5 * (g.fcl->aabb_local.max_ - g.fcl->aabb_local.min_);
         }
-
-        // Pairs checked in every mode. Robot links that no group variable moves and the scene form the fixed
-        // world: pairs among them are never checked (their state cannot change during planning), but each of
-        // them is checked against every moving link.
-        std::vector<Pair> robotPairs;
-        for (std::uint32_t i : w.movingRobot)
-            for (std::uint32_t s = robotEnd; s < w.objectBegin; ++s)
-                robotPairs.push_back(makePair(w.geoms, i, s));
-        for (std::uint32_t i = 0; i < robotEnd; ++i)
-            for (std::uint32_t j = i + 1; j < robotEnd; ++j)
-            {
-                const Geom &a = w.geoms[i], &b = w.geoms[j];
-                if (a.body == b.body || (!a.moving && !b.moving))
-                    continue;
-                if (model.selfCollisionEnabled(a.body, b.body))
-                    robotPairs.push_back(makePair(w.geoms, i, j));
-            }
-        for (auto &p : w.pairs)
-            p = robotPairs;
-        for (std::uint32_t o = w.objectBegin; o < end; ++o)
-        {
-            for (std::uint32_t s = robotEnd; s < w.objectBegin; ++s)
-            {
-                const Pair p = makePair(w.geoms, o, s);
-                w.pairs[Impl::modeIndex(ObjectState::Mode::AtRest)].push_back(p);
-                w.pairs[Impl::modeIndex(ObjectState::Mode::Attached)].push_back(p);
-            }
-            for (std::uint32_t r = 0; r < robotEnd; ++r)
-            {
-                const Pair p = makePair(w.geoms, o, r);
-                w.pairs[Impl::modeIndex(ObjectState::Mode::AtRest)].push_back(p);
-                if (!group_->isGripperLink(w.geoms[r].body))
-                    w.pairs[Impl::modeIndex(ObjectState::Mode::Attached)].push_back(p);
-            }
-        }
+        buildPairs(w, *group_, robotEnd);
         groupPairs(w);
     }
 

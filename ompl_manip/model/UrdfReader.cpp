@@ -99,6 +99,74 @@ namespace
         std::vector<std::pair<std::string, int>> links, joints;  // name, line; document order
     };
 
+    /** \brief Value checks of one <link>'s collision elements, with line numbers. */
+    void checkLinkDom(const XMLElement *link, const std::string &lname, const std::string &src)
+    {
+        int i = 0;
+        for (const XMLElement *c = link->FirstChildElement("collision"); c != nullptr;
+             c = c->NextSiblingElement("collision"), ++i)
+        {
+            const std::string key = "link '" + lname + "' <collision> " + std::to_string(i);
+            checkOrigin(c, src, key);
+            const XMLElement *g = c->FirstChildElement("geometry");
+            if (g == nullptr)
+                continue;  // urdfdom reports it
+            if (const XMLElement *s = g->FirstChildElement("box"))
+                checkNumbers(s, "size", 3, src, key + " <box>", true);
+            if (const XMLElement *s = g->FirstChildElement("sphere"))
+                checkNumbers(s, "radius", 1, src, key + " <sphere>", true);
+            if (const XMLElement *s = g->FirstChildElement("cylinder"))
+            {
+                checkNumbers(s, "radius", 1, src, key + " <cylinder>", true);
+                checkNumbers(s, "length", 1, src, key + " <cylinder>", true);
+            }
+            if (const XMLElement *s = g->FirstChildElement("mesh"))
+            {
+                checkNumbers(s, "scale", 3, src, key + " <mesh>");
+                std::vector<double> v;
+                if (s->Attribute("scale") != nullptr && parseNumbers(s->Attribute("scale"), v) &&
+                    (v[0] == 0.0 || v[1] == 0.0 || v[2] == 0.0))
+                    throw InputError(src, key + " <mesh> scale",
+                                     std::string("expected non-zero factors, got '") + s->Attribute("scale") + "'",
+                                     s->GetLineNum());
+            }
+        }
+    }
+
+    /** \brief Value checks of one <joint> (origin, axis, limits, mimic), with line numbers. */
+    void checkJointDom(const XMLElement *joint, const std::string &jname, const std::string &jtype,
+                       const std::string &src)
+    {
+        const std::string key = "joint '" + jname + "'";
+        checkOrigin(joint, src, key);
+        if (const XMLElement *axis = joint->FirstChildElement("axis"))
+        {
+            checkNumbers(axis, "xyz", 3, src, key + " <axis>");
+            std::vector<double> v;
+            if (jtype != "fixed" && jtype != "floating" && axis->Attribute("xyz") != nullptr &&
+                parseNumbers(axis->Attribute("xyz"), v) && std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]) < 1e-12)
+                throw InputError(src, key + " <axis> xyz",
+                                 std::string("expected a non-zero axis, got '") + axis->Attribute("xyz") + "'",
+                                 axis->GetLineNum());
+        }
+        if (const XMLElement *limit = joint->FirstChildElement("limit"))
+        {
+            for (const char *a : {"lower", "upper", "effort", "velocity"})
+                checkNumbers(limit, a, 1, src, key + " <limit>");
+            const double lo = attrNumber(limit, "lower", 0.0);
+            const double hi = attrNumber(limit, "upper", 0.0);
+            if ((jtype == "revolute" || jtype == "prismatic") && lo > hi)
+                throw InputError(src, key + " <limit>",
+                                 "expected lower <= upper, got lower=" + fmt(lo) + " > upper=" + fmt(hi),
+                                 limit->GetLineNum());
+        }
+        if (const XMLElement *mimic = joint->FirstChildElement("mimic"))
+        {
+            checkNumbers(mimic, "multiplier", 1, src, key + " <mimic>");
+            checkNumbers(mimic, "offset", 1, src, key + " <mimic>");
+        }
+    }
+
     /** \brief Well-formedness and value checks with line numbers, before urdfdom sees the text. */
     DomInfo checkDom(const std::string &xml, const std::string &src)
     {
@@ -117,35 +185,7 @@ namespace
             const char *name = link->Attribute("name");
             const std::string lname = name != nullptr ? name : "";
             info.links.emplace_back(lname, link->GetLineNum());
-            int i = 0;
-            for (const XMLElement *c = link->FirstChildElement("collision"); c != nullptr;
-                 c = c->NextSiblingElement("collision"), ++i)
-            {
-                const std::string key = "link '" + lname + "' <collision> " + std::to_string(i);
-                checkOrigin(c, src, key);
-                const XMLElement *g = c->FirstChildElement("geometry");
-                if (g == nullptr)
-                    continue;  // urdfdom reports it
-                if (const XMLElement *s = g->FirstChildElement("box"))
-                    checkNumbers(s, "size", 3, src, key + " <box>", true);
-                if (const XMLElement *s = g->FirstChildElement("sphere"))
-                    checkNumbers(s, "radius", 1, src, key + " <sphere>", true);
-                if (const XMLElement *s = g->FirstChildElement("cylinder"))
-                {
-                    checkNumbers(s, "radius", 1, src, key + " <cylinder>", true);
-                    checkNumbers(s, "length", 1, src, key + " <cylinder>", true);
-                }
-                if (const XMLElement *s = g->FirstChildElement("mesh"))
-                {
-                    checkNumbers(s, "scale", 3, src, key + " <mesh>");
-                    std::vector<double> v;
-                    if (s->Attribute("scale") != nullptr && parseNumbers(s->Attribute("scale"), v) &&
-                        (v[0] == 0.0 || v[1] == 0.0 || v[2] == 0.0))
-                        throw InputError(src, key + " <mesh> scale",
-                                         std::string("expected non-zero factors, got '") + s->Attribute("scale") + "'",
-                                         s->GetLineNum());
-                }
-            }
+            checkLinkDom(link, lname, src);
         }
         for (const XMLElement *joint = robot->FirstChildElement("joint"); joint != nullptr;
              joint = joint->NextSiblingElement("joint"))
@@ -153,37 +193,8 @@ namespace
             const char *name = joint->Attribute("name");
             const char *type = joint->Attribute("type");
             const std::string jname = name != nullptr ? name : "";
-            const std::string jtype = type != nullptr ? type : "";
             info.joints.emplace_back(jname, joint->GetLineNum());
-            const std::string key = "joint '" + jname + "'";
-            checkOrigin(joint, src, key);
-            if (const XMLElement *axis = joint->FirstChildElement("axis"))
-            {
-                checkNumbers(axis, "xyz", 3, src, key + " <axis>");
-                std::vector<double> v;
-                if (jtype != "fixed" && jtype != "floating" && axis->Attribute("xyz") != nullptr &&
-                    parseNumbers(axis->Attribute("xyz"), v) &&
-                    std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]) < 1e-12)
-                    throw InputError(src, key + " <axis> xyz",
-                                     std::string("expected a non-zero axis, got '") + axis->Attribute("xyz") + "'",
-                                     axis->GetLineNum());
-            }
-            if (const XMLElement *limit = joint->FirstChildElement("limit"))
-            {
-                for (const char *a : {"lower", "upper", "effort", "velocity"})
-                    checkNumbers(limit, a, 1, src, key + " <limit>");
-                const double lo = attrNumber(limit, "lower", 0.0);
-                const double hi = attrNumber(limit, "upper", 0.0);
-                if ((jtype == "revolute" || jtype == "prismatic") && lo > hi)
-                    throw InputError(src, key + " <limit>",
-                                     "expected lower <= upper, got lower=" + fmt(lo) + " > upper=" + fmt(hi),
-                                     limit->GetLineNum());
-            }
-            if (const XMLElement *mimic = joint->FirstChildElement("mimic"))
-            {
-                checkNumbers(mimic, "multiplier", 1, src, key + " <mimic>");
-                checkNumbers(mimic, "offset", 1, src, key + " <mimic>");
-            }
+            checkJointDom(joint, jname, type != nullptr ? type : "", src);
         }
         return info;
     }

@@ -146,6 +146,18 @@ namespace ompl_manip
                 return n;
             }
 
+            /** The required 'name' of map \e n at \e key, which no entry of \e earlier has ("duplicate WHAT name"). */
+            template <typename T>
+            std::string uniqueName(const YAML::Node &n, const std::string &key, const std::vector<T> &earlier,
+                                   const std::string &what) const
+            {
+                const std::string name = getString(require(n, key, "name"), child(key, "name"));
+                for (const auto &other : earlier)
+                    if (other.name == name)
+                        fail(child(key, "name"), "duplicate " + what + " name '" + name + "'", n["name"]);
+                return name;
+            }
+
             // ---- scalars
             std::string getString(const YAML::Node &n, const std::string &key) const
             {
@@ -733,10 +745,7 @@ namespace ompl_manip
                 const YAML::Node g = n[i];
                 checkMap(g, k, {"name", "base", "params"});
                 GraspClass gc;
-                gc.name = getString(require(g, k, "name"), child(k, "name"));
-                for (const auto &other : pb.grasps)
-                    if (other.name == gc.name)
-                        fail(child(k, "name"), "duplicate grasp class name '" + gc.name + "'", g["name"]);
+                gc.name = uniqueName(g, k, pb.grasps, "grasp class");
                 if (g["base"])
                     gc.base = getPose(g["base"], child(k, "base"));
                 if (const YAML::Node ps = g["params"])
@@ -781,10 +790,7 @@ namespace ompl_manip
                 const YAML::Node p = n[i];
                 checkMap(p, k, {"name", "support", "stable", "x", "y", "theta", "clearance", "support_body"});
                 PlacementRegion r;
-                r.name = getString(require(p, k, "name"), child(k, "name"));
-                for (const auto &other : pb.placements)
-                    if (other.name == r.name)
-                        fail(child(k, "name"), "duplicate placement region name '" + r.name + "'", p["name"]);
+                r.name = uniqueName(p, k, pb.placements, "placement region");
                 if (p["support"])
                     r.support = getPose(p["support"], child(k, "support"));
                 if (p["stable"])
