@@ -48,3 +48,23 @@ check_cli_test(bad_grasp_size CODE 2 REGEX "^error: command line: --grasp: expec
 # A robot URDF whose links form a cycle: a load error naming the URDF, not a crash.
 check_cli_test(robot_cycle_is_bad_input CODE 2 REGEX "^error: .*robot_cycle\\.urdf:8: joint 'b_c': the joints form a cycle of links"
   ARGS ${_check_bad}/robot_cycle.yaml)
+# The bad-input cases of tests/resources/bad: each a load error (exit 2) naming the file, the line and the key.
+check_cli_test(bad_theta_too_wide CODE 2
+  REGEX "^error: .*theta_too_wide\\.yaml:32: placements\\[0\\]\\.theta: expected an interval at most 2 pi wide"
+  ARGS ${_check_bad}/theta_too_wide.yaml)
+check_cli_test(bad_huge_region CODE 2
+  REGEX "^error: .*huge_region\\.yaml:30: placements\\[0\\]\\.x\\[0\\]: expected a number of magnitude at most 1000000, got '-1e308'"
+  ARGS ${_check_bad}/huge_region.yaml)
+check_cli_test(bad_huge_grasp CODE 2 REGEX "^error: .*huge_grasp\\.yaml:24: grasps\\[0\\]\\.params\\[0\\]\\.interval\\[1\\]: "
+  ARGS ${_check_bad}/huge_grasp.yaml)
+check_cli_test(bad_huge_box CODE 2 REGEX "^error: .*huge_box\\.yaml:18: scene\\[0\\]\\.shapes\\[0\\]\\.box\\[1\\]: "
+  ARGS ${_check_bad}/huge_box.yaml)
+check_cli_test(bad_object_cycle CODE 2
+  REGEX "^error: .*object_cycle\\.urdf:7: joint 'b_c': the joints form a cycle of links b -> c -> b"
+  ARGS ${_check_bad}/object_cycle.yaml)
+check_cli_test(bad_two_parents CODE 2
+  REGEX "^error: .*two_parents\\.urdf:13: link 'forearm': has two parent joints, 'elbow' and 'shortcut'"
+  ARGS ${_check_bad}/two_parents.yaml)
+check_cli_test(bad_overhang CODE 2
+  REGEX "^error: .*overhang\\.yaml:27: placements\\[0\\]: the object is not supported at x = 1\\.5, y = -0\\.9"
+  ARGS ${_check_bad}/overhang.yaml)

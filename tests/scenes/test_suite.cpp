@@ -156,6 +156,33 @@ TEST(Suite, EveryProblemLoadsWithAValidStartAndGoal)
     EXPECT_GE(kProblems.size(), 8u);
 }
 
+TEST(Suite, SomeGraspIsReachableAtEachEndOfEachFeasibleProblem)
+{
+    // IK + collision-free with the object at rest: at the start and at the goal placement (not necessarily the same
+    // grasp: the problems that need a regrasp show below that no grasp works at both).
+    for (const std::string &name : kProblems)
+    {
+        if (name == "ur3_out_of_reach")
+            continue;
+        SCOPED_TRACE(name);
+        SUITE_REQUIRE_DATA(name);
+        SceneProbe probe(suiteFile(name));
+        const ManipulationProblem &pb = *probe.problem;
+        for (const ProblemState *end : {&pb.start, &pb.goal})
+        {
+            bool found = false;
+            Eigen::VectorXd q;
+            for (int i = 0; i < 80 && !found; ++i)
+            {
+                const Grasp g = probe.randomGrasp();
+                for (int a = 0; a < 5 && !found; ++a)
+                    found = probe.graspAt(end->object, g, a == 0 ? end->robot : probe.randomConfiguration(), q);
+            }
+            EXPECT_TRUE(found) << (end == &pb.start ? "start" : "goal");
+        }
+    }
+}
+
 TEST(Suite, StoredSolutionsAreAcceptedByTheValidator)
 {
     // Solutions the planner found (seed 1, or 2 for hpp_wall_window), kept as files: the problems are solvable.

@@ -1,0 +1,42 @@
+# SPDX-License-Identifier: BSD-3-Clause
+# Bad input: a placement region whose object overhangs the table edge; the rest as tests/resources/problems/regrasp.yaml.
+name: overhang
+robot:
+  urdf: ../urdf/test_scara_4dof.urdf
+  group:
+    base_link: base_link
+    tip_link: gripper
+    fixed: {finger_joint: 0.0}
+  gripper:
+    offset: {xyz: [0, 0, -0.07], rpy: [0, 0, 0]}
+object:
+  name: bar
+  urdf: ../urdf/test_bar.urdf
+scene:
+  - name: table
+    shapes:
+      - {box: [2.4, 2.4, 0.05]}
+    pose: {xyz: [0.2, 0.2, -0.025], rpy: [0, 0, 0]}
+grasps:
+  - name: along
+    base: {xyz: [0, 0, 0], rpy: [0, 0, 0]}
+    params:
+      - {name: along, translate: x, interval: [-0.25, 0.25]}
+      - {name: yaw, rotate: z, interval: [-0.5, 0.5]}
+placements:
+  - name: table
+    support: {xyz: [0, 0, 0], rpy: [0, 0, 0]}
+    stable: {xyz: [0, 0, 0.02], rpy: [0, 0, 0]}
+    x: [-0.9, 1.5]
+    y: [-0.9, 1.1]
+    theta: [-3.14159265358979, 3.14159265358979]
+    clearance: 0.002
+start:
+  robot: [-1.0, 1.0, 0.05, 0.0]
+  object: {region: table, x: 0.75, y: 0.0, theta: 0.0}
+goal:
+  robot: [-1.0, 1.0, 0.05, 0.0]
+  object: {region: table, x: 0.0, y: 0.75, theta: -1.5707963267948966}
+planner:
+  time_limit: 10
+  seed: 1
