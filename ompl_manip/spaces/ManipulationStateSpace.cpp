@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cmath>
+#include <limits>
 #include <optional>
 
 #include "ompl_manip/util/Exception.h"
@@ -238,7 +239,11 @@ namespace ompl_manip
         const Motion m = classify(from, to, &grasp);
         if (m == Motion::Other)
         {
+            // neither mode: no state between them is a manipulation state. The joints interpolate, the object pose
+            // is NaN, which no validity check or motion check accepts, so that a tool blending states of two modes
+            // (OMPL's smoothBSpline blends the midpoints on either side of a grasp) cannot move a grasp or release
             CompoundStateSpace::interpolate(from, to, t, state);
+            setObjectPose(state, Pose(Eigen::Matrix4d::Constant(std::numeric_limits<double>::quiet_NaN())));
             return;
         }
         getSubspace(0)->interpolate(from->as<ob::CompoundState>()->components[0],

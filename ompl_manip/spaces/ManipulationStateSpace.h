@@ -19,7 +19,9 @@ namespace ompl_manip
         object; bounds enclose every placement region and the robot's reach).
         interpolate() is mode-aware: object pose equal at both ends -> transit (joints interpolate, object fixed);
         else gripper^-1 * object equal at both ends -> transfer (joints interpolate, object = FK * grasp);
-        else plain component-wise interpolation (which ManipulationMotionValidator rejects). "Equal" is within
+        else the joints interpolate and the object pose is NaN: no manipulation state lies between states of two
+        modes, and no validity or motion check accepts one (so a tool that blends states on either side of a
+        grasp, as smoothBSpline does, cannot move the grasp). "Equal" is within
         ModeTolerances::sameObject, and, unless the poses are bit-equal, the gripper poses computed from either
         end must also agree within half of it (what the independent validator compares at a grasp or release).
         distance() follows the modes too: between the two ends of a transit or a transfer it is the Euclidean

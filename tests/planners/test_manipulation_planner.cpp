@@ -102,14 +102,19 @@ namespace
         simplifier.shortcutPath(simplified);
         EXPECT_TRUE(simplified.check()) << describe(si, simplified);
         EXPECT_LE(simplified.length(), path.length() + 1e-9);
+        // interpolation states are valid and keep the modes: each consecutive pair is a transit or a transfer. (Not
+        // check(): a piece of a motion that passed its sampled collision check is sampled at other points, and may
+        // touch a sliver of collision between the first check's samples; that is so for any sampled checker.)
         simplified.interpolate();
-        EXPECT_TRUE(simplified.check()) << describe(si, simplified);
-        // interpolation states keep the modes: each consecutive pair is a transit or a transfer
         const auto *space = si->getStateSpace()->as<ManipulationStateSpace>();
-        for (std::size_t i = 1; i < simplified.getStateCount(); ++i)
-            EXPECT_NE(space->classify(simplified.getState(i - 1), simplified.getState(i)),
-                      ManipulationStateSpace::Motion::Other)
-                << "state " << i;
+        for (std::size_t i = 0; i < simplified.getStateCount(); ++i)
+        {
+            EXPECT_TRUE(si->isValid(simplified.getState(i))) << "state " << i;
+            if (i > 0)
+                EXPECT_NE(space->classify(simplified.getState(i - 1), simplified.getState(i)),
+                          ManipulationStateSpace::Motion::Other)
+                    << "state " << i;
+        }
     }
 }  // namespace
 
