@@ -451,7 +451,8 @@ namespace ompl_manip
                     continue;
                 ScopedTimer timer(s.kind == PathSegment::Kind::Transit ? owner->counters_.timeTransit
                                                                        : owner->counters_.timeTransfer);
-                shortcutSegment(*ctx, *transit, *transfer, common->shortcutSteps, *rng, ctx->resolution(), s);
+                shortcutSegment(*ctx, *transit, *transfer, common->shortcutSteps, *rng, kExploreResolution,
+                                ctx->resolution(), s);
             }
             out.segments = std::move(segs);
             return true;

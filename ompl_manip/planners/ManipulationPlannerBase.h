@@ -45,7 +45,7 @@ namespace ompl_manip
     struct PlannerCommonParams
     {
         /** \brief "shortcut_steps": shortcut attempts per solution segment (0: none). */
-        unsigned int shortcutSteps{100};
+        unsigned int shortcutSteps{30};
         /** \brief "ik_retries": IK seeds tried for one node (the first from a nearby configuration). */
         unsigned int ikRetries{10};
         /** \brief "regrasp_cost": joint-space length (rad/m) a regrasp costs in the route search. */

@@ -13,6 +13,7 @@
 
 #include "ompl_manip/planners/ManipulationGraph.h"
 #include "ompl_manip/planners/ManipulationPlannerBase.h"
+#include "ompl_manip/planners/PlannerUtil.h"
 #include "ompl_manip/planners/SubQuerySolver.h"
 #include "ompl_manip/spaces/CGCPSpace.h"
 #include "ompl_manip/spaces/ManipulationContext.h"
@@ -41,7 +42,7 @@ namespace ompl_manip
         /** \brief Collision-checking steps (rad/m): the exploration (sub-queries, CG∩CP links) at the coarse one;
             the solution (its edges, the refinement, the regrasp removal's result and the shortcuts) re-checked and
             repaired at the fine one. */
-        double exploreResolution{0.02};
+        double exploreResolution{kExploreResolution};
         double finalResolution{0.001};
         double ikSeedRatio{0.5};
         double nearSampleRatio{0.3};

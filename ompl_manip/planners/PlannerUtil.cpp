@@ -30,13 +30,16 @@ namespace ompl_manip
     }
 
     void shortcutSegment(const ManipulationContext &ctx, SubQuerySolver &transit, SubQuerySolver &transfer,
-                         unsigned int steps, ompl::RNG &rng, double resolution, PathSegment &s)
+                         unsigned int steps, ompl::RNG &rng, double coarse, double resolution, PathSegment &s)
     {
         if (steps == 0)
             return;
         std::vector<Eigen::VectorXd> original = s.waypoints;
         SubQuerySolver &solver = s.kind == PathSegment::Kind::Transit ? transit : transfer;
-        solver.shortcut(s.waypoints, segmentObject(ctx, s), steps, rng);
+        const ObjectState object = segmentObject(ctx, s);
+        solver.shortcut(s.waypoints, object, steps, rng, coarse,
+                        [&](const Eigen::VectorXd &a, const Eigen::VectorXd &b)
+                        { return solutionMotionValid(ctx, a, b, object, resolution); });
         if (!verifySegment(ctx, s, resolution))
         {
             OMPL_DEBUG("the shortcut of a segment fails its re-check; the original is kept");

@@ -20,6 +20,11 @@ namespace ompl_manip
         values come from one sample and are copied, never recomputed, so the tolerance only absorbs rounding. */
     constexpr double kSameSampleTolerance = 1e-12;
 
+    /** \brief The collision-checking step of exploratory motion checks (rad/m): ManipulationPlanner's default
+        explore_resolution, and the step at which both planners test shortcut candidates before confirming an accepted
+        one at the solution's step. */
+    constexpr double kExploreResolution = 0.02;
+
     /** \brief Same region and x, y, theta within kSameSampleTolerance. */
     inline bool samePlacement(const Placement &a, const Placement &b)
     {
@@ -90,10 +95,11 @@ namespace ompl_manip
     bool verifySegment(const ManipulationContext &ctx, const PathSegment &s, double resolution);
 
     /** \brief Shortcuts \e s inside its own mode (SubQuerySolver::shortcut() of \e transit or \e transfer,
-        \e steps attempts drawn with \e rng; 0: nothing) and keeps the result only if it passes verifySegment() at
-        \e resolution. */
+        \e steps attempts drawn with \e rng; 0: nothing): candidates checked at \e coarse, accepted ones confirmed by
+        solutionMotionValid() at \e resolution; the result is kept only if the whole segment passes verifySegment()
+        at \e resolution. */
     void shortcutSegment(const ManipulationContext &ctx, SubQuerySolver &transit, SubQuerySolver &transfer,
-                         unsigned int steps, ompl::RNG &rng, double resolution, PathSegment &s);
+                         unsigned int steps, ompl::RNG &rng, double coarse, double resolution, PathSegment &s);
 
     /** \brief Adds the wall-clock time of its scope to an atomic accumulator (seconds): the time columns of the
         statistics. Never a limit: nothing in the planners depends on the value. */

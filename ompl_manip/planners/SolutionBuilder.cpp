@@ -190,8 +190,8 @@ namespace ompl_manip
             }
             if (c_.stop())
                 continue;
-            shortcutSegment(*c_.ctx, *c_.transit, *c_.transfer, c_.common->shortcutSteps, *c_.rng, c_.ctx->resolution(),
-                            s);
+            shortcutSegment(*c_.ctx, *c_.transit, *c_.transfer, c_.common->shortcutSteps, *c_.rng,
+                            std::max(c_.params.exploreResolution, c_.params.finalResolution), c_.ctx->resolution(), s);
         }
         path.segments = std::move(segs);
         return true;

@@ -466,9 +466,10 @@ namespace ompl_manip
     }
 
     void SubQuerySolver::shortcut(std::vector<Eigen::VectorXd> &path, const ObjectState &object, unsigned int steps,
-                                  ompl::RNG &rng)
+                                  ompl::RNG &rng, double resolution, const MotionCheck &confirm)
     {
         const ManipulationContext &c = *context_;
+        const double res = resolution > 0.0 ? resolution : c.resolution();
         for (unsigned int step = 0; step < steps && path.size() > 2; ++step)
         {
             // cumulative lengths along the path
@@ -492,7 +493,7 @@ namespace ompl_manip
             if ((p2 - p1).norm() >= (t2 - t1) * (1.0 - 1e-9))
                 continue;  // no shorter
             if (!c.withinBounds(p1) || !c.withinBounds(p2) ||
-                !c.collision().motionValid(c.data(), p1, p2, object, c.resolution()))
+                !c.collision().motionValid(c.data(), p1, p2, object, res) || (confirm && !confirm(p1, p2)))
                 continue;
             std::vector<Eigen::VectorXd> out(path.begin(), path.begin() + static_cast<long>(k1) + 1);
             if ((p1 - out.back()).norm() > 0.0)

@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
@@ -191,12 +192,16 @@ namespace ompl_manip
             it first. */
         bool straightLine(const Eigen::VectorXd &a, const Eigen::VectorXd &b, const ObjectState &object,
                           std::vector<Eigen::VectorXd> &path) const;
+        /** \brief A check of a straight joint-space motion from its first to its second argument. */
+        using MotionCheck = std::function<bool(const Eigen::VectorXd &, const Eigen::VectorXd &)>;
         /** \brief Shortcuts \e path (endpoints kept) with \e object: \e steps times, two points drawn uniformly
-            along the path's length (with \e rng) are joined by a straight motion if it is collision-free and
-            shorter than the path between them (as OMPL's PathSimplifier::shortcutPath, but with the given RNG and a
-            count instead of a time). The path never gets longer. */
-        void shortcut(std::vector<Eigen::VectorXd> &path, const ObjectState &object, unsigned int steps,
-                      ompl::RNG &rng);
+            along the path's length (with \e rng) are joined by a straight motion if it is shorter than the path
+            between them, collision-free at \e resolution (0: the context's) and, if given, passes \e confirm (e.g. a
+            finer check: candidates are cheap, only accepted ones pay for it). As OMPL's
+            PathSimplifier::shortcutPath, but with the given RNG and a count instead of a time. The path never gets
+            longer. */
+        void shortcut(std::vector<Eigen::VectorXd> &path, const ObjectState &object, unsigned int steps, ompl::RNG &rng,
+                      double resolution = 0.0, const MotionCheck &confirm = {});
 
         /** \brief The joint-space SpaceInformation (validity = bounds + no collision with the current object). */
         const ompl::base::SpaceInformationPtr &spaceInformation() const
