@@ -110,7 +110,7 @@ namespace ompl_manip
         /** \brief The adaptive budget from this kind's own successes (there is at least one). */
         double fromSuccesses(double limit) const;
 
-        double factor_{4.0}, minWork_{4000.0}, fullRatio_{0.2}, fullShare_{0.1};
+        double factor_{8.0}, minWork_{4000.0}, fullRatio_{0.2}, fullShare_{0.1};
         double lostFullWork_{0.0}, plannedWork_{0.0};
         unsigned int minSamples_{5};
         unsigned int fullDraws_{0}, fullWins_{0}, failures_{0};

@@ -71,3 +71,16 @@ ompl_manip_cli_test(params_lists_defaults_and_overrides CODE 0
   ARGS params ${_problems}/pick_place.yaml --param max_nodes=77)
 ompl_manip_cli_test(params_bad_value CODE 2 REGEX "^error: .*regrasp_cost must be finite and >= 0"
   ARGS params ${_problems}/pick_place.yaml --param regrasp_cost=-1)
+
+# A seed fixes the run under load (two busy loops on both cores), with one thread and with threads=2: every budget
+# inside the planner counts work (collision checks), none is time. Run alone: the busy loops would slow other tests.
+set(_same_seed_problems ${_res}/problems/pick_place.yaml ${_res}/problems/regrasp.yaml
+  ${PROJECT_SOURCE_DIR}/problems/robr/robr.yaml ${PROJECT_SOURCE_DIR}/problems/mobm/mobm.yaml
+  ${PROJECT_SOURCE_DIR}/problems/cage/cage.yaml)
+if(EXISTS ${OMPL_MANIP_SHARED_DATA}/robots)
+  list(APPEND _same_seed_problems ${PROJECT_SOURCE_DIR}/problems/ur5/ur5.yaml)  # the shared UR5
+endif()
+add_test(NAME cli.same_seed_same_path_under_load
+  COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/same_seed_under_load.sh ${_cli} ${_same_seed_problems})
+set_tests_properties(cli.same_seed_same_path_under_load PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE
+  ENVIRONMENT "OMPL_MANIP_SHARED_DATA=${OMPL_MANIP_SHARED_DATA}")

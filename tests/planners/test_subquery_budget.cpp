@@ -26,6 +26,7 @@ namespace
 TEST(SubQueryBudget, FullLimitWithoutSuccessesThenLargestWorkUntilEnough)
 {
     SubQueryBudget b;
+    b.setFactor(4.0);
     b.setFullRatio(0.0);
     b.setMinWork(0.001);
     ompl::RNG rng(7);
@@ -110,6 +111,7 @@ TEST(SubQueryBudget, PooledWorkUntilOwnExists)
 TEST(SubQueryBudget, FullDrawsThinOutWhileTheyLoseAndRecoverWhenTheyWin)
 {
     SubQueryBudget b;
+    b.setFactor(4.0);
     b.setFullRatio(0.2);
     EXPECT_DOUBLE_EQ(b.fullDrawProbability(), 0.2);
     for (int i = 0; i < 40; ++i)
@@ -144,6 +146,7 @@ TEST(SubQueryBudget, FullDrawsThinOutWhileTheyLoseAndRecoverWhenTheyWin)
 TEST(SubQueryBudget, LostFullDrawsTakeAtMostTheirShareOfThePlanningWork)
 {
     SubQueryBudget b;
+    b.setFactor(4.0);
     b.setFullRatio(1.0);   // every query would be a full draw
     b.setFullShare(0.25);  // (binary fractions: the comparisons below are exact)
     b.setMinWork(0.001);
@@ -179,6 +182,7 @@ TEST(SubQueryBudget, FailuresWithoutASuccessHalveTheBudget)
     SubQueryBudget transfer;
     for (SubQueryBudget *b : {pooled.get(), &transfer})
     {
+        b->setFactor(4.0);
         b->setFullRatio(0.0);
         b->setMinWork(0.01);
     }
@@ -227,7 +231,7 @@ TEST(SubQueryBudget, BadValuesRejectedWithTheirName)
     EXPECT_THROW(b.setFullRatio(std::numeric_limits<double>::quiet_NaN()), ompl_manip::Exception);
     EXPECT_THROW(b.setFullShare(-0.1), ompl_manip::Exception);
     EXPECT_THROW(b.setFullShare(std::numeric_limits<double>::quiet_NaN()), ompl_manip::Exception);
-    EXPECT_DOUBLE_EQ(b.factor(), 4.0);  // unchanged by the rejected values
+    EXPECT_DOUBLE_EQ(b.factor(), 8.0);  // the default, unchanged by the rejected values
 }
 
 TEST(SubQueryBudget, QuantileOverTheLastWindowOfSuccesses)
