@@ -1,31 +1,28 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The ompl_manip command-line tool: plan, validate, info (docs/cli.md).
-#include <ompl/base/PlannerData.h>
 #include <ompl/util/Console.h>
-#include <ompl/util/RandomNumbers.h>
+#include <signal.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
 #include <atomic>
 #include <chrono>
-#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <future>
-#include <iomanip>
 #include <iostream>
 #include <map>
-#include <sstream>
 #include <string>
 #include <vector>
 
-#include "ompl_manip/io/GraphExport.h"
-#include "ompl_manip/io/HtmlReplay.h"
+#include "ompl_manip/io/PlanRun.h"
 #include "ompl_manip/path/ManipulationPath.h"
 #include "ompl_manip/path/PathValidator.h"
 #include "ompl_manip/planners/ManipulationPlanner.h"
 #include "ompl_manip/problem/ManipulationProblem.h"
 #include "ompl_manip/util/Exception.h"
+#include "ompl_manip/util/Format.h"
+#include "ompl_manip/util/Seed.h"
 
 namespace
 {
@@ -44,25 +41,23 @@ namespace
     const char *const EXIT_CODES_HELP =
         "Exit codes:\n"
         "  0  plan: solved (exact solution, path written); validate: the path is valid; info, params: ok\n"
-        "  1  plan: not solved within the time limit (or only an approximate solution); no path written\n"
+        "  1  plan: not solved within the time limit (or only an approximate solution), or interrupted (SIGINT); no "
+        "path written\n"
         "  2  bad input: unreadable/malformed problem or path file, bad option or parameter (message names the "
         "file and key)\n"
         "  3  validate: the path is invalid (each error is printed)\n"
         "  4  plan: invalid start or goal (planner status INVALID_START / INVALID_GOAL)\n";
 
+    const char *const COMMAND_LINE = "command line";
+
     std::string fmt(double v, int precision = 6)
     {
-        std::ostringstream s;
-        s << std::setprecision(precision) << v;
-        return s.str();
+        return formatNumber(v, precision);
     }
 
     std::string vec(const Eigen::VectorXd &v)
     {
-        std::string s = "[";
-        for (Eigen::Index i = 0; i < v.size(); ++i)
-            s += (i > 0 ? ", " : "") + fmt(v[i]);
-        return s + "]";
+        return formatVector(v);
     }
 
     std::string shapeText(const Shape &shape)
@@ -189,13 +184,14 @@ namespace
     struct PlanOptions
     {
         std::string problemFile;
-        double time{-1.0};
-        long long seed{-1};
+        std::string time;  // "" : the problem's planner.time_limit
+        std::string seed;  // "" : the problem's planner.seed
         std::string planner;
         std::vector<std::string> params;
         std::string out;
         std::string html;
         std::string graph;
+        bool timing{false};
         bool quiet{false};
         bool verbose{false};
     };
@@ -224,28 +220,14 @@ namespace
         return line;
     }
 
-    /** "name=value" options -> map (InputError for anything else). */
-    std::map<std::string, std::string> parseOverrides(const std::vector<std::string> &params)
-    {
-        std::map<std::string, std::string> overrides;
-        for (const auto &kv : params)
-        {
-            const auto eq = kv.find('=');
-            if (eq == std::string::npos || eq == 0)
-                throw InputError("command line", "--param", "expected name=value, got '" + kv + "'");
-            overrides[kv.substr(0, eq)] = kv.substr(eq + 1);
-        }
-        return overrides;
-    }
-
     /** ompl_manip params PROBLEM.yaml [--param name=value ...]: every planner parameter with the value the planner
         would use (its default, then the problem's planner.params, then the overrides) and its range. */
     int runParams(const std::string &problemFile, const std::vector<std::string> &params)
     {
         ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
-        const std::map<std::string, std::string> overrides = parseOverrides(params);
+        const std::map<std::string, std::string> overrides = parseParameterOverrides(params);
         ManipulationSetup setup(loadProblem(problemFile));
-        setup.applyParameters(overrides);
+        setup.applyParameters(overrides, COMMAND_LINE);
         std::cout << "planner parameters of " << setup.planner()->getName() << " for '" << setup.problem()->name
                   << "' (name = value  [range]):\n";
         for (const auto &kv : setup.planner()->params().getParams())
@@ -258,64 +240,52 @@ namespace
         return EXIT_OK;
     }
 
-    /** ompl_manip plan PROBLEM.yaml ... */
-    int runPlan(const PlanOptions &opt)
+    /** Set by SIGINT while `plan` runs; the solve's termination condition reads it. */
+    std::atomic<bool> interrupted{false};
+    static_assert(std::atomic<bool>::is_always_lock_free, "the SIGINT handler may only touch a lock-free atomic");
+
+    extern "C" void onInterrupt(int)
     {
-        ompl::msg::setLogLevel(opt.verbose ? ompl::msg::LOG_INFO
-                                           : (opt.quiet ? ompl::msg::LOG_ERROR : ompl::msg::LOG_WARN));
-        // Check every option before the (possibly long) planning run.
-        std::map<std::string, std::string> overrides = parseOverrides(opt.params);
-        std::string graphFormat;
-        if (!opt.graph.empty())
+        interrupted.store(true);
+    }
+
+    /** SIGINT sets \e interrupted while it lives (once: SA_RESETHAND restores the default, so a second Ctrl-C
+        kills the process as usual). */
+    class InterruptHandler
+    {
+    public:
+        InterruptHandler()
         {
-            graphFormat = std::filesystem::path(opt.graph).extension().string();
-            if (graphFormat != ".graphml" && graphFormat != ".dot" && graphFormat != ".gv" && graphFormat != ".png")
-                throw InputError("command line", "--graph",
-                                 "expected a file ending in .graphml, .dot, .gv or .png, got '" + opt.graph + "'");
-            if (graphFormat == ".png" && findDotProgram().empty())
-                throw InputError("command line", "--graph",
-                                 "writing a PNG needs graphviz's 'dot' on the PATH (scripts/install_deps.sh)");
+            interrupted.store(false);
+            struct sigaction sa = {};
+            sa.sa_handler = onInterrupt;
+            sigemptyset(&sa.sa_mask);
+            sa.sa_flags = SA_RESETHAND;
+            sigaction(SIGINT, &sa, &previous_);
         }
-
-        const ManipulationProblem::Ptr problem = loadProblem(opt.problemFile);
-        if (opt.seed >= 0)
-            problem->seed = static_cast<unsigned long>(opt.seed);
-        const double seconds = opt.time > 0.0 ? opt.time : problem->timeLimit;
-        if (!(seconds > 0.0) || !std::isfinite(seconds))
-            throw InputError("command line", "--time", "expected a positive time in seconds, got " + fmt(seconds));
-        const std::string outFile =
-            !opt.out.empty() ? opt.out : std::filesystem::path(opt.problemFile).stem().string() + ".path.json";
-
-        // Seed OMPL before anything creates an RNG (ManipulationSetup's planner does): seeding later does not
-        // reproduce the run. ManipulationSetup::solve() seeds again with the same value (seed 0 -> 1 as there).
-        ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(problem->seed == 0 ? 1 : problem->seed));
-        ManipulationSetup setup(problem);
-        if (!opt.planner.empty())
+        ~InterruptHandler()
         {
-            const auto &ps = setup.planner()->params();
-            bool any = false;
-            for (const char *name : {"transit_planner", "transfer_planner"})
-                if (ps.hasParam(name) && overrides.count(name) == 0)
-                {
-                    overrides[name] = opt.planner;
-                    any = true;
-                }
-            if (!any && overrides.count("transit_planner") == 0 && overrides.count("transfer_planner") == 0)
-                throw Exception("--planner: the planner has no parameter transit_planner / transfer_planner");
+            sigaction(SIGINT, &previous_, nullptr);
         }
-        setup.applyParameters(overrides);
+        InterruptHandler(const InterruptHandler &) = delete;
+        InterruptHandler &operator=(const InterruptHandler &) = delete;
 
-        if (!opt.quiet)
-            std::cerr << "planning " << problem->name << " for at most " << fmt(seconds) << " s (seed " << problem->seed
-                      << ")\n";
-        const auto planner = setup.planner();
+    private:
+        struct sigaction previous_ = {};
+    };
+
+    /** Solves on another thread, printing the progress line about every 0.5 s on stderr. */
+    ompl::base::PlannerStatus solveWithProgress(PlanRun &run, bool quiet)
+    {
+        const auto planner = run.setup().planner();
         const auto t0 = std::chrono::steady_clock::now();
-        auto future = std::async(std::launch::async, [&setup, seconds]() { return setup.solve(seconds); });
+        const ompl::base::PlannerTerminationCondition stop([]() { return interrupted.load(); });
+        auto future = std::async(std::launch::async, [&run, &stop]() { return run.solve(stop); });
         const bool tty = isatty(fileno(stderr)) != 0;
         bool printed = false;
         while (future.wait_for(std::chrono::milliseconds(500)) != std::future_status::ready)
         {
-            if (opt.quiet)
+            if (quiet)
                 continue;
             const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
             const std::string line = progressLine(*planner, elapsed);
@@ -327,52 +297,62 @@ namespace
         }
         if (printed && tty)
             std::cerr << "\n";
-        const ompl::base::PlannerStatus status = future.get();
-        const ManipulationStatistics st = planner->statistics();
+        return future.get();
+    }
 
-        std::cout << "status: " << ompl_manip::statusString(status) << "\n";
+    /** ompl_manip plan PROBLEM.yaml ... */
+    int runPlan(const PlanOptions &opt)
+    {
+        ompl::msg::setLogLevel(opt.verbose ? ompl::msg::LOG_INFO
+                                           : (opt.quiet ? ompl::msg::LOG_ERROR : ompl::msg::LOG_WARN));
+        // From here on a Ctrl-C stops the solve (at once if it comes before): the outputs are still written.
+        const InterruptHandler interruptHandler;
+        // Every option is checked before the (possibly long) planning run.
+        PlanRunOptions ro;
+        if (!opt.time.empty())
+            ro.time = parseTimeLimit(opt.time, COMMAND_LINE, "--time");
+        if (!opt.seed.empty())
+            ro.seed = parseSeed(opt.seed, COMMAND_LINE, "--seed");
+        ro.planner = opt.planner;
+        ro.params = parseParameterOverrides(opt.params);
+        ro.pathFile =
+            !opt.out.empty() ? opt.out : std::filesystem::path(opt.problemFile).stem().string() + ".path.json";
+        ro.pathTiming = opt.timing;
+        ro.htmlFile = opt.html;
+        if (!opt.graph.empty())
+            ro.graphFiles.push_back(opt.graph);
+        PlanRun run(loadProblem(opt.problemFile), ro);
+
+        if (!opt.quiet)
+            std::cerr << "planning " << run.problem().name << " for at most " << fmt(run.timeLimit()) << " s (seed "
+                      << run.seed() << ")\n";
+        const ompl::base::PlannerStatus status = solveWithProgress(run, opt.quiet);
         const bool solved = status == ompl::base::PlannerStatus::EXACT_SOLUTION;
-        const ManipulationPath &path = setup.manipulationPath();
+        // A solution found at the moment of the interrupt is kept: the run is reported as solved.
+        const bool stopped = interrupted.load() && !solved;
+        const ManipulationStatistics st = run.setup().planner()->statistics();
+
+        std::cout << "status: " << (stopped ? std::string("interrupted") : ompl_manip::statusString(status)) << "\n";
         if (solved)
-            printPathSummary(std::cout, path);
+            printPathSummary(std::cout, run.setup().manipulationPath());
         std::cout << "time: total " << fmt(st.timeTotal, 4) << " s (CG∩CP " << fmt(st.timeCGCP, 4) << " s, transit "
                   << fmt(st.timeTransit, 4) << " s, transfer " << fmt(st.timeTransfer, 4) << " s)\n";
         std::cout << "graph: nodes " << st.nodes << ", components " << st.components << ", manipulation paths "
                   << st.manipulationPaths << "\n";
+        for (const std::string &line : run.writeOutputs(status))
+            std::cout << line << "\n";
 
-        if (!opt.graph.empty())
+        if (stopped)
         {
-            ompl::base::PlannerData data(setup.spaceInformation());
-            planner->getPlannerData(data);
-            if (graphFormat == ".graphml")
-                writeGraphML(data, opt.graph);
-            else if (graphFormat == ".png")
-                writeGraphPng(data, opt.graph);
-            else
-                writeGraphviz(data, opt.graph);
-            std::cout << "graph written to " << opt.graph << " (" << data.numVertices() << " vertices, "
-                      << data.numEdges() << " edges)\n";
+            std::cout << "interrupted: no path written\n";
+            return EXIT_NOT_SOLVED;
         }
-
         if (status == ompl::base::PlannerStatus::INVALID_START || status == ompl::base::PlannerStatus::INVALID_GOAL)
             return EXIT_INVALID_START_GOAL;
         if (!solved)
         {
             std::cout << "not solved: no path written\n";
             return EXIT_NOT_SOLVED;
-        }
-        if (path.segments.empty())
-            throw Exception("the planner reported an exact solution but returned an empty manipulation path");
-        writePathJson(*problem, path, outFile);
-        std::cout << "path written to " << outFile << "\n";
-        if (!opt.html.empty())
-        {
-            ompl::base::PlannerData data(setup.spaceInformation());
-            planner->getPlannerData(data);
-            ReplayOptions ro;
-            ro.graph = &data;
-            writeHtmlReplay(*problem, path, opt.html, ro);
-            std::cout << "replay written to " << opt.html << "\n";
         }
         return EXIT_OK;
     }
@@ -389,9 +369,9 @@ int main(int argc, char **argv)
     PlanOptions plan;
     CLI::App *planCmd = app.add_subcommand("plan", "plan a manipulation problem and write the path as JSON");
     planCmd->add_option("problem", plan.problemFile, "problem file (YAML, docs/problem-format.md)")->required();
-    planCmd->add_option("--time", plan.time, "time limit in seconds (default: the problem's planner.time_limit)");
-    planCmd->add_option("--seed", plan.seed, "random seed (default: the problem's planner.seed; 0 means 1)")
-        ->check(CLI::NonNegativeNumber);
+    planCmd->add_option("--time", plan.time,
+                        "time limit in seconds, in (0, 1e9] (default: the problem's planner.time_limit)");
+    planCmd->add_option("--seed", plan.seed, "random seed in [1, 4294967295] (default: the problem's planner.seed)");
     planCmd->add_option("--planner", plan.planner,
                         "OMPL planner of the transit and transfer sub-queries (e.g. RRTConnect, PRM, LazyPRM, BiTRRT)");
     planCmd->add_option("--param", plan.params, "planner parameter name=value (repeatable; overrides the problem's)")
@@ -401,6 +381,8 @@ int main(int argc, char **argv)
                         "directory)");
     planCmd->add_option("--html", plan.html, "also write a self-contained HTML replay of the path");
     planCmd->add_option("--graph", plan.graph, "also write the manipulation graph (.graphml, .dot/.gv or .png)");
+    planCmd->add_flag("--timing", plan.timing,
+                      "also write the run's wall-clock times into the path file (then two runs of one seed differ)");
     planCmd->add_flag("--quiet,-q", plan.quiet, "no progress on stderr, only OMPL errors");
     planCmd->add_flag("--verbose,-v", plan.verbose, "OMPL informational messages too");
     planCmd->footer(EXIT_CODES_HELP);

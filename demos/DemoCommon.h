@@ -4,31 +4,24 @@
 // the paper's Figure 10 (Sahbani, Cortes, Simeon, IROS 2002) and writes the path JSON, an HTML replay and a
 // picture of the manipulation graph.
 #pragma once
-#include <ompl/base/PlannerData.h>
 #include <ompl/util/Console.h>
-#include <ompl/util/RandomNumbers.h>
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
 #include <iostream>
-#include <map>
 #include <string>
 
+#include "ompl_manip/io/GraphExport.h"
+#include "ompl_manip/io/PlanRun.h"
 #include "ompl_manip/path/ManipulationPath.h"
 #include "ompl_manip/path/PathValidator.h"
 #include "ompl_manip/planners/ManipulationPlanner.h"
 #include "ompl_manip/problem/ManipulationProblem.h"
 #include "ompl_manip/util/Exception.h"
-#if __has_include("ompl_manip/io/HtmlReplay.h")
-#include "ompl_manip/io/HtmlReplay.h"
-#define OMPL_MANIP_DEMO_HAVE_REPLAY 1
-#endif
-#if __has_include("ompl_manip/io/GraphExport.h")
-#include "ompl_manip/io/GraphExport.h"
-#define OMPL_MANIP_DEMO_HAVE_GRAPH 1
-#endif
+#include "ompl_manip/util/Seed.h"
+#include "ompl_manip/util/TextFile.h"
 
 namespace ompl_manip
 {
@@ -41,10 +34,10 @@ namespace ompl_manip
             std::string problem;
             /** \brief Directory the outputs are written to (created if missing). */
             std::string outDir{"."};
-            /** \brief Time limit (s); <= 0: the problem's planner.time_limit. */
-            double time{0.0};
-            /** \brief Seed; 0: the problem's planner.seed. */
-            unsigned long seed{0};
+            /** \brief Time limit (s); "": the problem's planner.time_limit. */
+            std::string time;
+            /** \brief Seed in [1, MAX_SEED]; "": the problem's planner.seed. */
+            std::string seed;
             /** \brief Planner parameters NAME=VALUE overriding the problem's planner.params. */
             std::vector<std::string> params;
             bool quiet{false};
@@ -105,7 +98,7 @@ namespace ompl_manip
             app.add_option("problem", o.problem, "problem file (default: " + o.problem + ")");
             app.add_option("--out-dir,-o", o.outDir, "directory for the outputs (default: .)");
             app.add_option("--time,-t", o.time, "time limit in seconds (default: the problem's planner.time_limit)");
-            app.add_option("--seed,-s", o.seed, "random seed (default: the problem's planner.seed)");
+            app.add_option("--seed,-s", o.seed, "random seed in [1, 4294967295] (default: the problem's planner.seed)");
             app.add_option("--param,-p", o.params, "planner parameter NAME=VALUE (repeatable)");
             app.add_flag("--quiet,-q", o.quiet, "only warnings and errors from OMPL");
             try
@@ -120,72 +113,41 @@ namespace ompl_manip
 
             try
             {
-                ManipulationProblem::Ptr problem = loadProblem(o.problem);
-                if (o.seed != 0)
-                    problem->seed = o.seed;
-                const double timeLimit = o.time > 0.0 ? o.time : problem->timeLimit;
-                std::map<std::string, std::string> overrides;
-                for (const std::string &p : o.params)
-                {
-                    const auto eq = p.find('=');
-                    if (eq == std::string::npos || eq == 0)
-                        throw InputError("command line", "--param", "expected NAME=VALUE, got '" + p + "'");
-                    overrides[p.substr(0, eq)] = p.substr(eq + 1);
-                }
-                printProblem(*problem);
-
-                // Seed before anything creates an ompl::RNG (ManipulationSetup's constructor does): RNGs created
-                // before the seed is set are not reproducible. ManipulationSetup::solve() seeds again (same seed).
-                ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(problem->seed == 0 ? 1 : problem->seed));
-                ManipulationSetup setup(problem);
-                setup.applyParameters(overrides);
-                const ompl::base::PlannerStatus status = setup.solve(timeLimit);
-                const ManipulationStatistics st = setup.planner()->statistics();
-                printFigure10Row(*problem, status, st);
-
+                PlanRunOptions ro;
+                if (!o.time.empty())
+                    ro.time = parseTimeLimit(o.time, "command line", "--time");
+                if (!o.seed.empty())
+                    ro.seed = parseSeed(o.seed, "command line", "--seed");
+                ro.params = parseParameterOverrides(o.params);
                 std::filesystem::create_directories(o.outDir);
                 const std::string base = (std::filesystem::path(o.outDir) / name).string();
+                checkWritable(base + "_path.json", "command line", "--out-dir");
+                ro.pathFile = base + "_path.json";
+                ro.htmlFile = base + "_replay.html";
+                ro.graphFiles.push_back(base + "_graph.dot");
+                if (!findDotProgram().empty())
+                    ro.graphFiles.push_back(base + "_graph.png");
+                ManipulationProblem::Ptr problem = loadProblem(o.problem);
+                ro.replayTitle = problem->name + " (seed " + std::to_string(ro.seed ? *ro.seed : problem->seed) + ")";
+                PlanRun run(problem, ro);
+                printProblem(*problem);
 
-#ifdef OMPL_MANIP_DEMO_HAVE_GRAPH
-                {
-                    ompl::base::PlannerData data(setup.spaceInformation());
-                    setup.planner()->getPlannerData(data);
-                    writeGraphviz(data, base + "_graph.dot");
-                    std::printf("wrote %s_graph.dot (%u vertices, %u edges)\n", base.c_str(), data.numVertices(),
-                                data.numEdges());
-                    if (!findDotProgram().empty())
-                    {
-                        writeGraphPng(data, base + "_graph.png");
-                        std::printf("wrote %s_graph.png\n", base.c_str());
-                    }
-                    else
-                        std::printf("graphviz 'dot' not found: no %s_graph.png\n", base.c_str());
-                }
-#endif
+                const ompl::base::PlannerStatus status = run.solve();
+                const ManipulationStatistics st = run.setup().planner()->statistics();
+                printFigure10Row(*problem, status, st);
+                for (const std::string &line : run.writeOutputs(status))
+                    std::printf("%s\n", line.c_str());
+                if (ro.graphFiles.size() == 1)
+                    std::printf("graphviz 'dot' not found: no %s_graph.png\n", base.c_str());
                 if (status != ompl::base::PlannerStatus::EXACT_SOLUTION)
                 {
                     std::printf("no solution (status %s after %.1f s of at most %.1f s)\n",
-                                ompl_manip::statusString(status).c_str(), st.timeTotal, timeLimit);
+                                ompl_manip::statusString(status).c_str(), st.timeTotal, run.timeLimit());
                     return 1;
                 }
-                const ManipulationPath &path = setup.manipulationPath();
+                const ManipulationPath path = run.path();
                 std::printf("solution: %zu segments, %u transfers, %u regrasps, joint-space length %.3f\n",
                             path.segments.size(), path.numTransfers(), path.numRegrasps(), path.length());
-                writePathJson(*problem, path, base + "_path.json");
-                std::printf("wrote %s_path.json\n", base.c_str());
-#ifdef OMPL_MANIP_DEMO_HAVE_REPLAY
-                {
-                    ReplayOptions ro;
-                    ro.title = problem->name + " (seed " + std::to_string(problem->seed) + ")";
-#ifdef OMPL_MANIP_DEMO_HAVE_GRAPH
-                    ompl::base::PlannerData data(setup.spaceInformation());
-                    setup.planner()->getPlannerData(data);
-                    ro.graph = &data;
-#endif
-                    writeHtmlReplay(*problem, path, base + "_replay.html", ro);
-                    std::printf("wrote %s_replay.html\n", base.c_str());
-                }
-#endif
                 const PathValidationReport report = validatePath(*problem, path);
                 if (!report.valid)
                 {

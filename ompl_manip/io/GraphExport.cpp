@@ -12,12 +12,12 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <sstream>
 #include <vector>
 
 #include "ompl_manip/util/Exception.h"
+#include "ompl_manip/util/TextFile.h"
 
 extern char **environ;
 
@@ -111,17 +111,6 @@ namespace ompl_manip
             }
             return out;
         }
-
-        void writeText(const std::string &text, const std::string &file)
-        {
-            std::ofstream out(file, std::ios::binary);
-            if (!out)
-                throw Exception("cannot open '" + file + "' for writing: " + std::strerror(errno));
-            out << text;
-            out.close();
-            if (!out)
-                throw Exception("cannot write '" + file + "'");
-        }
     }  // namespace
 
     std::string edgeKindName(const ompl::base::PlannerDataEdge &edge)
@@ -194,7 +183,7 @@ namespace ompl_manip
 
     void writeGraphML(const ompl::base::PlannerData &data, const std::string &file)
     {
-        writeText(graphMLString(data), file);
+        writeTextFile(file, graphMLString(data));
     }
 
     std::string graphvizString(const ompl::base::PlannerData &data)
@@ -239,7 +228,7 @@ namespace ompl_manip
 
     void writeGraphviz(const ompl::base::PlannerData &data, const std::string &file)
     {
-        writeText(graphvizString(data), file);
+        writeTextFile(file, graphvizString(data));
     }
 
     std::string findDotProgram()

@@ -5,14 +5,10 @@
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/spaces/SE3StateSpace.h>
 
-#include <cerrno>
 #include <cmath>
-#include <cstring>
-#include <fstream>
 #include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "ompl_manip/collision/ConvexHull.h"
 #include "ompl_manip/io/GraphExport.h"
@@ -20,6 +16,8 @@
 #include "ompl_manip/kinematics/Kinematics.h"
 #include "ompl_manip/planners/ManipulationGraphData.h"
 #include "ompl_manip/util/Exception.h"
+#include "ompl_manip/util/Format.h"
+#include "ompl_manip/util/TextFile.h"
 
 namespace ompl_manip
 {
@@ -128,15 +126,6 @@ namespace ompl_manip
         std::string segmentKind(PathSegment::Kind k)
         {
             return k == PathSegment::Kind::Transit ? "transit" : "transfer";
-        }
-
-        std::string fmt(double v, int precision = 3)
-        {
-            std::ostringstream s;
-            s.setf(std::ios::fixed);
-            s.precision(precision);
-            s << v;
-            return s.str();
         }
 
         /** Checks the options and the path against the problem; throws Exception saying what is wrong. */
@@ -375,8 +364,8 @@ namespace ompl_manip
                 // A transit between two transfers is a release + regrasp.
                 const bool regrasp = transfersSoFar > 0 && transfersSoFar < numTransfers;
                 j["regrasp"] = regrasp;
-                label = "object on '" + r.name + "' at (" + fmt(seg.placement.x) + ", " + fmt(seg.placement.y) + ", " +
-                        fmt(seg.placement.theta) + ")";
+                label = "object on '" + r.name + "' at (" + formatFixed(seg.placement.x) + ", " +
+                        formatFixed(seg.placement.y) + ", " + formatFixed(seg.placement.theta) + ")";
             }
             else
             {
@@ -390,7 +379,7 @@ namespace ompl_manip
                 {
                     label += " (";
                     for (Eigen::Index k = 0; k < seg.grasp.params.size(); ++k)
-                        label += (k ? ", " : "") + fmt(seg.grasp.params[k]);
+                        label += (k ? ", " : "") + formatFixed(seg.grasp.params[k]);
                     label += ")";
                 }
             }
@@ -504,13 +493,6 @@ namespace ompl_manip
     void writeHtmlReplay(const ManipulationProblem &problem, const ManipulationPath &path, const std::string &file,
                          const ReplayOptions &options)
     {
-        const std::string html = htmlReplay(problem, path, options);
-        std::ofstream out(file, std::ios::binary);
-        if (!out)
-            throw Exception("writeHtmlReplay: cannot open '" + file + "' for writing: " + std::strerror(errno));
-        out << html;
-        out.close();
-        if (!out)
-            throw Exception("writeHtmlReplay: cannot write '" + file + "'");
+        writeTextFile(file, htmlReplay(problem, path, options));
     }
 }  // namespace ompl_manip

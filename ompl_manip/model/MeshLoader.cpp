@@ -8,10 +8,14 @@
 #include <assimp/Importer.hpp>
 #include <cctype>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <mutex>
+#include <sstream>
 
 #include "ompl_manip/util/Exception.h"
 
@@ -27,12 +31,19 @@ namespace
         return r;
     }
 
-    void collect(const aiScene *scene, const aiNode *node, const Eigen::Matrix4d &parent, ompl_manip::TriangleMesh &out)
+    /** Appends the triangles of \e node and its children to \e out; indices assimp got wrong throw InputError. */
+    void collect(const std::string &path, const aiScene *scene, const aiNode *node, const Eigen::Matrix4d &parent,
+                 ompl_manip::TriangleMesh &out)
     {
         const Eigen::Matrix4d T = parent * toEigen(node->mTransformation);
         const bool mirrored = T.topLeftCorner<3, 3>().determinant() < 0.0;
         for (unsigned int k = 0; k < node->mNumMeshes; ++k)
         {
+            if (node->mMeshes[k] >= scene->mNumMeshes)
+                throw ompl_manip::InputError(path, "",
+                                             "node '" + std::string(node->mName.C_Str()) + "' refers to mesh " +
+                                                 std::to_string(node->mMeshes[k]) + " of " +
+                                                 std::to_string(scene->mNumMeshes));
             const aiMesh *mesh = scene->mMeshes[node->mMeshes[k]];
             const int base = static_cast<int>(out.vertices.size());
             for (unsigned int v = 0; v < mesh->mNumVertices; ++v)
@@ -45,6 +56,11 @@ namespace
                 const aiFace &face = mesh->mFaces[f];
                 if (face.mNumIndices != 3)
                     continue;  // points and lines carry no volume
+                for (unsigned int i = 0; i < 3; ++i)
+                    if (face.mIndices[i] >= mesh->mNumVertices)
+                        throw ompl_manip::InputError(path, "",
+                                                     "a face refers to vertex " + std::to_string(face.mIndices[i]) +
+                                                         " of " + std::to_string(mesh->mNumVertices));
                 Eigen::Vector3i t(base + static_cast<int>(face.mIndices[0]), base + static_cast<int>(face.mIndices[1]),
                                   base + static_cast<int>(face.mIndices[2]));
                 if (mirrored)
@@ -53,7 +69,104 @@ namespace
             }
         }
         for (unsigned int c = 0; c < node->mNumChildren; ++c)
-            collect(scene, node->mChildren[c], T, out);
+            collect(path, scene, node->mChildren[c], T, out);
+    }
+
+    /** True when \e bytes is a binary STL by assimp's own rule: its size is 84 + 50 * (the triangle count at byte
+        80). */
+    bool binaryStlSize(const std::string &bytes)
+    {
+        if (bytes.size() < 84)
+            return false;
+        std::uint32_t count = 0;
+        std::memcpy(&count, bytes.data() + 80, sizeof(count));  // little-endian in the file, as on x86 and ARM
+        return bytes.size() == 84 + 50 * static_cast<std::uint64_t>(count);
+    }
+
+    /** What is wrong with the structure of an ASCII STL ("" if nothing): assimp reads a file cut short up to its
+        last complete facet and drops the rest without a word, so a truncated mesh would load as a smaller one.
+        Checks that every "facet" has its "endfacet" with three "vertex" entries in between and that the file ends
+        with "endsolid" after its last facet. Numbers are left to assimp. */
+    std::string asciiStlProblem(const std::string &text)
+    {
+        std::istringstream in(text);
+        std::string line;
+        int lineNo = 0, facets = 0, vertices = 0;
+        bool inSolid = false, inFacet = false;
+        int facetLine = 0;
+        while (std::getline(in, line))
+        {
+            ++lineNo;
+            std::istringstream words(line);
+            std::string word;
+            while (words >> word)
+            {
+                for (char &c : word)
+                    c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+                const std::string at = " at line " + std::to_string(lineNo);
+                if (word == "solid")
+                {
+                    if (inSolid)
+                        return "'solid'" + at + " inside a solid (expected 'endsolid' first)";
+                    inSolid = true;
+                    break;  // the rest of the line is the solid's name
+                }
+                if (!inSolid)
+                    return "expected 'solid'" + at + ", got '" + word + "'";
+                if (word == "endsolid")
+                {
+                    if (inFacet)
+                        return "'endsolid'" + at + " inside the facet of line " + std::to_string(facetLine);
+                    inSolid = false;
+                    break;  // the rest of the line is the solid's name
+                }
+                if (word == "facet")
+                {
+                    if (inFacet)
+                        return "the facet of line " + std::to_string(facetLine) + " has no 'endfacet'";
+                    inFacet = true;
+                    facetLine = lineNo;
+                    vertices = 0;
+                }
+                else if (word == "vertex")
+                {
+                    if (!inFacet)
+                        return "'vertex'" + at + " outside a facet";
+                    ++vertices;
+                }
+                else if (word == "endfacet")
+                {
+                    if (!inFacet)
+                        return "'endfacet'" + at + " without 'facet'";
+                    if (vertices != 3)
+                        return "the facet of line " + std::to_string(facetLine) + " has " + std::to_string(vertices) +
+                               " vertices, expected 3";
+                    inFacet = false;
+                    ++facets;
+                }
+            }
+        }
+        if (inFacet)
+            return "truncated: the file ends inside the facet of line " + std::to_string(facetLine) + " (after " +
+                   std::to_string(facets) + " complete facets)";
+        if (inSolid)
+            return "truncated: no 'endsolid' after the last facet (" + std::to_string(facets) + " complete facets)";
+        return "";
+    }
+
+    /** Checks an STL file before assimp reads it (see asciiStlProblem); throws InputError naming it. */
+    void checkStl(const std::string &path)
+    {
+        std::ifstream in(path, std::ios::binary);
+        std::stringstream buffer;
+        buffer << in.rdbuf();
+        const std::string bytes = buffer.str();
+        const std::size_t first = bytes.find_first_not_of(" \t\r\n");
+        if (binaryStlSize(bytes) || first == std::string::npos || bytes.compare(first, 5, "solid") != 0)
+            return;  // binary, or not STL at all: assimp decides
+        const std::string problem = asciiStlProblem(bytes);
+        if (!problem.empty())
+            throw ompl_manip::InputError(path, "", "malformed ASCII STL: " + problem);
     }
 
     std::string cacheKey(const std::string &path, const Eigen::Vector3d &scale)
@@ -82,6 +195,12 @@ ompl_manip::TriangleMeshPtr ompl_manip::loadMesh(const std::string &path, const 
     if (!std::filesystem::is_regular_file(path, ec))
         throw InputError(path, "", "mesh file does not exist or is not a regular file");
 
+    std::string ext = std::filesystem::path(path).extension().string();
+    for (auto &c : ext)
+        c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (ext == ".stl")
+        checkStl(path);
+
     Assimp::Importer importer;
     // Only positions matter for collision: dropping normals etc. lets JoinIdenticalVertices merge shared corners.
     importer.SetPropertyInteger(AI_CONFIG_PP_RVC_FLAGS, aiComponent_NORMALS | aiComponent_TANGENTS_AND_BITANGENTS |
@@ -99,12 +218,9 @@ ompl_manip::TriangleMeshPtr ompl_manip::loadMesh(const std::string &path, const 
     // assimp turns COLLADA scenes to its Y-up convention (after applying <unit meter=>); URDF frames are Z-up, so
     // rotate by +90 deg about x: a Z_UP file keeps its own coordinates, a Y_UP file gets its up axis on +z.
     Eigen::Matrix4d rootT = Eigen::Matrix4d::Identity();
-    std::string ext = std::filesystem::path(path).extension().string();
-    for (auto &c : ext)
-        c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     if (ext == ".dae")
         rootT.topLeftCorner<3, 3>() << 1, 0, 0, 0, 0, -1, 0, 1, 0;
-    collect(scene, scene->mRootNode, rootT, *mesh);
+    collect(path, scene, scene->mRootNode, rootT, *mesh);
     if (mesh->triangles.empty())
         throw InputError(path, "", "mesh holds no triangles");
     for (auto &v : mesh->vertices)

@@ -2,15 +2,16 @@
 #include "ompl_manip/path/ManipulationPath.h"
 
 #include <algorithm>
+#include <climits>
 #include <cmath>
-#include <fstream>
-#include <iomanip>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 
 #include "ompl_manip/kinematics/Kinematics.h"
 #include "ompl_manip/util/Exception.h"
+#include "ompl_manip/util/Format.h"
+#include "ompl_manip/util/TextFile.h"
 
 namespace ompl_manip
 {
@@ -25,9 +26,7 @@ namespace ompl_manip
 
         std::string num(double v)
         {
-            std::ostringstream s;
-            s << std::setprecision(10) << v;
-            return s.str();
+            return formatNumber(v, 10);
         }
 
         std::string index(const std::string &path, std::size_t i)
@@ -138,12 +137,7 @@ namespace ompl_manip
                 allowed.insert(optional.begin(), optional.end());
                 for (const auto &item : j.items())
                     if (allowed.count(item.key()) == 0)
-                    {
-                        std::string list;
-                        for (const auto &a : allowed)
-                            list += (list.empty() ? "" : ", ") + a;
-                        fail(member(path, item.key()), "unknown key (allowed keys: " + list + ")");
-                    }
+                        fail(member(path, item.key()), "unknown key (allowed keys: " + joinNames(allowed) + ")");
                 for (const auto &r : required)
                     if (!j.contains(r))
                         fail(member(path, r), "missing required key");
@@ -163,6 +157,8 @@ namespace ompl_manip
             {
                 if (!j.is_number_integer())
                     fail(path, "expected an integer, got " + describe(j));
+                if (j.is_number_unsigned() && j.get<unsigned long long>() > static_cast<unsigned long long>(LONG_MAX))
+                    fail(path, "expected an integer up to " + std::to_string(LONG_MAX) + ", got " + j.dump());
                 return j.get<long>();
             }
 
@@ -217,14 +213,6 @@ namespace ompl_manip
         private:
             std::string file_;
         };
-
-        std::string joinNames(const std::vector<std::string> &names)
-        {
-            std::string s;
-            for (const auto &n : names)
-                s += (s.empty() ? "" : ", ") + n;
-            return s;
-        }
 
         void requireProblem(const ManipulationProblem &problem, const char *fn)
         {
@@ -347,7 +335,8 @@ namespace ompl_manip
         return gripperPose(*problem.group, data) * problem.gripperInObject(seg.grasp).inverse();
     }
 
-    std::string pathToJson(const ManipulationProblem &problem, const ManipulationPath &path)
+    std::string pathToJson(const ManipulationProblem &problem, const ManipulationPath &path,
+                           const PathJsonOptions &options)
     {
         requireProblem(problem, "pathToJson");
         Json j;
@@ -363,6 +352,17 @@ namespace ompl_manip
         for (const auto &kv : path.info)
             info[kv.first] = kv.second;
         j["info"] = info;
+        if (options.timing)
+        {
+            Json timing = Json::object();
+            for (const auto &kv : path.timing)
+            {
+                if (!std::isfinite(kv.second))
+                    throw Exception("pathToJson: timing '" + kv.first + "' is not finite");
+                timing[kv.first] = kv.second;
+            }
+            j["timing"] = timing;
+        }
         Json summary;
         summary["segments"] = path.segments.size();
         summary["transits"] = path.segments.size() - path.numTransfers();
@@ -376,92 +376,213 @@ namespace ompl_manip
         return out.str();
     }
 
-    void writePathJson(const ManipulationProblem &problem, const ManipulationPath &path, const std::string &file)
+    void writePathJson(const ManipulationProblem &problem, const ManipulationPath &path, const std::string &file,
+                       const PathJsonOptions &options)
     {
-        const std::string text = pathToJson(problem, path);
-        std::ofstream out(file, std::ios::binary | std::ios::trunc);
-        if (!out)
-            throw Exception("cannot open '" + file + "' for writing");
-        out << text;
-        out.close();
-        if (!out)
-            throw Exception("cannot write '" + file + "'");
+        writeTextFile(file, pathToJson(problem, path, options));
     }
 
-    ManipulationPath readPathJson(const ManipulationProblem &problem, const std::string &file)
+    namespace
     {
-        requireProblem(problem, "readPathJson");
-        std::ifstream in(file, std::ios::binary);
-        if (!in)
-            throw InputError(file, "", "cannot open the file for reading");
-        std::stringstream buffer;
-        buffer << in.rdbuf();
-        const std::string text = buffer.str();
+        /** JSON text -> document, as nlohmann parses it but with two more rules checked while parsing (by its parser
+            callback, which sees every key and every start and end of an array or object): no key twice in one
+            object, and no nesting deeper than MAX_PATH_JSON_DEPTH. Knows the key path of the current value. */
+        class ParseGuard
+        {
+        public:
+            explicit ParseGuard(std::string file) : file_(std::move(file))
+            {
+            }
 
-        Json root;
-        try
+            bool operator()(int /*depth*/, Json::parse_event_t event, Json &parsed)
+            {
+                switch (event)
+                {
+                    case Json::parse_event_t::object_start:
+                    case Json::parse_event_t::array_start:
+                        if (frames_.size() >= static_cast<std::size_t>(MAX_PATH_JSON_DEPTH))
+                            throw InputError(file_, childPath(),
+                                             "arrays and objects nested deeper than " +
+                                                 std::to_string(MAX_PATH_JSON_DEPTH) +
+                                                 " levels (a path file needs 5): not a path file");
+                        frames_.push_back({event == Json::parse_event_t::array_start, childPath(), 0, "", {}});
+                        break;
+                    case Json::parse_event_t::key:
+                    {
+                        Frame &f = frames_.back();
+                        f.key = parsed.get<std::string>();
+                        if (!f.keys.insert(f.key).second)
+                            throw InputError(file_, member(f.path, f.key),
+                                             "duplicate key (each key may appear once in an object)");
+                        break;
+                    }
+                    case Json::parse_event_t::object_end:
+                    case Json::parse_event_t::array_end:
+                        frames_.pop_back();
+                        nextElement();
+                        break;
+                    case Json::parse_event_t::value:
+                        nextElement();
+                        break;
+                }
+                return true;
+            }
+
+        private:
+            struct Frame
+            {
+                bool array;
+                std::string path;
+                std::size_t next;  // array: index of the next element
+                std::string key;   // object: the current key
+                std::set<std::string> keys;
+            };
+
+            std::string childPath() const
+            {
+                if (frames_.empty())
+                    return "";
+                const Frame &f = frames_.back();
+                return f.array ? index(f.path, f.next) : member(f.path, f.key);
+            }
+
+            void nextElement()
+            {
+                if (!frames_.empty() && frames_.back().array)
+                    ++frames_.back().next;
+            }
+
+            std::string file_;
+            std::vector<Frame> frames_;
+        };
+
+        /** nlohmann's message without its "[json.exception.parse_error.101] " prefix. */
+        std::string jsonMessage(const Json::exception &e)
         {
-            root = Json::parse(text);
-        }
-        catch (const Json::parse_error &e)
-        {
-            const std::size_t byte = std::min<std::size_t>(e.byte, text.size());
-            const int line = 1 + static_cast<int>(std::count(
-                                     text.begin(), text.begin() + static_cast<long>(byte > 0 ? byte - 1 : 0), '\n'));
             std::string what = e.what();
             const auto pos = what.find("] ");
-            if (pos != std::string::npos)
-                what = what.substr(pos + 2);
-            throw InputError(file, "", "expected a JSON document: " + what, line);
-        }
-        catch (const Json::exception &e)
-        {
-            // e.g. out_of_range.406 "number overflow parsing '1e999'"
-            std::string what = e.what();
-            const auto pos = what.find("] ");
-            if (pos != std::string::npos)
-                what = what.substr(pos + 2);
-            throw InputError(file, "", "expected a JSON document of finite numbers: " + what);
+            return pos != std::string::npos ? what.substr(pos + 2) : what;
         }
 
-        Reader r(file);
-        r.object(root, "", {"format", "version", "problem", "robot", "segments", "summary"}, {"info"});
-        const std::string format = r.string(root["format"], "format");
-        if (format != FORMAT_NAME)
-            r.fail("format", std::string("expected \"") + FORMAT_NAME + "\", got \"" + format + "\"");
-        const long version = r.integer(root["version"], "version");
-        if (version != FORMAT_VERSION)
-            r.fail("version", "expected " + std::to_string(FORMAT_VERSION) +
-                                  " (the only version this reader knows), got " + std::to_string(version));
-
-        const Json &jp = root["problem"];
-        r.object(jp, "problem", {"name", "file"});
-        const std::string problemName = r.string(jp["name"], "problem.name");
-        if (problemName != problem.name)
-            r.fail("problem.name", "expected '" + problem.name + "' (the problem given), got '" + problemName + "'");
-        r.string(jp["file"], "problem.file");
-
-        const Json &jr = root["robot"];
-        r.object(jr, "robot", {"name", "joints"});
-        const std::string robotName = r.string(jr["name"], "robot.name");
-        if (robotName != problem.robot->name())
-            r.fail("robot.name", "expected '" + problem.robot->name() + "', got '" + robotName + "'");
-        const std::vector<std::string> names = problem.group->variableNames();
-        r.array(jr["joints"], "robot.joints");
-        std::vector<std::string> fileNames;
-        for (std::size_t i = 0; i < jr["joints"].size(); ++i)
-            fileNames.push_back(r.string(jr["joints"][i], index("robot.joints", i)));
-        if (fileNames != names)
-            r.fail("robot.joints",
-                   "expected the group joints [" + joinNames(names) + "], got [" + joinNames(fileNames) + "]");
-        const std::size_t n = names.size();
-
-        ManipulationPath path;
-        const Json &jsegs = r.array(root["segments"], "segments");
-        for (std::size_t s = 0; s < jsegs.size(); ++s)
+        Json parseDocument(const std::string &text, const std::string &file)
         {
-            const std::string sp = index("segments", s);
-            const Json &js = jsegs[s];
+            try
+            {
+                return Json::parse(text, ParseGuard(file));
+            }
+            catch (const Json::parse_error &e)
+            {
+                const std::size_t byte = std::min<std::size_t>(e.byte, text.size());
+                const int line =
+                    1 + static_cast<int>(
+                            std::count(text.begin(), text.begin() + static_cast<long>(byte > 0 ? byte - 1 : 0), '\n'));
+                throw InputError(file, "", "expected a JSON document: " + jsonMessage(e), line);
+            }
+            catch (const Json::exception &e)
+            {
+                // e.g. out_of_range.406 "number overflow parsing '1e999'"
+                throw InputError(file, "", "expected a JSON document of finite numbers: " + jsonMessage(e));
+            }
+        }
+
+        /** format, version, problem and robot; returns the group's joint names. */
+        std::vector<std::string> readHeader(const Reader &r, const Json &root, const ManipulationProblem &problem)
+        {
+            r.object(root, "", {"format", "version", "problem", "robot", "segments", "summary"}, {"info", "timing"});
+            const std::string format = r.string(root["format"], "format");
+            if (format != FORMAT_NAME)
+                r.fail("format", std::string("expected \"") + FORMAT_NAME + "\", got \"" + format + "\"");
+            const long version = r.integer(root["version"], "version");
+            if (version != FORMAT_VERSION)
+                r.fail("version", "expected " + std::to_string(FORMAT_VERSION) +
+                                      " (the only version this reader knows), got " + std::to_string(version));
+
+            const Json &jp = root["problem"];
+            r.object(jp, "problem", {"name", "file"});
+            const std::string problemName = r.string(jp["name"], "problem.name");
+            if (problemName != problem.name)
+                r.fail("problem.name",
+                       "expected '" + problem.name + "' (the problem given), got '" + problemName + "'");
+            r.string(jp["file"], "problem.file");
+
+            const Json &jr = root["robot"];
+            r.object(jr, "robot", {"name", "joints"});
+            const std::string robotName = r.string(jr["name"], "robot.name");
+            if (robotName != problem.robot->name())
+                r.fail("robot.name", "expected '" + problem.robot->name() + "', got '" + robotName + "'");
+            const std::vector<std::string> names = problem.group->variableNames();
+            r.array(jr["joints"], "robot.joints");
+            std::vector<std::string> fileNames;
+            for (std::size_t i = 0; i < jr["joints"].size(); ++i)
+                fileNames.push_back(r.string(jr["joints"][i], index("robot.joints", i)));
+            if (fileNames != names)
+                r.fail("robot.joints",
+                       "expected the group joints [" + joinNames(names) + "], got [" + joinNames(fileNames) + "]");
+            return names;
+        }
+
+        /** Index of the element of \e items (placement regions, grasp classes) named \e name, the first if several;
+            fails naming the known ones. */
+        template <typename Items>
+        int indexByName(const Reader &r, const Items &items, const std::string &name, const std::string &key,
+                        const std::string &what, const ManipulationProblem &problem)
+        {
+            std::vector<std::string> names;
+            for (const auto &item : items)
+                names.push_back(item.name);
+            const auto it = std::find(names.begin(), names.end(), name);
+            if (it == names.end())
+                r.fail(key, "expected a " + what + " of problem '" + problem.name + "' (" + joinNames(names) +
+                                "), got '" + name + "'");
+            return static_cast<int>(it - names.begin());
+        }
+
+        void readTransit(const Reader &r, const Json &js, const std::string &sp, const ManipulationProblem &problem,
+                         PathSegment &seg)
+        {
+            seg.kind = PathSegment::Kind::Transit;
+            r.object(js, sp, {"kind", "placement", "object_pose", "waypoints"});
+            const std::string pp = member(sp, "placement");
+            const Json &jpl = js["placement"];
+            r.object(jpl, pp, {"region", "x", "y", "theta"});
+            seg.placement.region = indexByName(r, problem.placements, r.string(jpl["region"], member(pp, "region")),
+                                               member(pp, "region"), "placement region", problem);
+            seg.placement.x = r.number(jpl["x"], member(pp, "x"));
+            seg.placement.y = r.number(jpl["y"], member(pp, "y"));
+            seg.placement.theta = r.number(jpl["theta"], member(pp, "theta"));
+            const Pose stored = r.pose(js["object_pose"], member(sp, "object_pose"));
+            r.samePose(stored, problem.objectPose(seg.placement), member(sp, "object_pose"),
+                       "the object pose of the placement");
+        }
+
+        void readTransfer(const Reader &r, const Json &js, const std::string &sp, const ManipulationProblem &problem,
+                          PathSegment &seg)
+        {
+            seg.kind = PathSegment::Kind::Transfer;
+            r.object(js, sp, {"kind", "grasp", "gripper_in_object", "waypoints"});
+            const std::string gp = member(sp, "grasp");
+            const Json &jg = js["grasp"];
+            r.object(jg, gp, {"class", "params"});
+            seg.grasp.graspClass = indexByName(r, problem.grasps, r.string(jg["class"], member(gp, "class")),
+                                               member(gp, "class"), "grasp class", problem);
+            const GraspClass &gc = problem.grasps[static_cast<std::size_t>(seg.grasp.graspClass)];
+            std::vector<std::string> paramNames;
+            for (const auto &p : gc.params)
+                paramNames.push_back(p.name);
+            const std::string pp = member(gp, "params");
+            r.object(jg["params"], pp, paramNames);
+            seg.grasp.params.resize(static_cast<Eigen::Index>(gc.dimension()));
+            for (std::size_t k = 0; k < gc.dimension(); ++k)
+                seg.grasp.params[static_cast<Eigen::Index>(k)] =
+                    r.number(jg["params"][gc.params[k].name], member(pp, gc.params[k].name));
+            const Pose stored = r.pose(js["gripper_in_object"], member(sp, "gripper_in_object"));
+            r.samePose(stored, problem.gripperInObject(seg.grasp), member(sp, "gripper_in_object"),
+                       "the gripper pose of the grasp in class '" + gc.name + "'");
+        }
+
+        PathSegment readSegment(const Reader &r, const Json &js, const std::string &sp,
+                                const ManipulationProblem &problem, const std::vector<std::string> &names)
+        {
             if (!js.is_object())
                 r.fail(sp, "expected an object, got " + describe(js));
             if (!js.contains("kind"))
@@ -469,62 +590,9 @@ namespace ompl_manip
             const std::string kind = r.string(js["kind"], member(sp, "kind"));
             PathSegment seg;
             if (kind == "transit")
-            {
-                seg.kind = PathSegment::Kind::Transit;
-                r.object(js, sp, {"kind", "placement", "object_pose", "waypoints"});
-                const std::string pp = member(sp, "placement");
-                const Json &jpl = js["placement"];
-                r.object(jpl, pp, {"region", "x", "y", "theta"});
-                const std::string region = r.string(jpl["region"], member(pp, "region"));
-                std::vector<std::string> regionNames;
-                for (std::size_t k = 0; k < problem.placements.size(); ++k)
-                {
-                    regionNames.push_back(problem.placements[k].name);
-                    if (problem.placements[k].name == region && seg.placement.region < 0)
-                        seg.placement.region = static_cast<int>(k);
-                }
-                if (seg.placement.region < 0)
-                    r.fail(member(pp, "region"), "expected a placement region of problem '" + problem.name + "' (" +
-                                                     joinNames(regionNames) + "), got '" + region + "'");
-                seg.placement.x = r.number(jpl["x"], member(pp, "x"));
-                seg.placement.y = r.number(jpl["y"], member(pp, "y"));
-                seg.placement.theta = r.number(jpl["theta"], member(pp, "theta"));
-                const Pose stored = r.pose(js["object_pose"], member(sp, "object_pose"));
-                r.samePose(stored, problem.objectPose(seg.placement), member(sp, "object_pose"),
-                           "the object pose of the placement");
-            }
+                readTransit(r, js, sp, problem, seg);
             else if (kind == "transfer")
-            {
-                seg.kind = PathSegment::Kind::Transfer;
-                r.object(js, sp, {"kind", "grasp", "gripper_in_object", "waypoints"});
-                const std::string gp = member(sp, "grasp");
-                const Json &jg = js["grasp"];
-                r.object(jg, gp, {"class", "params"});
-                const std::string cls = r.string(jg["class"], member(gp, "class"));
-                std::vector<std::string> classNames;
-                for (std::size_t k = 0; k < problem.grasps.size(); ++k)
-                {
-                    classNames.push_back(problem.grasps[k].name);
-                    if (problem.grasps[k].name == cls && seg.grasp.graspClass < 0)
-                        seg.grasp.graspClass = static_cast<int>(k);
-                }
-                if (seg.grasp.graspClass < 0)
-                    r.fail(member(gp, "class"), "expected a grasp class of problem '" + problem.name + "' (" +
-                                                    joinNames(classNames) + "), got '" + cls + "'");
-                const GraspClass &gc = problem.grasps[static_cast<std::size_t>(seg.grasp.graspClass)];
-                std::vector<std::string> paramNames;
-                for (const auto &p : gc.params)
-                    paramNames.push_back(p.name);
-                const std::string pp = member(gp, "params");
-                r.object(jg["params"], pp, paramNames);
-                seg.grasp.params.resize(static_cast<Eigen::Index>(gc.dimension()));
-                for (std::size_t k = 0; k < gc.dimension(); ++k)
-                    seg.grasp.params[static_cast<Eigen::Index>(k)] =
-                        r.number(jg["params"][gc.params[k].name], member(pp, gc.params[k].name));
-                const Pose stored = r.pose(js["gripper_in_object"], member(sp, "gripper_in_object"));
-                r.samePose(stored, problem.gripperInObject(seg.grasp), member(sp, "gripper_in_object"),
-                           "the gripper pose of the grasp in class '" + gc.name + "'");
-            }
+                readTransfer(r, js, sp, problem, seg);
             else
                 r.fail(member(sp, "kind"), "expected \"transit\" or \"transfer\", got \"" + kind + "\"");
 
@@ -533,37 +601,75 @@ namespace ompl_manip
             if (jw.empty())
                 r.fail(wp, "expected at least one waypoint, got an empty array");
             for (std::size_t i = 0; i < jw.size(); ++i)
-                seg.waypoints.push_back(r.vector(jw[i], index(wp, i), n, "joint values (" + joinNames(names) + ")"));
-            path.segments.push_back(std::move(seg));
+                seg.waypoints.push_back(
+                    r.vector(jw[i], index(wp, i), names.size(), "joint values (" + joinNames(names) + ")"));
+            return seg;
         }
 
-        if (root.contains("info"))
+        /** The optional "info" (strings) and "timing" (numbers) objects. */
+        void readInfo(const Reader &r, const Json &root, ManipulationPath &path)
         {
-            const Json &ji = root["info"];
-            if (!ji.is_object())
-                r.fail("info", "expected an object of strings, got " + describe(ji));
-            for (const auto &item : ji.items())
-                path.info[item.key()] = r.string(item.value(), member("info", item.key()));
+            if (root.contains("info"))
+            {
+                const Json &ji = root["info"];
+                if (!ji.is_object())
+                    r.fail("info", "expected an object of strings, got " + describe(ji));
+                for (const auto &item : ji.items())
+                    path.info[item.key()] = r.string(item.value(), member("info", item.key()));
+            }
+            if (root.contains("timing"))
+            {
+                const Json &jt = root["timing"];
+                if (!jt.is_object())
+                    r.fail("timing", "expected an object of numbers (seconds), got " + describe(jt));
+                for (const auto &item : jt.items())
+                    path.timing[item.key()] = r.number(item.value(), member("timing", item.key()));
+            }
         }
 
-        const Json &jsum = root["summary"];
-        r.object(jsum, "summary", {"segments", "transits", "transfers", "regrasps", "length"});
-        const auto expectCount = [&](const char *key, std::size_t expected)
+        /** "summary" must agree with the segments read. */
+        void checkSummary(const Reader &r, const Json &jsum, const ManipulationPath &path)
         {
-            const long got = r.integer(jsum[key], member("summary", key));
-            if (got < 0 || static_cast<std::size_t>(got) != expected)
-                r.fail(member("summary", key),
-                       "expected " + std::to_string(expected) + " (counted in segments), got " + std::to_string(got));
-        };
-        expectCount("segments", path.segments.size());
-        expectCount("transits", path.segments.size() - path.numTransfers());
-        expectCount("transfers", path.numTransfers());
-        expectCount("regrasps", path.numRegrasps());
-        const double length = r.number(jsum["length"], "summary.length");
-        const double expectedLength = path.length();
-        if (std::abs(length - expectedLength) > 1e-9 * std::max(1.0, expectedLength))
-            r.fail("summary.length", "expected " + num(expectedLength) +
-                                         " (sum of the joint-space distances between waypoints), got " + num(length));
+            r.object(jsum, "summary", {"segments", "transits", "transfers", "regrasps", "length"});
+            const auto expectCount = [&](const char *key, std::size_t expected)
+            {
+                const long got = r.integer(jsum[key], member("summary", key));
+                if (got < 0 || static_cast<std::size_t>(got) != expected)
+                    r.fail(member("summary", key), "expected " + std::to_string(expected) +
+                                                       " (counted in segments), got " + std::to_string(got));
+            };
+            expectCount("segments", path.segments.size());
+            expectCount("transits", path.segments.size() - path.numTransfers());
+            expectCount("transfers", path.numTransfers());
+            expectCount("regrasps", path.numRegrasps());
+            const double length = r.number(jsum["length"], "summary.length");
+            const double expectedLength = path.length();
+            if (std::abs(length - expectedLength) > 1e-9 * std::max(1.0, expectedLength))
+                r.fail("summary.length", "expected " + num(expectedLength) +
+                                             " (sum of the joint-space distances between waypoints), got " +
+                                             num(length));
+        }
+    }  // namespace
+
+    ManipulationPath readPathJsonText(const ManipulationProblem &problem, const std::string &text,
+                                      const std::string &file)
+    {
+        requireProblem(problem, "readPathJson");
+        const Json root = parseDocument(text, file);
+        const Reader r(file);
+        const std::vector<std::string> names = readHeader(r, root, problem);
+        ManipulationPath path;
+        const Json &jsegs = r.array(root["segments"], "segments");
+        for (std::size_t s = 0; s < jsegs.size(); ++s)
+            path.segments.push_back(readSegment(r, jsegs[s], index("segments", s), problem, names));
+        readInfo(r, root, path);
+        checkSummary(r, root["summary"], path);
         return path;
+    }
+
+    ManipulationPath readPathJson(const ManipulationProblem &problem, const std::string &file)
+    {
+        requireProblem(problem, "readPathJson");
+        return readPathJsonText(problem, readTextFile(file), file);
     }
 }  // namespace ompl_manip

@@ -35,8 +35,13 @@ namespace ompl_manip
     struct ManipulationPath
     {
         std::vector<PathSegment> segments;
-        /** \brief Free-form figures of the run that produced it (planner properties, times), written to JSON. */
+        /** \brief Free-form figures of the run that produced it (planner name, graph sizes), written to JSON. What a
+            fixed seed reproduces: no wall-clock time belongs here (see \e timing). */
         std::map<std::string, std::string> info;
+        /** \brief Wall-clock figures of the run (s) by name, e.g. "total", "cgcp", "transit", "transfer". They differ
+            between two runs of one seed, so they are written only when asked (PathJsonOptions::timing): two runs
+            that find the same path write byte-identical files. */
+        std::map<std::string, double> timing;
 
         /** \brief Number of transfers minus one, for transfers separated by a transit (each is a release + regrasp). */
         unsigned int numRegrasps() const;
@@ -46,12 +51,30 @@ namespace ompl_manip
         Pose objectPoseAt(const ManipulationProblem &problem, KinematicsData &data, std::size_t s, std::size_t i) const;
     };
 
+    /** \brief What writePathJson() writes besides the path. */
+    struct PathJsonOptions
+    {
+        /** \brief Also write ManipulationPath::timing, as the object "timing" (seconds by name). */
+        bool timing{false};
+    };
+
+    /** \brief Deepest nesting of arrays and objects readPathJson() accepts (a path file needs 5: document, segments,
+        segment, waypoints, waypoint); deeper documents are rejected while parsing, before they can exhaust the
+        stack of code that walks them. */
+    constexpr int MAX_PATH_JSON_DEPTH = 16;
+
     /** \brief Writes \e path as JSON (docs/path-format.md, "format": "ompl_manip.path", "version": 1).
         Throws Exception if the file cannot be written. */
-    void writePathJson(const ManipulationProblem &problem, const ManipulationPath &path, const std::string &file);
+    void writePathJson(const ManipulationProblem &problem, const ManipulationPath &path, const std::string &file,
+                       const PathJsonOptions &options = PathJsonOptions());
     /** \brief JSON text of writePathJson. */
-    std::string pathToJson(const ManipulationProblem &problem, const ManipulationPath &path);
+    std::string pathToJson(const ManipulationProblem &problem, const ManipulationPath &path,
+                           const PathJsonOptions &options = PathJsonOptions());
     /** \brief Reads a path file written by writePathJson, resolving region and class names against \e problem.
-        Throws InputError naming the file and key (unknown region, wrong waypoint size, NaN, wrong version...). */
+        Throws InputError naming the file and key (unknown region, wrong waypoint size, NaN, wrong version, a
+        duplicate key, nesting deeper than MAX_PATH_JSON_DEPTH...). */
     ManipulationPath readPathJson(const ManipulationProblem &problem, const std::string &file);
+    /** \brief readPathJson() of the text \e text of a file named \e file (only used in messages). */
+    ManipulationPath readPathJsonText(const ManipulationProblem &problem, const std::string &text,
+                                      const std::string &file);
 }  // namespace ompl_manip

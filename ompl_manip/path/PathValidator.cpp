@@ -5,12 +5,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <iomanip>
-#include <sstream>
 
 #include "ompl_manip/collision/CollisionWorld.h"
 #include "ompl_manip/kinematics/Kinematics.h"
 #include "ompl_manip/util/Exception.h"
+#include "ompl_manip/util/Format.h"
 
 namespace ompl_manip
 {
@@ -18,17 +17,12 @@ namespace ompl_manip
     {
         std::string num(double v)
         {
-            std::ostringstream s;
-            s << std::setprecision(8) << v;
-            return s.str();
+            return formatNumber(v, 8);
         }
 
         std::string vec(const Eigen::VectorXd &v)
         {
-            std::string s = "(";
-            for (Eigen::Index i = 0; i < v.size(); ++i)
-                s += (i > 0 ? ", " : "") + num(v[i]);
-            return s + ")";
+            return formatVector(v, 8, "(", ")");
         }
 
         std::string seg(std::size_t s)

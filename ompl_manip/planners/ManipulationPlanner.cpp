@@ -2039,11 +2039,18 @@ namespace ompl_manip
         return planner_;
     }
 
-    void ManipulationSetup::applyParameters(const std::map<std::string, std::string> &overrides)
+    void ManipulationSetup::applyParameters(const std::map<std::string, std::string> &overrides,
+                                            const std::string &overridesSource)
     {
         std::map<std::string, std::string> all = problem_->plannerParams;
         for (const auto &kv : overrides)
             all[kv.first] = kv.second;
+        const auto blame = [&](const std::string &name, const std::string &message)
+        {
+            if (!overridesSource.empty() && overrides.count(name) != 0)
+                throw InputError(overridesSource, "--param " + name, message);
+            throw InputError(problem_->sourceFile, "planner.params." + name, message);
+        };
         // planner names first: selecting a sub-planner declares its own parameters
         std::vector<std::pair<std::string, std::string>> ordered;
         for (const bool names : {true, false})
@@ -2053,7 +2060,6 @@ namespace ompl_manip
         ob::ParamSet &ps = planner_->params();
         for (const auto &kv : ordered)
         {
-            const std::string key = "planner.params." + kv.first;
             if (!ps.hasParam(kv.first))
             {
                 std::vector<std::string> names;
@@ -2061,8 +2067,7 @@ namespace ompl_manip
                 std::string known;
                 for (const std::string &n : names)
                     known += (known.empty() ? "" : ", ") + n;
-                throw InputError(problem_->sourceFile, key,
-                                 "unknown planner parameter '" + kv.first + "' (known: " + known + ")");
+                blame(kv.first, "unknown planner parameter '" + kv.first + "' (known: " + known + ")");
             }
             bool ok = false;
             try
@@ -2071,11 +2076,10 @@ namespace ompl_manip
             }
             catch (const std::exception &e)
             {
-                throw InputError(problem_->sourceFile, key, "bad value '" + kv.second + "': " + e.what());
+                blame(kv.first, "bad value '" + kv.second + "': " + e.what());
             }
             if (!ok)
-                throw InputError(problem_->sourceFile, key,
-                                 "bad value '" + kv.second + "' for planner parameter '" + kv.first + "'");
+                blame(kv.first, "bad value '" + kv.second + "' for planner parameter '" + kv.first + "'");
         }
     }
 
@@ -2088,6 +2092,11 @@ namespace ompl_manip
 
     ob::PlannerStatus ManipulationSetup::solve(double seconds)
     {
+        return solve(ob::timedPlannerTerminationCondition(seconds));
+    }
+
+    ob::PlannerStatus ManipulationSetup::solve(const ob::PlannerTerminationCondition &ptc)
+    {
         // Re-seeding after some RNG exists makes OMPL print an error saying sampling will not be deterministic; it
         // is, here, because every RNG the planner uses from now on (its own, recreated by clear(), and those of the
         // per-query sub-planners) is created after this call. So the message is silenced for this one call.
@@ -2096,7 +2105,7 @@ namespace ompl_manip
         ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(problem_->seed == 0 ? 1 : problem_->seed));
         ompl::msg::setLogLevel(level);
         planner_->clear();
-        return ss_->solve(seconds);
+        return ss_->solve(ptc);
     }
 
     const ManipulationPath &ManipulationSetup::manipulationPath() const

@@ -109,10 +109,15 @@ namespace ompl_manip
         const ompl::base::SpaceInformationPtr &spaceInformation() const;
         std::shared_ptr<ManipulationPlanner> planner() const;
         /** \brief Applies problem->plannerParams and \e overrides (name -> value) to the planner's params();
-            throws InputError naming the problem file and the unknown parameter or bad value. */
-        void applyParameters(const std::map<std::string, std::string> &overrides = {});
+            throws InputError naming the unknown parameter or bad value: for a problem parameter the problem file and
+            key planner.params.NAME; for an override the same, unless \e overridesSource is given (e.g. "command
+            line"): then that source and the key "--param NAME". */
+        void applyParameters(const std::map<std::string, std::string> &overrides = {},
+                             const std::string &overridesSource = "");
         /** \brief Seeds OMPL's RNG (ompl::RNG::setSeed) then solves for at most \e seconds. */
         ompl::base::PlannerStatus solve(double seconds);
+        /** \brief Seeds OMPL's RNG (ompl::RNG::setSeed) then solves until \e ptc says stop. */
+        ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &ptc);
         /** \brief The manipulation path of the last solution. */
         const ManipulationPath &manipulationPath() const;
         const ManipulationProblem::ConstPtr &problem() const

@@ -55,8 +55,16 @@ ompl_manip_cli_test(plan_infeasible_not_solved CODE 1 REGEX "^status: " "^not so
 ompl_manip_cli_test(plan_invalid_start CODE 4 REGEX "^status: Invalid start"
   ARGS plan ${_problems}/validator_gantry_start_collision.yaml --time 1 --quiet
        --out ${CMAKE_CURRENT_BINARY_DIR}/cli_start_collision.path.json)
-ompl_manip_cli_test(plan_unknown_parameter CODE 2 REGEX "^error: .*unknown planner parameter 'no_such_param'"
+# An unknown --param is the command line's fault, not the problem file's planner.params.
+ompl_manip_cli_test(plan_unknown_parameter CODE 2
+  REGEX "^error: command line: --param no_such_param: unknown planner parameter 'no_such_param' \\(known: " "!planner\\.params"
   ARGS plan ${_problems}/pick_place.yaml --param no_such_param=1 --quiet)
+ompl_manip_cli_test(params_unknown_parameter CODE 2
+  REGEX "^error: command line: --param foo: unknown planner parameter 'foo'"
+  ARGS params ${_problems}/pick_place.yaml --param foo=1)
+ompl_manip_cli_test(plan_parameter_given_twice CODE 2
+  REGEX "^error: command line: --param max_nodes: given twice \\('max_nodes=5' and 'max_nodes=6'\\)"
+  ARGS plan ${_problems}/pick_place.yaml --param max_nodes=5 --param max_nodes=6 --quiet)
 ompl_manip_cli_test(plan_bad_param_syntax CODE 2 REGEX "^error: command line: --param: expected name=value, got 'oops'"
   ARGS plan ${_problems}/pick_place.yaml --param oops --quiet)
 ompl_manip_cli_test(plan_bad_graph_extension CODE 2 REGEX "^error: command line: --graph: expected a file ending in"
@@ -71,3 +79,56 @@ ompl_manip_cli_test(params_lists_defaults_and_overrides CODE 0
   ARGS params ${_problems}/pick_place.yaml --param max_nodes=77)
 ompl_manip_cli_test(params_bad_value CODE 2 REGEX "^error: .*regrasp_cost must be finite and >= 0"
   ARGS params ${_problems}/pick_place.yaml --param regrasp_cost=-1)
+
+# Bad input in the command line and the files (tests/resources/bad/): exit 2 with file, key and what was expected,
+# before any planning ("planning ..." and "status:" never printed).
+set(_bad ${_res}/bad)
+set(_no_dir ${CMAKE_CURRENT_BINARY_DIR}/no_such_dir)
+foreach(t nan 0 -1 1e10 inf 5s)
+  ompl_manip_cli_test(plan_time_${t} CODE 2
+    REGEX "^error: command line: --time: expected a time limit in seconds in \\(0, 1e\\+09., got '?(nan|0|-1|1e\\+10|inf|5s)'?$"
+          "!^status:" "!^planning "
+    ARGS plan ${_problems}/pick_place.yaml --time ${t} --out ${_no_dir}/x.json)
+endforeach()
+ompl_manip_cli_test(plan_problem_time_limit_1e308 CODE 2
+  REGEX "^error: .*time_limit_1e308\\.yaml: planner\\.time_limit: expected a time limit in seconds in \\(0, 1e\\+09., got 1e\\+308$"
+        "!^status:"
+  ARGS plan ${_bad}/time_limit_1e308.yaml)
+foreach(seed 4294967296 9223372036854775808 18446744073709551616 -1 0 12abc)
+  ompl_manip_cli_test(plan_seed_${seed} CODE 2
+    REGEX "^error: command line: --seed: expected an integer in \\[1, 4294967295\\], got '?${seed}'?$" "!^status:"
+    ARGS plan ${_problems}/pick_place.yaml --seed ${seed} --quiet)
+endforeach()
+ompl_manip_cli_test(plan_seed_largest CODE 1 REGEX "^status: " "!^error"
+  ARGS plan ${_problems}/infeasible.yaml --seed 4294967295 --time 1 --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/cli_seed_largest.path.json)
+foreach(opt out html graph)
+  ompl_manip_cli_test(plan_unwritable_${opt} CODE 2
+    REGEX "^error: command line: --${opt}: cannot write '.*no_such_dir/x\\.dot': directory '.*no_such_dir' does not exist$"
+          "!^status:" "!^planning "
+    ARGS plan ${_problems}/pick_place.yaml --${opt} ${_no_dir}/x.dot)
+endforeach()
+ompl_manip_cli_test(plan_output_is_a_directory CODE 2 REGEX "^error: command line: --out: cannot write '.*': it is a directory$"
+  ARGS plan ${_problems}/pick_place.yaml --out ${CMAKE_CURRENT_BINARY_DIR})
+ompl_manip_cli_test(info_truncated_ascii_stl CODE 2
+  REGEX "^error: .*truncated_mesh_object\\.yaml:[0-9]+: object\\.shapes\\[0\\]\\.mesh\\.file: .*truncated_ascii\\.stl: malformed ASCII STL: truncated: the file ends inside the facet of line 16"
+  ARGS info ${_bad}/truncated_mesh_object.yaml)
+ompl_manip_cli_test(plan_truncated_ascii_stl CODE 2 REGEX "truncated_ascii\\.stl: malformed ASCII STL: truncated" "!^status:"
+  ARGS plan ${_bad}/truncated_mesh_object.yaml --quiet)
+ompl_manip_cli_test(validate_deep_nesting CODE 2
+  REGEX "^error: .*deep_nesting\\.path\\.json: (\\[0\\]){16}: arrays and objects nested deeper than 16 levels"
+  ARGS validate ${_gantry} ${_bad}/deep_nesting.path.json)
+ompl_manip_cli_test(validate_duplicate_key CODE 2
+  REGEX "^error: .*duplicate_key\\.path\\.json: segments\\[0\\]\\.placement\\.x: duplicate key"
+  ARGS validate ${_gantry} ${_bad}/duplicate_key.path.json)
+
+# SIGINT: status "interrupted", graph statistics, exit 1 (the infeasible problem with limits it never reaches).
+add_test(NAME cli.plan_interrupted
+  COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/interrupt.sh ${_cli} ${_problems}/infeasible.yaml
+          ${CMAKE_CURRENT_BINARY_DIR}/cli_interrupt --param max_ntry=1000000000 --param max_nodes=1000000000)
+set_tests_properties(cli.plan_interrupted PROPERTIES TIMEOUT 120 PASS_REGULAR_EXPRESSION "PASS")
+# One seed, one path file, byte for byte.
+add_test(NAME cli.plan_same_seed_same_bytes
+  COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/same_seed_same_bytes.sh ${_cli} ${_gantry}
+          ${CMAKE_CURRENT_BINARY_DIR}/cli_same_seed --seed 1 --time 10 --param subquery_budget_factor=0
+          --param simplify_time=0)
+set_tests_properties(cli.plan_same_seed_same_bytes PROPERTIES TIMEOUT 120 PASS_REGULAR_EXPRESSION "PASS")

@@ -186,7 +186,8 @@ TEST(MeshLoader, BadFilesNameTheFile)
     const fs::path d = tempDir();
     const std::string missing = (d / "missing.stl").string();
     EXPECT_EQ(errorOf([&] { loadMesh(missing); }), missing + ": mesh file does not exist or is not a regular file");
-    writeFile(d / "garbage.stl", std::string("\x01\x02 not a mesh at all", 22));
+    const char garbage[] = "\x01\x02 not a mesh at all";
+    writeFile(d / "garbage.stl", std::string(garbage, sizeof(garbage) - 1));
     const std::string g = errorOf([&] { loadMesh((d / "garbage.stl").string()); });
     EXPECT_EQ(g.rfind((d / "garbage.stl").string() + ": assimp could not read the mesh", 0), 0u) << g;
     writeFile(d / "points.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nl 1 2\n");
@@ -313,5 +314,37 @@ TEST(BodyLoader, ConcurrentLoadsShareCachedMeshes)
         EXPECT_EQ(robots[i]->numVariables(), 8u);
     }
     expectTetra(*bodies[0].geometries[0].shape.mesh, Eigen::Vector3d::Ones());
+    fs::remove_all(d);
+}
+
+TEST(MeshLoader, BrokenAsciiStlNamesTheFileAndTheFacet)
+{
+    // assimp alone loads an ASCII STL cut short up to its last complete facet and says nothing.
+    const std::string truncated = resource("bad/truncated_ascii.stl");
+    EXPECT_EQ(errorOf([&] { loadMesh(truncated); }),
+              truncated +
+                  ": malformed ASCII STL: truncated: the file ends inside the facet of line 16 (after 2 "
+                  "complete facets)");
+    const std::string noEnd = resource("bad/no_endsolid.stl");
+    EXPECT_EQ(errorOf([&] { loadMesh(noEnd); }),
+              noEnd + ": malformed ASCII STL: truncated: no 'endsolid' after the last facet (4 complete facets)");
+    const std::string twoVertices = resource("bad/two_vertex_facet.stl");
+    EXPECT_EQ(errorOf([&] { loadMesh(twoVertices); }),
+              twoVertices + ": malformed ASCII STL: the facet of line 2 has 2 vertices, expected 3");
+    // The same facets with their end load: 4 triangles.
+    EXPECT_EQ(loadMesh(resource("meshes/tetra_ascii.stl"))->triangles.size(), 4u);
+
+    const fs::path d = tempDir();
+    // A binary STL whose header starts with "solid" (BinaryStlWhoseHeaderStartsWithSolid loads it) one byte short
+    // is neither binary nor ASCII STL.
+    writeBinaryStl(d / "solid_header.stl", "solid tetra exported by a CAD tool");
+    std::ifstream in(d / "solid_header.stl", std::ios::binary);
+    const std::string binary((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    writeFile(d / "short_binary.stl", binary.substr(0, binary.size() - 1));
+    const std::string s = errorOf([&] { loadMesh((d / "short_binary.stl").string()); });
+    EXPECT_EQ(s.rfind((d / "short_binary.stl").string() + ": malformed ASCII STL: ", 0), 0u) << s;
+    writeFile(d / "empty.stl", "");
+    const std::string e = errorOf([&] { loadMesh((d / "empty.stl").string()); });
+    EXPECT_EQ(e.rfind((d / "empty.stl").string() + ": assimp could not read the mesh", 0), 0u) << e;
     fs::remove_all(d);
 }

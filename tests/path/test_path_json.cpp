@@ -293,12 +293,84 @@ TEST_F(PathJsonTest, MissingFileAndUnwritableFile)
     catch (const InputError &e)
     {
         EXPECT_EQ(e.file(), f);
-        EXPECT_EQ(e.message(), "cannot open the file for reading");
+        EXPECT_EQ(e.message(), "cannot open the file for reading: No such file or directory");
     }
     EXPECT_THROW(writePathJson(*problem_, gantry::pickPlace(), file("no_such_dir/x.json")), Exception);
     ManipulationPath bad = gantry::pickPlace();
     bad.segments[0].waypoints[0][0] = std::nan("");
     EXPECT_THROW(pathToJson(*problem_, bad), Exception);
+}
+
+TEST_F(PathJsonTest, DeeplyNestedDocumentIsRejectedWhileParsing)
+{
+    // 100,000 nested arrays or objects: walking such a document recursively (dump(), the destructor of older
+    // nlohmann versions) overflows the stack; the reader stops at MAX_PATH_JSON_DEPTH.
+    std::string deepArrays(100000, '[');
+    deepArrays += std::string(100000, ']');
+    std::string prefix;
+    for (int d = 0; d < MAX_PATH_JSON_DEPTH; ++d)
+        prefix += "[0]";
+    expectErrorText("deep_arrays.json", deepArrays, prefix, "nested deeper than 16 levels (a path file needs 5)");
+    std::string deepObjects;
+    for (int d = 0; d < 100000; ++d)
+        deepObjects += "{\"a\": ";
+    deepObjects += "1" + std::string(100000, '}');
+    std::string objectPath = "a";
+    for (int d = 1; d < MAX_PATH_JSON_DEPTH; ++d)
+        objectPath += ".a";
+    expectErrorText("deep_objects.json", deepObjects, objectPath, "nested deeper than 16 levels");
+    // Cut short after the depth limit: still the depth error, not a syntax error.
+    expectErrorText("deep_unterminated.json", std::string(100000, '['), prefix, "nested deeper than");
+    // The valid path nests 5 deep and reads.
+    EXPECT_NO_THROW(readPathJson(*problem_, writeText("valid.json", validJson().dump())));
+}
+
+TEST_F(PathJsonTest, DuplicateKeyIsAnErrorNamingItsKeyPath)
+{
+    // nlohmann keeps the last of two equal keys; a path file must not mean two things.
+    const std::string text = validJson().dump();
+    const std::string twice = "{\"version\": 1, " + text.substr(1);
+    expectErrorText("duplicate_version.json", twice, "version",
+                    "duplicate key (each key may appear once in an object)");
+    // Deep inside: the first grasp parameter of segments[1] given twice.
+    const Json j = validJson();
+    ASSERT_EQ(j["segments"][1]["kind"], "transfer");
+    const std::string param = j["segments"][1]["grasp"]["params"].items().begin().key();
+    const std::string params = "\"params\":{";
+    const std::size_t at = text.find(params);
+    ASSERT_NE(at, std::string::npos);
+    const std::string paramTwice =
+        text.substr(0, at + params.size()) + "\"" + param + "\":0.0," + text.substr(at + params.size());
+    expectErrorText("duplicate_param.json", paramTwice, "segments[1].grasp.params." + param, "duplicate key");
+    // The same key in two different objects is fine (every segment has "kind").
+    EXPECT_NO_THROW(readPathJson(*problem_, writeText("kinds.json", text)));
+}
+
+TEST_F(PathJsonTest, TimingIsWrittenOnlyWhenAskedAndReadBack)
+{
+    ManipulationPath a = gantry::withRegrasp(gantry::placement(0.1, 0.4, -0.5));
+    a.info["nodes"] = "12";
+    ManipulationPath b = a;
+    a.timing = {{"total", 1.25}, {"cgcp", 0.5}};
+    b.timing = {{"total", 3.5}};
+    // Two runs that found the same path write the same bytes: the wall-clock figures stay out by default.
+    EXPECT_EQ(pathToJson(*problem_, a), pathToJson(*problem_, b));
+    EXPECT_EQ(pathToJson(*problem_, a).find("timing"), std::string::npos);
+    PathJsonOptions withTiming;
+    withTiming.timing = true;
+    const std::string text = pathToJson(*problem_, a, withTiming);
+    EXPECT_NE(text, pathToJson(*problem_, b, withTiming));
+    const Json j = Json::parse(text);
+    ASSERT_TRUE(j.contains("timing"));
+    EXPECT_EQ(j["timing"]["total"].get<double>(), 1.25);
+    const ManipulationPath read = readPathJson(*problem_, writeText("timing.json", text));
+    EXPECT_EQ(read.timing, a.timing);
+    EXPECT_EQ(read.info, a.info);
+    Json badTiming = j;
+    badTiming["timing"]["total"] = "1.25 s";
+    expectError("timing_string.json", badTiming, "timing.total", "expected a finite number, got the string");
+    a.timing["total"] = std::nan("");
+    EXPECT_THROW(pathToJson(*problem_, a, withTiming), Exception);
 }
 
 TEST_F(PathJsonTest, ResourcePathFilesMatchTheHandMadePaths)
