@@ -75,6 +75,15 @@ namespace
         return g;
     }
 
+    /** \brief group(\e name), or null after marking the benchmark skipped when the robot's files are absent. */
+    PlanningGroup::ConstPtr groupOrSkip(benchmark::State &state, const std::string &name)
+    {
+        PlanningGroup::ConstPtr g = group(name);
+        if (!g)
+            state.SkipWithError("robot data not found");
+        return g;
+    }
+
     Eigen::VectorXd randomConfiguration(const PlanningGroup &g, ompl::RNG &rng)
     {
         Eigen::VectorXd q(g.dimension());
@@ -94,12 +103,9 @@ namespace
 
     void BM_ForwardKinematics(benchmark::State &state, const std::string &robot)
     {
-        auto g = group(robot);
+        const auto g = groupOrSkip(state, robot);
         if (!g)
-        {
-            state.SkipWithError("robot data not found");
             return;
-        }
         KinematicsData data(g->model());
         const auto qs = configurations(*g, 256, 1);
         std::size_t i = 0;
@@ -112,12 +118,9 @@ namespace
 
     void BM_GripperJacobian(benchmark::State &state, const std::string &robot)
     {
-        auto g = group(robot);
+        const auto g = groupOrSkip(state, robot);
         if (!g)
-        {
-            state.SkipWithError("robot data not found");
             return;
-        }
         KinematicsData data(g->model());
         Eigen::MatrixXd J(6, g->dimension());
         forwardKinematics(*g, configurations(*g, 1, 2)[0], data);
@@ -136,8 +139,35 @@ namespace
         return 1e6 * static_cast<double>(ts.tv_sec) + 1e-3 * static_cast<double>(ts.tv_nsec);
     }
 
-    void setTimeCounters(benchmark::State &state, std::vector<double> times, std::vector<double> cpu)
+    /** \brief Wall-clock and thread CPU time (us) and result of each call of a step, one per iteration. */
+    struct TimedRuns
     {
+        std::vector<double> times, cpu;
+        std::vector<bool> ok;
+    };
+
+    /** \brief Runs \e step (returning bool) once per benchmark iteration, timing each call. */
+    template <typename Step>
+    TimedRuns timedIterations(benchmark::State &state, Step step)
+    {
+        TimedRuns r;
+        for (auto _ : state)
+        {
+            const double c0 = threadCpuMicros();
+            const auto t0 = std::chrono::steady_clock::now();
+            r.ok.push_back(step());
+            r.times.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
+            r.cpu.push_back(threadCpuMicros() - c0);
+        }
+        return r;
+    }
+
+    /** \brief Counters of timed runs: success rate, median / p95 / mean wall-clock and median / mean CPU time. */
+    void setRunCounters(benchmark::State &state, const TimedRuns &runs)
+    {
+        std::vector<double> times = runs.times, cpu = runs.cpu;
+        state.counters["success_rate"] =
+            static_cast<double>(std::count(runs.ok.begin(), runs.ok.end(), true)) / static_cast<double>(times.size());
         std::sort(times.begin(), times.end());
         std::sort(cpu.begin(), cpu.end());
         state.counters["median_us"] = times[times.size() / 2];
@@ -152,12 +182,9 @@ namespace
     /** \brief One iteration = one solve of a reachable target (FK of a random configuration) from a random seed. */
     void BM_IK(benchmark::State &state, const std::string &robot)
     {
-        auto g = group(robot);
+        const auto g = groupOrSkip(state, robot);
         if (!g)
-        {
-            state.SkipWithError("robot data not found");
             return;
-        }
         IKSolver ik(g);
         KinematicsData data(g->model());
         const std::size_t n = 2000;
@@ -171,35 +198,28 @@ namespace
         }
         ompl::RNG rng(5);
         Eigen::VectorXd solution;
-        std::vector<double> times, cpu;
-        std::size_t i = 0, successes = 0, timeouts = 0;
-        for (auto _ : state)
-        {
-            const std::size_t k = i++ % n;
-            const double c0 = threadCpuMicros();
-            const auto t0 = std::chrono::steady_clock::now();
-            const bool ok = ik.solve(targets[k], seeds[k], rng, data, solution);
-            times.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
-            cpu.push_back(threadCpuMicros() - c0);
-            successes += ok ? 1 : 0;
+        std::size_t i = 0;
+        const TimedRuns runs = timedIterations(state,
+                                               [&]
+                                               {
+                                                   const std::size_t k = i++ % n;
+                                                   return ik.solve(targets[k], seeds[k], rng, data, solution);
+                                               });
+        std::size_t timeouts = 0;
+        for (std::size_t k = 0; k < runs.times.size(); ++k)
             // failures that used the whole wall-clock budget (on a loaded machine: preempted, not unsolvable)
-            timeouts += (!ok && times.back() >= 1e6 * ik.options().maxTime) ? 1 : 0;
-        }
-        state.counters["success_rate"] = static_cast<double>(successes) / static_cast<double>(times.size());
+            timeouts += (!runs.ok[k] && runs.times[k] >= 1e6 * ik.options().maxTime) ? 1 : 0;
         state.counters["timeouts"] = static_cast<double>(timeouts);
-        setTimeCounters(state, times, cpu);
+        setRunCounters(state, runs);
     }
 
     /** \brief One iteration = one failing solve (default options) of a target 2 m beyond the robot's reach: the
         cost of an unreachable IK query, as met by a planner sampling grasps and placements. */
     void BM_IKUnreachable(benchmark::State &state, const std::string &robot)
     {
-        auto g = group(robot);
+        const auto g = groupOrSkip(state, robot);
         if (!g)
-        {
-            state.SkipWithError("robot data not found");
             return;
-        }
         IKSolver ik(g);
         KinematicsData data(g->model());
         const auto seeds = configurations(*g, 64, 6);
@@ -207,18 +227,10 @@ namespace
         Pose target = Pose::Identity();
         target.translation() = Eigen::Vector3d(3.0, 0.0, 0.5);
         Eigen::VectorXd solution;
-        std::vector<double> times, cpu;
-        std::size_t i = 0, successes = 0;
-        for (auto _ : state)
-        {
-            const double c0 = threadCpuMicros();
-            const auto t0 = std::chrono::steady_clock::now();
-            successes += ik.solve(target, seeds[i++ & 63], rng, data, solution) ? 1 : 0;
-            times.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
-            cpu.push_back(threadCpuMicros() - c0);
-        }
-        state.counters["success_rate"] = static_cast<double>(successes) / static_cast<double>(times.size());
-        setTimeCounters(state, times, cpu);
+        std::size_t i = 0;
+        const TimedRuns runs =
+            timedIterations(state, [&] { return ik.solve(target, seeds[i++ & 63], rng, data, solution); });
+        setRunCounters(state, runs);
     }
 }  // namespace
 
