@@ -35,6 +35,11 @@ namespace ompl_manip
             return seg(s) + ".waypoints[" + std::to_string(i) + "]";
         }
 
+        /** Most states collision-checked along one straight motion: 1e6 states at the default resolution (0.005)
+            is a 5,000 rad/m motion. A longer one (a waypoint at 1e10 on any joint) is reported, not checked, so that
+            no file makes the validator run for hours. */
+        const double MAX_MOTION_STATES = 1e6;
+
         const char *kindName(PathSegment::Kind k)
         {
             return k == PathSegment::Kind::Transit ? "transit" : "transfer";
@@ -351,8 +356,15 @@ namespace ompl_manip
                     const Eigen::VectorXd &qa = sg.waypoints[i];
                     const Eigen::VectorXd &qb = sg.waypoints[i + 1];
                     const double dist = (qb - qa).norm();
-                    const auto steps =
-                        std::max<long>(1, static_cast<long>(std::ceil(dist / options_.resolution - 1e-12)));
+                    const double states = std::ceil(dist / options_.resolution - 1e-12);
+                    if (!(states <= MAX_MOTION_STATES))
+                    {
+                        error(seg(s) + " motion waypoints[" + std::to_string(i) + "] -> waypoints[" +
+                              std::to_string(i + 1) + "]: " + num(dist) + " long, more than " + num(MAX_MOTION_STATES) +
+                              " states at resolution " + num(options_.resolution) + ": not checked for collisions");
+                        continue;
+                    }
+                    const auto steps = std::max<long>(1, static_cast<long>(states));
                     for (long k = 1; k <= steps; ++k)
                     {
                         const double t = static_cast<double>(k) / static_cast<double>(steps);

@@ -298,6 +298,27 @@ TEST_F(PathValidatorTest, JointLimitsAndBadValuesAreRejected)
     EXPECT_EQ(count(r, {"segments[2].placement: region index -1 does not exist"}), 1) << all(r);
 }
 
+TEST_F(PathValidatorTest, MotionTooLongToCheckIsReportedNotChecked)
+{
+    // A waypoint at 1e10 m (outside the limits, reported) must not make the validator sample 2e12 states.
+    ManipulationPath path = gantry::pickPlace();
+    path.segments[0].waypoints[1][1] = 1e10;
+    PathValidationReport r = validate(path);
+    EXPECT_FALSE(r.valid);
+    EXPECT_EQ(count(r, {"segments[0].waypoints[1]: joint 'y' = 1e+10 outside its limits"}), 1) << all(r);
+    EXPECT_EQ(count(r, {"segments[0] motion waypoints[0] -> waypoints[1]: 1e+10 long, more than 1000000 states at "
+                        "resolution 0.005: not checked for collisions"}),
+              1)
+        << all(r);
+    EXPECT_EQ(count(r, {"segments[0] motion waypoints[1] -> waypoints[2]", "not checked"}), 1) << all(r);
+    // The same cap at a finer resolution: a valid path's 0.3 m motions are 3e6 states at 1e-7.
+    PathValidatorOptions fine;
+    fine.resolution = 1e-7;
+    r = validate(gantry::pickPlace(), fine);
+    EXPECT_FALSE(r.valid);
+    EXPECT_GT(count(r, {"states at resolution 1e-07: not checked for collisions"}), 0) << all(r);
+}
+
 TEST_F(PathValidatorTest, BadOptionsThrow)
 {
     PathValidatorOptions o;
