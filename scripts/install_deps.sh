@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Installs the Debian bookworm packages ompl_manip needs, only those that are missing.
 # Usage: scripts/install_deps.sh   (nodejs + npm bundle three.js into the HTML replay at build time; chromium runs
-# the replay's browser test; an accepted legacy flag --viewer changes nothing)
+# the replay's browser test; libasan8, libubsan1, libtsan2 are gcc's sanitizer runtimes and clang,
+# libclang-rt-14-dev (libFuzzer) and llvm (llvm-symbolizer) build and run the fuzz targets of scripts/ci_fuzz.sh;
+# an accepted legacy flag --viewer changes nothing)
 set -euo pipefail
 pkgs=(build-essential cmake pkg-config
       libompl-dev ompl-demos libfcl-dev libccd-dev liburdfdom-dev liburdfdom-headers-dev libtinyxml2-dev
@@ -9,7 +11,8 @@ pkgs=(build-essential cmake pkg-config
       libboost-program-options-dev libboost-thread-dev
       libassimp-dev libqhull-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
       libgtest-dev libbenchmark-dev clang-format graphviz python3 python3-matplotlib
-      nodejs chromium)
+      nodejs chromium
+      libasan8 libubsan1 libtsan2 clang libclang-rt-14-dev llvm)
 # Debian's npm, unless an npm is already there (a nodejs from another source ships its own and conflicts with it).
 command -v npm >/dev/null 2>&1 || pkgs+=(npm)
 missing=()

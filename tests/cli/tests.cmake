@@ -132,3 +132,7 @@ add_test(NAME cli.plan_same_seed_same_bytes
           ${CMAKE_CURRENT_BINARY_DIR}/cli_same_seed --seed 1 --time 10 --param subquery_budget_factor=0
           --param simplify_time=0)
 set_tests_properties(cli.plan_same_seed_same_bytes PROPERTIES TIMEOUT 120 PASS_REGULAR_EXPRESSION "PASS")
+# A URDF without a root link (urdfdom leaks on this path: .ci/lsan.supp) is bad input naming the URDF.
+ompl_manip_cli_test(info_no_root_link CODE 2
+  REGEX "^error: .*no_root_link\\.urdf: urdfdom could not parse the URDF: .*No root link found"
+  ARGS info ${_bad}/no_root_link_object.yaml)
