@@ -4,6 +4,7 @@
 #include <assimp/config.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <tinyxml2.h>
 
 #include <assimp/Importer.hpp>
 #include <cctype>
@@ -15,7 +16,9 @@
 #include <fstream>
 #include <map>
 #include <mutex>
+#include <set>
 #include <sstream>
+#include <vector>
 
 #include "ompl_manip/util/Exception.h"
 
@@ -83,90 +86,172 @@ namespace
         return bytes.size() == 84 + 50 * static_cast<std::uint64_t>(count);
     }
 
-    /** What is wrong with the structure of an ASCII STL ("" if nothing): assimp reads a file cut short up to its
-        last complete facet and drops the rest without a word, so a truncated mesh would load as a smaller one.
-        Checks that every "facet" has its "endfacet" with three "vertex" entries in between and that the file ends
-        with "endsolid" after its last facet. Numbers are left to assimp. */
+    /** \e word as a message shows it: at most 20 characters, bytes outside printable ASCII as '?'. */
+    std::string shown(const std::string &word)
+    {
+        std::string w = word.size() > 20 ? word.substr(0, 17) + "..." : word;
+        for (char &c : w)
+            if (c < 0x20 || c > 0x7e)
+                c = '?';
+        return "'" + w + "'";
+    }
+
+    /** What is wrong with an ASCII STL ("" if nothing), by its grammar: solid NAME, then facets "facet normal
+        N N N / outer loop / vertex X Y Z (three times) / endloop / endfacet", then endsolid NAME; several solids
+        may follow each other; lower-case keywords, tokens separated by any white space (what assimp reads). assimp
+       reads a file cut short up to its last complete facet and drops the rest without a word (a truncated mesh would
+       load as a smaller one), and leaks what it built when it fails on a malformed one: both never reach it. */
     std::string asciiStlProblem(const std::string &text)
     {
-        std::istringstream in(text);
-        std::string line;
-        int lineNo = 0, facets = 0, vertices = 0;
-        bool inSolid = false, inFacet = false;
-        int facetLine = 0;
-        while (std::getline(in, line))
+        struct Token
         {
-            ++lineNo;
-            std::istringstream words(line);
             std::string word;
-            while (words >> word)
+            int line;
+        };
+        std::vector<Token> tokens;
+        {
+            std::istringstream in(text);
+            std::string line, word;
+            for (int lineNo = 1; std::getline(in, line); ++lineNo)
             {
-                for (char &c : word)
-                    c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-                const std::string at = " at line " + std::to_string(lineNo);
-                if (word == "solid")
+                std::istringstream words(line);
+                bool name = false;  // the words after "solid" / "endsolid" on its line are the solid's name
+                while (words >> word)
                 {
-                    if (inSolid)
-                        return "'solid'" + at + " inside a solid (expected 'endsolid' first)";
-                    inSolid = true;
-                    break;  // the rest of the line is the solid's name
-                }
-                if (!inSolid)
-                    return "expected 'solid'" + at + ", got '" + word + "'";
-                if (word == "endsolid")
-                {
-                    if (inFacet)
-                        return "'endsolid'" + at + " inside the facet of line " + std::to_string(facetLine);
-                    inSolid = false;
-                    break;  // the rest of the line is the solid's name
-                }
-                if (word == "facet")
-                {
-                    if (inFacet)
-                        return "the facet of line " + std::to_string(facetLine) + " has no 'endfacet'";
-                    inFacet = true;
-                    facetLine = lineNo;
-                    vertices = 0;
-                }
-                else if (word == "vertex")
-                {
-                    if (!inFacet)
-                        return "'vertex'" + at + " outside a facet";
-                    ++vertices;
-                }
-                else if (word == "endfacet")
-                {
-                    if (!inFacet)
-                        return "'endfacet'" + at + " without 'facet'";
-                    if (vertices != 3)
-                        return "the facet of line " + std::to_string(facetLine) + " has " + std::to_string(vertices) +
-                               " vertices, expected 3";
-                    inFacet = false;
-                    ++facets;
+                    if (!name)
+                        tokens.push_back({word, lineNo});
+                    name = name || word == "solid" || word == "endsolid";
                 }
             }
         }
-        if (inFacet)
-            return "truncated: the file ends inside the facet of line " + std::to_string(facetLine) + " (after " +
-                   std::to_string(facets) + " complete facets)";
-        if (inSolid)
-            return "truncated: no 'endsolid' after the last facet (" + std::to_string(facets) + " complete facets)";
+        std::size_t k = 0;
+        int facets = 0, facetLine = 0;
+        const auto atLine = [&](std::size_t i) { return " at line " + std::to_string(tokens[i].line); };
+        // expect(WORD): the next token is the keyword WORD, else the message says what came.
+        std::string problem;
+        const auto expect = [&](const char *word) -> bool
+        {
+            if (k >= tokens.size())
+            {
+                problem = facetLine > 0
+                              ? "truncated: the file ends inside the facet of line " + std::to_string(facetLine) +
+                                    " (after " + std::to_string(facets) + " complete facets)"
+                              : "truncated: no 'endsolid' after the last facet (" + std::to_string(facets) +
+                                    " complete facets)";
+                return false;
+            }
+            if (tokens[k].word != word)
+            {
+                problem = std::string("expected '") + word + "'" + atLine(k) + ", got " + shown(tokens[k].word);
+                return false;
+            }
+            ++k;
+            return true;
+        };
+        const auto numbers = [&](int count, const char *what) -> bool
+        {
+            for (int n = 0; n < count; ++n)
+            {
+                if (k >= tokens.size())
+                {
+                    expect("a number");  // the truncation message
+                    return false;
+                }
+                const char *begin = tokens[k].word.c_str();
+                char *end = nullptr;
+                std::strtod(begin, &end);
+                if (end == begin || *end != '\0')
+                {
+                    problem = std::string("expected ") + std::to_string(count) + " numbers after '" + what + "'" +
+                              atLine(k) + ", got " + shown(tokens[k].word);
+                    return false;
+                }
+                ++k;
+            }
+            return true;
+        };
+        if (tokens.empty())
+            return "empty file";
+        while (k < tokens.size())
+        {
+            if (!expect("solid"))
+                return problem;
+            while (true)
+            {
+                if (k < tokens.size() && tokens[k].word == "endsolid")
+                {
+                    ++k;
+                    break;
+                }
+                if (k >= tokens.size())
+                {
+                    expect("endsolid");  // the truncation message
+                    return problem;
+                }
+                facetLine = tokens[k].line;
+                if (!expect("facet") || !expect("normal") || !numbers(3, "normal") || !expect("outer") ||
+                    !expect("loop"))
+                    return problem;
+                for (int v = 0; v < 3; ++v)
+                {
+                    if (k < tokens.size() && tokens[k].word == "endloop")
+                        return "the facet of line " + std::to_string(facetLine) + " has " + std::to_string(v) +
+                               " vertices, expected 3";
+                    if (!expect("vertex") || !numbers(3, "vertex"))
+                        return problem;
+                }
+                if (!expect("endloop") || !expect("endfacet"))
+                    return problem;
+                facetLine = 0;
+                ++facets;
+            }
+        }
         return "";
     }
 
     /** Checks an STL file before assimp reads it (see asciiStlProblem); throws InputError naming it. */
-    void checkStl(const std::string &path)
+    void checkStl(const std::string &path, const std::string &bytes)
     {
-        std::ifstream in(path, std::ios::binary);
-        std::stringstream buffer;
-        buffer << in.rdbuf();
-        const std::string bytes = buffer.str();
         const std::size_t first = bytes.find_first_not_of(" \t\r\n");
         if (binaryStlSize(bytes) || first == std::string::npos || bytes.compare(first, 5, "solid") != 0)
             return;  // binary, or not STL at all: assimp decides
         const std::string problem = asciiStlProblem(bytes);
         if (!problem.empty())
             throw ompl_manip::InputError(path, "", "malformed ASCII STL: " + problem);
+    }
+
+    /** Checks a COLLADA file before assimp reads it: well-formed XML, and the elements that hold lists of numbers
+        (<p>, <v>, <vcount>, <float_array>, <int_array>, transforms) hold nothing else. assimp 5.2 does not
+        advance over a stray character in such a list: a 1.3 KB file with "0$3" in a <p> made it allocate until
+        std::bad_alloc (12 GB in 40 s). Throws InputError naming the file and the line. */
+    void checkCollada(const std::string &path, const std::string &text)
+    {
+        tinyxml2::XMLDocument doc;
+        if (doc.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS)
+            throw ompl_manip::InputError(path, "", std::string("malformed XML: ") + doc.ErrorStr(), doc.ErrorLineNum());
+        static const std::set<std::string> numeric = {"p",      "v",      "vcount", "float_array", "int_array",
+                                                      "matrix", "rotate", "scale",  "translate",   "lookat",
+                                                      "skew",   "h",      "ph"};
+        std::vector<const tinyxml2::XMLElement *> stack = {doc.RootElement()};
+        while (!stack.empty())
+        {
+            const tinyxml2::XMLElement *e = stack.back();
+            stack.pop_back();
+            if (e == nullptr)
+                continue;
+            if (numeric.count(e->Name()) != 0 && e->GetText() != nullptr)
+            {
+                const std::string t = e->GetText();
+                const std::size_t bad = t.find_first_not_of("0123456789+-.eE \t\r\n");
+                if (bad != std::string::npos)
+                    throw ompl_manip::InputError(path, "",
+                                                 "COLLADA <" + std::string(e->Name()) + "> holds " +
+                                                     shown(t.substr(bad, 1)) + " where only numbers belong",
+                                                 e->GetLineNum());
+            }
+            for (const tinyxml2::XMLElement *c = e->FirstChildElement(); c != nullptr; c = c->NextSiblingElement())
+                stack.push_back(c);
+        }
     }
 
     std::string cacheKey(const std::string &path, const Eigen::Vector3d &scale)
@@ -176,6 +261,19 @@ namespace
         return path + buf;
     }
 }  // namespace
+
+namespace ompl_manip
+{
+    /** Forgets every cached mesh (meshes in use stay alive through their shared pointers). For the mesh fuzz
+        target, which loads every input from one file name; its declaration belongs in MeshLoader.h. */
+    void clearMeshCache();
+}  // namespace ompl_manip
+
+void ompl_manip::clearMeshCache()
+{
+    std::lock_guard<std::mutex> lock(cacheMutex);
+    cache.clear();
+}
 
 ompl_manip::TriangleMeshPtr ompl_manip::loadMesh(const std::string &path, const Eigen::Vector3d &scale)
 {
@@ -198,8 +296,16 @@ ompl_manip::TriangleMeshPtr ompl_manip::loadMesh(const std::string &path, const 
     std::string ext = std::filesystem::path(path).extension().string();
     for (auto &c : ext)
         c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    if (ext == ".stl")
-        checkStl(path);
+    if (ext == ".stl" || ext == ".dae")
+    {
+        std::ifstream in(path, std::ios::binary);
+        std::stringstream buffer;
+        buffer << in.rdbuf();
+        if (ext == ".stl")
+            checkStl(path, buffer.str());
+        else
+            checkCollada(path, buffer.str());
+    }
 
     Assimp::Importer importer;
     // Only positions matter for collision: dropping normals etc. lets JoinIdenticalVertices merge shared corners.

@@ -317,6 +317,19 @@ TEST(BodyLoader, ConcurrentLoadsShareCachedMeshes)
     fs::remove_all(d);
 }
 
+TEST(MeshLoader, ColladaWithAStrayCharacterInANumberListIsRejected)
+{
+    // Found by fuzz_mesh: "0$3" in a <p> made assimp 5.2 allocate until std::bad_alloc (12 GB in 40 s).
+    const std::string dae = resource("bad/stray_character.dae");
+    EXPECT_EQ(errorOf([&] { loadMesh(dae); }), dae + ":21: COLLADA <p> holds '$' where only numbers belong");
+    const fs::path d = tempDir();
+    writeFile(d / "cut.dae", "<?xml version=\"1.0\"?>\n<COLLADA>\n  <library_geometries>\n");
+    const std::string cut = errorOf([&] { loadMesh((d / "cut.dae").string()); });
+    EXPECT_EQ(cut.rfind((d / "cut.dae").string() + ":", 0), 0u) << cut;
+    EXPECT_NE(cut.find("malformed XML"), std::string::npos) << cut;
+    fs::remove_all(d);
+}
+
 TEST(MeshLoader, BrokenAsciiStlNamesTheFileAndTheFacet)
 {
     // assimp alone loads an ASCII STL cut short up to its last complete facet and says nothing.
@@ -331,10 +344,24 @@ TEST(MeshLoader, BrokenAsciiStlNamesTheFileAndTheFacet)
     const std::string twoVertices = resource("bad/two_vertex_facet.stl");
     EXPECT_EQ(errorOf([&] { loadMesh(twoVertices); }),
               twoVertices + ": malformed ASCII STL: the facet of line 2 has 2 vertices, expected 3");
+    // Found by fuzz_mesh (fuzz/corpus/fuzz_mesh/assimp_leak_malformed_ascii_stl): bytes where "outer loop" belongs;
+    // assimp failed on it ("Normal buffer size does not match position buffer size") and leaked what it had built.
+    const std::string garbage = resource("bad/garbage_in_facet.stl");
+    EXPECT_EQ(errorOf([&] { loadMesh(garbage); }),
+              garbage + ": malformed ASCII STL: expected 'outer' at line 3, got 'ou" + std::string(8, '?') + "'");
+    const fs::path d = tempDir();
+    writeFile(d / "nan_normal.stl", "solid x\nfacet normal 0 0 one\nouter loop\nendloop\nendfacet\nendsolid\n");
+    EXPECT_EQ(errorOf([&] { loadMesh((d / "nan_normal.stl").string()); }),
+              (d / "nan_normal.stl").string() +
+                  ": malformed ASCII STL: expected 3 numbers after 'normal' at line 2, got 'one'");
+    // A facet on one line (the name of a solid is the rest of its line, for assimp too).
+    writeFile(d / "one_line.stl",
+              "solid a\nfacet normal 0 0 1 outer loop vertex 0 0 0 vertex 1 0 0 vertex 0 1 0 endloop "
+              "endfacet endsolid a");
+    EXPECT_EQ(loadMesh((d / "one_line.stl").string())->triangles.size(), 1u);
     // The same facets with their end load: 4 triangles.
     EXPECT_EQ(loadMesh(resource("meshes/tetra_ascii.stl"))->triangles.size(), 4u);
 
-    const fs::path d = tempDir();
     // A binary STL whose header starts with "solid" (BinaryStlWhoseHeaderStartsWithSolid loads it) one byte short
     // is neither binary nor ASCII STL.
     writeBinaryStl(d / "solid_header.stl", "solid tetra exported by a CAD tool");
