@@ -5,12 +5,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <iomanip>
-#include <sstream>
 
 #include "ompl_manip/collision/CollisionWorld.h"
 #include "ompl_manip/kinematics/Kinematics.h"
 #include "ompl_manip/util/Exception.h"
+#include "ompl_manip/util/Format.h"
 
 namespace ompl_manip
 {
@@ -18,17 +17,12 @@ namespace ompl_manip
     {
         std::string num(double v)
         {
-            std::ostringstream s;
-            s << std::setprecision(8) << v;
-            return s.str();
+            return formatNumber(v, 8);
         }
 
         std::string vec(const Eigen::VectorXd &v)
         {
-            std::string s = "(";
-            for (Eigen::Index i = 0; i < v.size(); ++i)
-                s += (i > 0 ? ", " : "") + num(v[i]);
-            return s + ")";
+            return formatVector(v, 8, "(", ")");
         }
 
         std::string seg(std::size_t s)
@@ -40,6 +34,11 @@ namespace ompl_manip
         {
             return seg(s) + ".waypoints[" + std::to_string(i) + "]";
         }
+
+        /** Most states collision-checked along one straight motion: 1e6 states at the default resolution (0.005)
+            is a 5,000 rad/m motion. A longer one (a waypoint at 1e10 on any joint) is reported, not checked, so that
+            no file makes the validator run for hours. */
+        const double MAX_MOTION_STATES = 1e6;
 
         const char *kindName(PathSegment::Kind k)
         {
@@ -357,8 +356,15 @@ namespace ompl_manip
                     const Eigen::VectorXd &qa = sg.waypoints[i];
                     const Eigen::VectorXd &qb = sg.waypoints[i + 1];
                     const double dist = (qb - qa).norm();
-                    const auto steps =
-                        std::max<long>(1, static_cast<long>(std::ceil(dist / options_.resolution - 1e-12)));
+                    const double states = std::ceil(dist / options_.resolution - 1e-12);
+                    if (!(states <= MAX_MOTION_STATES))
+                    {
+                        error(seg(s) + " motion waypoints[" + std::to_string(i) + "] -> waypoints[" +
+                              std::to_string(i + 1) + "]: " + num(dist) + " long, more than " + num(MAX_MOTION_STATES) +
+                              " states at resolution " + num(options_.resolution) + ": not checked for collisions");
+                        continue;
+                    }
+                    const auto steps = std::max<long>(1, static_cast<long>(states));
                     for (long k = 1; k <= steps; ++k)
                     {
                         const double t = static_cast<double>(k) / static_cast<double>(steps);

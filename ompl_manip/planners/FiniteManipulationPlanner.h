@@ -45,7 +45,7 @@ namespace ompl_manip
         recreates the RNG); changing k also discards the graph.
 
         Parameters (params()): k (>= 1, default 4) and those of ManipulationPlannerBase (subquery_time,
-        simplify_time, ik_retries, regrasp_cost, transit_planner, transfer_planner and their planners' parameters).
+        shortcut_steps, ik_retries, regrasp_cost, transit_planner, transfer_planner and their planners' parameters).
         Statistics (statistics()): nodes, components, manipulationPaths (valid edges), regrasps, timeCGCP (sampling
         + IK/node generation), timeTransit, timeTransfer (edge evaluations and simplification), timeTotal,
         pathSegments; times in seconds, cumulated since clear() except timeTotal. Progress properties: "nodes INTEGER",

@@ -46,11 +46,18 @@ namespace ompl_manip
         return planner_;
     }
 
-    void ManipulationSetup::applyParameters(const std::map<std::string, std::string> &overrides)
+    void ManipulationSetup::applyParameters(const std::map<std::string, std::string> &overrides,
+                                            const std::string &overridesSource)
     {
         std::map<std::string, std::string> all = problem_->plannerParams;
         for (const auto &kv : overrides)
             all[kv.first] = kv.second;
+        const auto blame = [&](const std::string &name, const std::string &message)
+        {
+            if (!overridesSource.empty() && overrides.count(name) != 0)
+                throw InputError(overridesSource, "--param " + name, message);
+            throw InputError(problem_->sourceFile, "planner.params." + name, message);
+        };
         // planner names first: selecting a sub-planner declares its own parameters
         std::vector<std::pair<std::string, std::string>> ordered;
         for (const bool names : {true, false})
@@ -60,7 +67,6 @@ namespace ompl_manip
         ob::ParamSet &ps = planner_->params();
         for (const auto &kv : ordered)
         {
-            const std::string key = "planner.params." + kv.first;
             if (!ps.hasParam(kv.first))
             {
                 std::vector<std::string> names;
@@ -68,8 +74,7 @@ namespace ompl_manip
                 std::string known;
                 for (const std::string &n : names)
                     known += (known.empty() ? "" : ", ") + n;
-                throw InputError(problem_->sourceFile, key,
-                                 "unknown planner parameter '" + kv.first + "' (known: " + known + ")");
+                blame(kv.first, "unknown planner parameter '" + kv.first + "' (known: " + known + ")");
             }
             bool ok = false;
             try
@@ -78,11 +83,10 @@ namespace ompl_manip
             }
             catch (const std::exception &e)
             {
-                throw InputError(problem_->sourceFile, key, "bad value '" + kv.second + "': " + e.what());
+                blame(kv.first, "bad value '" + kv.second + "': " + e.what());
             }
             if (!ok)
-                throw InputError(problem_->sourceFile, key,
-                                 "bad value '" + kv.second + "' for planner parameter '" + kv.first + "'");
+                blame(kv.first, "bad value '" + kv.second + "' for planner parameter '" + kv.first + "'");
         }
     }
 

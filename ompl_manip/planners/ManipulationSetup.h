@@ -26,8 +26,11 @@ namespace ompl_manip
         const ompl::base::SpaceInformationPtr &spaceInformation() const;
         std::shared_ptr<ManipulationPlanner> planner() const;
         /** \brief Applies problem->plannerParams and \e overrides (name -> value) to the planner's params();
-            throws InputError naming the problem file and the unknown parameter or bad value. */
-        void applyParameters(const std::map<std::string, std::string> &overrides = {});
+            throws InputError naming the unknown parameter or bad value: for a problem parameter the problem file and
+            key planner.params.NAME; for an override the same, unless \e overridesSource is given (e.g. "command
+            line"): then that source and the key "--param NAME". */
+        void applyParameters(const std::map<std::string, std::string> &overrides = {},
+                             const std::string &overridesSource = "");
         /** \brief SimpleSetup::solve() for at most \e seconds: continues from the planner's graph (clear() the
             planner to start afresh). The run is fixed by the seed of OMPL's RNG (ompl::RNG::setSeed, called by the
             program before it makes anything of OMPL's; the CLI and the demos use the problem's planner.seed), up to

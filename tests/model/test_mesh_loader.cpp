@@ -186,7 +186,8 @@ TEST(MeshLoader, BadFilesNameTheFile)
     const fs::path d = tempDir();
     const std::string missing = (d / "missing.stl").string();
     EXPECT_EQ(errorOf([&] { loadMesh(missing); }), missing + ": mesh file does not exist or is not a regular file");
-    writeFile(d / "garbage.stl", std::string("\x01\x02 not a mesh at all", 22));
+    const char garbage[] = "\x01\x02 not a mesh at all";
+    writeFile(d / "garbage.stl", std::string(garbage, sizeof(garbage) - 1));
     const std::string g = errorOf([&] { loadMesh((d / "garbage.stl").string()); });
     EXPECT_EQ(g.rfind((d / "garbage.stl").string() + ": assimp could not read the mesh", 0), 0u) << g;
     writeFile(d / "points.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nl 1 2\n");
@@ -318,5 +319,64 @@ TEST(BodyLoader, ConcurrentLoadsShareCachedMeshes)
         EXPECT_EQ(robots[i]->numVariables(), 8u);
     }
     expectTetra(*bodies[0].geometries[0].shape.mesh, Eigen::Vector3d::Ones());
+    fs::remove_all(d);
+}
+
+TEST(MeshLoader, ColladaWithAStrayCharacterInANumberListIsRejected)
+{
+    // Found by fuzz_mesh: "0$3" in a <p> made assimp 5.2 allocate until std::bad_alloc (12 GB in 40 s).
+    const std::string dae = resource("bad/stray_character.dae");
+    EXPECT_EQ(errorOf([&] { loadMesh(dae); }), dae + ":21: COLLADA <p> holds '$' where only numbers belong");
+    const fs::path d = tempDir();
+    writeFile(d / "cut.dae", "<?xml version=\"1.0\"?>\n<COLLADA>\n  <library_geometries>\n");
+    const std::string cut = errorOf([&] { loadMesh((d / "cut.dae").string()); });
+    EXPECT_EQ(cut.rfind((d / "cut.dae").string() + ":", 0), 0u) << cut;
+    EXPECT_NE(cut.find("malformed XML"), std::string::npos) << cut;
+    fs::remove_all(d);
+}
+
+TEST(MeshLoader, BrokenAsciiStlNamesTheFileAndTheFacet)
+{
+    // assimp alone loads an ASCII STL cut short up to its last complete facet and says nothing.
+    const std::string truncated = resource("bad/truncated_ascii.stl");
+    EXPECT_EQ(errorOf([&] { loadMesh(truncated); }),
+              truncated +
+                  ": malformed ASCII STL: truncated: the file ends inside the facet of line 16 (after 2 "
+                  "complete facets)");
+    const std::string noEnd = resource("bad/no_endsolid.stl");
+    EXPECT_EQ(errorOf([&] { loadMesh(noEnd); }),
+              noEnd + ": malformed ASCII STL: truncated: no 'endsolid' after the last facet (4 complete facets)");
+    const std::string twoVertices = resource("bad/two_vertex_facet.stl");
+    EXPECT_EQ(errorOf([&] { loadMesh(twoVertices); }),
+              twoVertices + ": malformed ASCII STL: the facet of line 2 has 2 vertices, expected 3");
+    // Found by fuzz_mesh (fuzz/corpus/fuzz_mesh/assimp_leak_malformed_ascii_stl): bytes where "outer loop" belongs;
+    // assimp failed on it ("Normal buffer size does not match position buffer size") and leaked what it had built.
+    const std::string garbage = resource("bad/garbage_in_facet.stl");
+    EXPECT_EQ(errorOf([&] { loadMesh(garbage); }),
+              garbage + ": malformed ASCII STL: expected 'outer' at line 3, got 'ou" + std::string(8, '?') + "'");
+    const fs::path d = tempDir();
+    writeFile(d / "nan_normal.stl", "solid x\nfacet normal 0 0 one\nouter loop\nendloop\nendfacet\nendsolid\n");
+    EXPECT_EQ(errorOf([&] { loadMesh((d / "nan_normal.stl").string()); }),
+              (d / "nan_normal.stl").string() +
+                  ": malformed ASCII STL: expected 3 numbers after 'normal' at line 2, got 'one'");
+    // A facet on one line (the name of a solid is the rest of its line, for assimp too).
+    writeFile(d / "one_line.stl",
+              "solid a\nfacet normal 0 0 1 outer loop vertex 0 0 0 vertex 1 0 0 vertex 0 1 0 endloop "
+              "endfacet endsolid a");
+    EXPECT_EQ(loadMesh((d / "one_line.stl").string())->triangles.size(), 1u);
+    // The same facets with their end load: 4 triangles.
+    EXPECT_EQ(loadMesh(resource("meshes/tetra_ascii.stl"))->triangles.size(), 4u);
+
+    // A binary STL whose header starts with "solid" (BinaryStlWhoseHeaderStartsWithSolid loads it) one byte short
+    // is neither binary nor ASCII STL.
+    writeBinaryStl(d / "solid_header.stl", "solid tetra exported by a CAD tool");
+    std::ifstream in(d / "solid_header.stl", std::ios::binary);
+    const std::string binary((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    writeFile(d / "short_binary.stl", binary.substr(0, binary.size() - 1));
+    const std::string s = errorOf([&] { loadMesh((d / "short_binary.stl").string()); });
+    EXPECT_EQ(s.rfind((d / "short_binary.stl").string() + ": malformed ASCII STL: ", 0), 0u) << s;
+    writeFile(d / "empty.stl", "");
+    const std::string e = errorOf([&] { loadMesh((d / "empty.stl").string()); });
+    EXPECT_EQ(e.rfind((d / "empty.stl").string() + ": assimp could not read the mesh", 0), 0u) << e;
     fs::remove_all(d);
 }
