@@ -137,10 +137,46 @@ namespace ompl_manip
             return -1;
         }
 
-        void checkGraspClass(const ManipulationProblem &pb, std::size_t i)
+        /** \brief A direction (approach, retreat, lift) at \e key: finite, of magnitude at most kMaxMagnitude and
+            not zero; normalised in place. */
+        void checkDirection(const std::string &file, const std::string &key, Eigen::Vector3d &d)
+        {
+            const std::string got = "[" + num(d.x()) + ", " + num(d.y()) + ", " + num(d.z()) + "]";
+            if (!d.allFinite())
+                throw InputError(file, key, "expected a finite direction [x, y, z], got " + got);
+            if (d.cwiseAbs().maxCoeff() > kMaxMagnitude)
+                throw InputError(file, key,
+                                 "expected values of magnitude at most " + num(kMaxMagnitude) + ", got " + got);
+            if (!(d.norm() > 1e-9))
+                throw InputError(file, key, "expected a non-zero direction [x, y, z], got " + got);
+            d.normalize();
+        }
+
+        /** \brief A length (m) at \e key: finite, >= 0 (> 0 if \e positive) and at most kMaxMagnitude. */
+        void checkLength(const std::string &file, const std::string &key, double v, bool positive)
+        {
+            if (!std::isfinite(v) || std::abs(v) > kMaxMagnitude || v < 0.0 || (positive && v == 0.0))
+                throw InputError(file, key,
+                                 std::string("expected a finite distance ") + (positive ? "> 0" : ">= 0") +
+                                     " of at most " + num(kMaxMagnitude) + " m, got " + num(v));
+        }
+
+        /** \brief An approach or retreat at \e key (its direction normalised in place). */
+        void checkGripperLine(const std::string &file, const std::string &key, GripperLine &line)
+        {
+            checkDirection(file, key + ".direction", line.direction);
+            checkLength(file, key + ".min", line.minDistance, false);
+            checkLength(file, key + ".max", line.maxDistance, true);
+            if (line.minDistance > line.maxDistance)
+                throw InputError(
+                    file, key,
+                    "expected min <= max, got min = " + num(line.minDistance) + ", max = " + num(line.maxDistance));
+        }
+
+        void checkGraspClass(ManipulationProblem &pb, std::size_t i)
         {
             const std::string &file = pb.sourceFile;
-            const GraspClass &g = pb.grasps[i];
+            GraspClass &g = pb.grasps[i];
             const std::string key = "grasps[" + std::to_string(i) + "]";
             if (earlierNamed(pb.grasps, i) >= 0)
                 throw InputError(file, key + ".name", "duplicate grasp class name '" + g.name + "'");
@@ -153,12 +189,16 @@ namespace ompl_manip
                     throw InputError(file, pk, "expected axis 0, 1 or 2 (x, y, z), got " + std::to_string(p.axis));
                 checkInterval(file, pk + ".interval", p.lower, p.upper, p.kind == GraspParameter::Kind::Rotation);
             }
+            if (g.approach)
+                checkGripperLine(file, key + ".approach", *g.approach);
+            if (g.retreat)
+                checkGripperLine(file, key + ".retreat", *g.retreat);
         }
 
-        void checkPlacementRegion(const ManipulationProblem &pb, std::size_t i)
+        void checkPlacementRegion(ManipulationProblem &pb, std::size_t i)
         {
             const std::string &file = pb.sourceFile;
-            const PlacementRegion &r = pb.placements[i];
+            PlacementRegion &r = pb.placements[i];
             const std::string key = "placements[" + std::to_string(i) + "]";
             if (earlierNamed(pb.placements, i) >= 0)
                 throw InputError(file, key + ".name", "duplicate placement region name '" + r.name + "'");
@@ -170,6 +210,9 @@ namespace ompl_manip
             if (!std::isfinite(r.clearance) || r.clearance < 0.0 || r.clearance > kMaxMagnitude)
                 throw InputError(file, key + ".clearance",
                                  "expected a finite number >= 0 (m), got " + num(r.clearance));
+            checkLength(file, key + ".lift.distance", r.liftDistance, false);
+            if (r.liftDirection)
+                checkDirection(file, key + ".lift.direction", *r.liftDirection);
             if (r.supportBody.empty())
                 return;
             std::vector<std::string> names;
@@ -232,6 +275,17 @@ namespace ompl_manip
         }
     }  // namespace
 
+    std::optional<GripperLine> GraspClass::retreatMotion() const
+    {
+        if (retreat)
+            return retreat;
+        if (!approach)
+            return std::nullopt;
+        GripperLine reverse = *approach;
+        reverse.direction = Eigen::Vector3d::Zero() - approach->direction;  // no -0 in messages
+        return reverse;
+    }
+
     Pose GraspClass::gripperInObject(const Eigen::Ref<const Eigen::VectorXd> &q) const
     {
         assert(static_cast<std::size_t>(q.size()) == params.size());
@@ -278,6 +332,11 @@ namespace ompl_manip
                 return false;
         }
         return true;
+    }
+
+    Eigen::Vector3d PlacementRegion::liftDirectionWorld() const
+    {
+        return liftDirection ? liftDirection->normalized() : Eigen::Vector3d(support.linear().col(2));
     }
 
     Pose PlacementRegion::objectPose(double x, double y, double theta) const
@@ -349,6 +408,13 @@ namespace ompl_manip
             throw Exception("placement region index " + std::to_string(p.region) + " out of range [0, " +
                             std::to_string(placements.size()) + ")");
         return placements[static_cast<std::size_t>(p.region)].objectPose(p.x, p.y, p.theta);
+    }
+
+    bool ManipulationProblem::asksForApproachMotions() const
+    {
+        return std::any_of(grasps.begin(), grasps.end(),
+                           [](const GraspClass &g) { return g.approach.has_value() || g.retreat.has_value(); }) ||
+               std::any_of(placements.begin(), placements.end(), [](const PlacementRegion &r) { return r.hasLift(); });
     }
 
     Pose ManipulationProblem::gripperInObject(const Grasp &g) const

@@ -3,6 +3,7 @@
 #include <Eigen/Core>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,18 @@ namespace ompl_manip
         double upper{0.0};
     };
 
+    /** \brief A straight Cartesian motion of the gripper at a grasp, its orientation fixed: the approach that ends
+        at the grasp pose, or the retreat that starts there. */
+    struct GripperLine
+    {
+        /** \brief Unit direction of the gripper's motion, in the gripper frame (finalize() normalises it). */
+        Eigen::Vector3d direction{0.0, 0.0, 1.0};
+        /** \brief Length of the motion (m): in [minDistance, maxDistance], 0 <= minDistance <= maxDistance,
+            maxDistance > 0. */
+        double minDistance{0.0};
+        double maxDistance{0.0};
+    };
+
     /** \brief A continuous grasp class G_i (paper section 2): pose of the gripper frame in the object frame
         object_T_gripper(q) = base * M_1(q_1) * ... * M_k(q_k), each M a translation along / rotation about an axis
         of the frame built so far. */
@@ -39,11 +52,22 @@ namespace ompl_manip
         /** \brief T_gi: pose of the gripper frame in the object frame for all parameters at 0. */
         Pose base{Pose::Identity()};
         std::vector<GraspParameter> params;
+        /** \brief If set, every grasp of this class is preceded by an approach with the fingers open (object at
+            rest): the gripper pose moves along \e approach->direction (gripper frame) by a distance in [min, max] and
+            ends at the grasp pose, i.e. it starts at grasp * Trans(-d * direction). */
+        std::optional<GripperLine> approach;
+        /** \brief If set, every release of this class is followed by a retreat: the gripper leaves the grasp pose
+            along \e retreat->direction (gripper frame) by a distance in [min, max]. Unset: the reverse of the
+            approach (see retreatMotion()). */
+        std::optional<GripperLine> retreat;
 
         std::size_t dimension() const
         {
             return params.size();
         }
+        /** \brief The retreat that applies: \e retreat if set, else the approach reversed (-direction, the same
+            distances), else none. */
+        std::optional<GripperLine> retreatMotion() const;
         /** \brief object_T_gripper for parameter values \e q (size dimension()). */
         Pose gripperInObject(const Eigen::Ref<const Eigen::VectorXd> &q) const;
         /** \brief Derivative twists: column k = (d translation/dq_k, angular velocity/dq_k) of object_T_gripper,
@@ -68,7 +92,20 @@ namespace ompl_manip
         /** \brief Name of the scene body the object rests on in this region; "" for any scene body. Checked by
             ManipulationProblem::finalize() (see checkSupport()). */
         std::string supportBody;
+        /** \brief Distance (m) the object is lifted straight along liftDirectionWorld() when it leaves this region,
+            and set down along it when it arrives (the object held); 0: no lift (e.g. a push along the floor). */
+        double liftDistance{0.0};
+        /** \brief Direction of the lift in the world frame (finalize() normalises it); unset: the support normal (the
+            support frame's +z). */
+        std::optional<Eigen::Vector3d> liftDirection;
 
+        /** \brief The unit lift direction in the world frame: liftDirection if set, else support's +z. */
+        Eigen::Vector3d liftDirectionWorld() const;
+        /** \brief True when objects leave and reach this region by a lift / set-down (liftDistance > 0). */
+        bool hasLift() const
+        {
+            return liftDistance > 0.0;
+        }
         Pose objectPose(double x, double y, double theta) const;
         /** \brief Derivative twists (d translation, angular velocity) of world_T_object w.r.t. (x, y, theta),
             in world coordinates (6 x 3). */
@@ -143,11 +180,15 @@ namespace ompl_manip
 
         /** \brief World pose of the object at a placement. */
         Pose objectPose(const Placement &p) const;
+        /** \brief True if some grasp class has an approach or a retreat, or some placement region a lift: the planner
+            then adds these motions to its solutions and the validator requires them. */
+        bool asksForApproachMotions() const;
         /** \brief Pose of the gripper in the object frame for a grasp. */
         Pose gripperInObject(const Grasp &g) const;
 
         /** \brief Checks consistency (sizes, NaN, magnitudes up to kMaxMagnitude, intervals, theta and rotation
-            intervals at most 2 pi wide, indices, start/goal inside bounds and regions), builds the collision world
+            intervals at most 2 pi wide, indices, start/goal inside bounds and regions, approach / retreat / lift
+            directions non-zero (normalised here) and their distances >= 0 with min <= max), builds the collision world
             and checks that each placement region's object is supported (kSupportAbove). Throws InputError naming
             sourceFile and the offending key. */
         void finalize();

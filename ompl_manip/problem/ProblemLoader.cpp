@@ -367,6 +367,8 @@ namespace ompl_manip
                                                       const std::string &owner);
             RigidBody readBody(const YAML::Node &n, const std::string &key, bool withPose, Pose *pose);
             void readGrasps(const YAML::Node &n, ManipulationProblem &pb);
+            /** {direction: [x, y, z], min: m, max: m} (an approach or a retreat). */
+            GripperLine readGripperLine(const YAML::Node &n, const std::string &key);
             void readPlacements(const YAML::Node &n, ManipulationProblem &pb);
             ProblemState readState(const YAML::Node &n, const std::string &key, const ManipulationProblem &pb);
             void readPlanner(const YAML::Node &n, ManipulationProblem &pb);
@@ -743,7 +745,7 @@ namespace ompl_manip
             {
                 const std::string k = index("grasps", i);
                 const YAML::Node g = n[i];
-                checkMap(g, k, {"name", "base", "params"});
+                checkMap(g, k, {"name", "base", "params", "approach", "retreat"});
                 GraspClass gc;
                 gc.name = uniqueName(g, k, pb.grasps, "grasp class");
                 if (g["base"])
@@ -777,8 +779,23 @@ namespace ompl_manip
                         gc.params.push_back(gp);
                     }
                 }
+                if (g["approach"])
+                    gc.approach = readGripperLine(g["approach"], child(k, "approach"));
+                if (g["retreat"])
+                    gc.retreat = readGripperLine(g["retreat"], child(k, "retreat"));
                 pb.grasps.push_back(std::move(gc));
             }
+        }
+
+        GripperLine Reader::readGripperLine(const YAML::Node &n, const std::string &key)
+        {
+            // zero directions, negative distances and min > max are rejected by finalize(), with this line
+            checkMap(n, key, {"direction", "min", "max"});
+            GripperLine line;
+            line.direction = getVector3(require(n, key, "direction"), child(key, "direction"));
+            line.minDistance = getDouble(require(n, key, "min"), child(key, "min"));
+            line.maxDistance = getDouble(require(n, key, "max"), child(key, "max"));
+            return line;
         }
 
         void Reader::readPlacements(const YAML::Node &n, ManipulationProblem &pb)
@@ -788,7 +805,7 @@ namespace ompl_manip
             {
                 const std::string k = index("placements", i);
                 const YAML::Node p = n[i];
-                checkMap(p, k, {"name", "support", "stable", "x", "y", "theta", "clearance", "support_body"});
+                checkMap(p, k, {"name", "support", "stable", "x", "y", "theta", "clearance", "support_body", "lift"});
                 PlacementRegion r;
                 r.name = uniqueName(p, k, pb.placements, "placement region");
                 if (p["support"])
@@ -807,6 +824,16 @@ namespace ompl_manip
                 }
                 if (p["support_body"])
                     r.supportBody = getString(p["support_body"], child(k, "support_body"));
+                if (const YAML::Node l = p["lift"])
+                {
+                    // zero directions and negative distances are rejected by finalize(), with this line
+                    const std::string lk = child(k, "lift");
+                    checkMap(l, lk, {"direction", "distance"});
+                    if (l["direction"])
+                        r.liftDirection = getVector3(l["direction"], child(lk, "direction"));
+                    if (l["distance"])
+                        r.liftDistance = getDouble(l["distance"], child(lk, "distance"));
+                }
                 pb.placements.push_back(r);
             }
         }
