@@ -232,10 +232,28 @@ namespace ompl_manip
                 throw Exception(std::string(fn) + ": the problem has no robot or planning group");
         }
 
+        /** The optional "role" of a segment of \e kind (docs/path-format.md). */
+        PathSegment::Role readRole(const Reader &r, const Json &j, const std::string &path, PathSegment::Kind kind)
+        {
+            const std::string name = r.string(j, path);
+            PathSegment::Role role = PathSegment::Role::Free;
+            if (!roleFromName(name, role))
+                r.fail(path,
+                       "expected \"free\", \"approach\", \"retreat\", \"lift\" or \"set_down\", got \"" + name + "\"");
+            if (roleKind(role, kind) != kind)
+                r.fail(path, "a " + std::string(kind == PathSegment::Kind::Transit ? "transit" : "transfer") +
+                                 " cannot be a" + (role == PathSegment::Role::Approach ? "n " : " ") + roleName(role) +
+                                 " (approach and retreat are transits, lift and set_down transfers)");
+            return role;
+        }
+
         Json segmentToJson(const ManipulationProblem &problem, const PathSegment &seg, std::size_t s)
         {
             const std::string where = "path segment " + std::to_string(s);
             const std::size_t n = problem.group->dimension();
+            if (roleKind(seg.role, seg.kind) != seg.kind)
+                throw Exception(where + ": a " + (seg.kind == PathSegment::Kind::Transit ? "transit" : "transfer") +
+                                " cannot have the role '" + roleName(seg.role) + "'");
             Json j;
             if (seg.kind == PathSegment::Kind::Transit)
             {
@@ -247,6 +265,7 @@ namespace ompl_manip
                 if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.theta))
                     throw Exception(where + ": placement (x, y, theta) is not finite");
                 j["kind"] = "transit";
+                j["role"] = roleName(seg.role);
                 Json pl;
                 pl["region"] = problem.placements[static_cast<std::size_t>(p.region)].name;
                 pl["x"] = p.x;
@@ -269,6 +288,7 @@ namespace ompl_manip
                 if (!g.params.allFinite())
                     throw Exception(where + ": grasp parameters are not finite");
                 j["kind"] = "transfer";
+                j["role"] = roleName(seg.role);
                 Json gr;
                 gr["class"] = gc.name;
                 Json params = Json::object();
@@ -294,6 +314,45 @@ namespace ompl_manip
         }
     }  // namespace
 
+    const char *roleName(PathSegment::Role role)
+    {
+        switch (role)
+        {
+            case PathSegment::Role::Approach:
+                return "approach";
+            case PathSegment::Role::Retreat:
+                return "retreat";
+            case PathSegment::Role::Lift:
+                return "lift";
+            case PathSegment::Role::SetDown:
+                return "set_down";
+            case PathSegment::Role::Free:
+                break;
+        }
+        return "free";
+    }
+
+    bool roleFromName(const std::string &name, PathSegment::Role &role)
+    {
+        for (PathSegment::Role r : {PathSegment::Role::Free, PathSegment::Role::Approach, PathSegment::Role::Retreat,
+                                    PathSegment::Role::Lift, PathSegment::Role::SetDown})
+            if (name == roleName(r))
+            {
+                role = r;
+                return true;
+            }
+        return false;
+    }
+
+    PathSegment::Kind roleKind(PathSegment::Role role, PathSegment::Kind kind)
+    {
+        if (role == PathSegment::Role::Approach || role == PathSegment::Role::Retreat)
+            return PathSegment::Kind::Transit;
+        if (role == PathSegment::Role::Lift || role == PathSegment::Role::SetDown)
+            return PathSegment::Kind::Transfer;
+        return kind;
+    }
+
     double waypointsLength(const std::vector<Eigen::VectorXd> &waypoints)
     {
         double l = 0.0;
@@ -313,6 +372,12 @@ namespace ompl_manip
         return static_cast<unsigned int>(std::count_if(segments.begin(), segments.end(),
                                                        [](const PathSegment &s)
                                                        { return s.kind == PathSegment::Kind::Transfer; }));
+    }
+
+    unsigned int ManipulationPath::numApproachMotions() const
+    {
+        return static_cast<unsigned int>(std::count_if(
+            segments.begin(), segments.end(), [](const PathSegment &s) { return s.role != PathSegment::Role::Free; }));
     }
 
     unsigned int ManipulationPath::numRegrasps() const
@@ -476,7 +541,7 @@ namespace ompl_manip
             if (kind == "transit")
             {
                 seg.kind = PathSegment::Kind::Transit;
-                r.object(js, sp, {"kind", "placement", "object_pose", "waypoints"});
+                r.object(js, sp, {"kind", "placement", "object_pose", "waypoints"}, {"role"});
                 const std::string pp = member(sp, "placement");
                 const Json &jpl = js["placement"];
                 r.object(jpl, pp, {"region", "x", "y", "theta"});
@@ -501,7 +566,7 @@ namespace ompl_manip
             else if (kind == "transfer")
             {
                 seg.kind = PathSegment::Kind::Transfer;
-                r.object(js, sp, {"kind", "grasp", "gripper_in_object", "waypoints"});
+                r.object(js, sp, {"kind", "grasp", "gripper_in_object", "waypoints"}, {"role"});
                 const std::string gp = member(sp, "grasp");
                 const Json &jg = js["grasp"];
                 r.object(jg, gp, {"class", "params"});
@@ -532,6 +597,8 @@ namespace ompl_manip
             }
             else
                 r.fail(member(sp, "kind"), "expected \"transit\" or \"transfer\", got \"" + kind + "\"");
+            if (js.contains("role"))
+                seg.role = readRole(r, js["role"], member(sp, "role"), seg.kind);
 
             const std::string wp = member(sp, "waypoints");
             const Json &jw = r.array(js["waypoints"], wp);

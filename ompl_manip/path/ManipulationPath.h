@@ -12,7 +12,9 @@ namespace ompl_manip
     /** \brief One elementary path of a manipulation solution. Transit: the robot moves, the object rests at
         \e placement. Transfer: the robot carries the object at the constant \e grasp (object pose = gripper pose *
         inverse(gripperInObject(grasp))). Waypoints are group configurations joined by straight joint-space
-        motions. Consecutive segments share their boundary waypoint. */
+        motions. Consecutive segments share their boundary waypoint. The role says what the motion is for: a free
+        motion, or one of the straight Cartesian motions a problem may ask for (GraspClass::approach / retreat,
+        PlacementRegion::liftDistance): approach and retreat are transits, lift and set-down are transfers. */
     struct PathSegment
     {
         enum class Kind
@@ -20,7 +22,21 @@ namespace ompl_manip
             Transit,
             Transfer
         };
+        enum class Role
+        {
+            /** \brief Any motion of its kind (the only role of a problem that asks for no approach motions). */
+            Free,
+            /** \brief Transit ending at a grasp: the gripper moves straight along the grasp class's approach. */
+            Approach,
+            /** \brief Transit starting at a release: the gripper leaves straight along the class's retreat. */
+            Retreat,
+            /** \brief Transfer starting at a placement: the object moves straight along the region's lift. */
+            Lift,
+            /** \brief Transfer ending at a placement: the object comes down straight along the region's lift. */
+            SetDown
+        };
         Kind kind{Kind::Transit};
+        Role role{Role::Free};
         /** \brief Transit: where the object rests. */
         Placement placement;
         /** \brief Transfer: how the object is held. */
@@ -30,6 +46,13 @@ namespace ompl_manip
         /** \brief Sum of joint-space Euclidean distances between waypoints. */
         double length() const;
     };
+
+    /** \brief Name of a role in path files: "free", "approach", "retreat", "lift", "set_down". */
+    const char *roleName(PathSegment::Role role);
+    /** \brief The role named \e name (roleName()); false if there is none. */
+    bool roleFromName(const std::string &name, PathSegment::Role &role);
+    /** \brief The kind a segment of \e role has (Free: either; returns \e kind itself). */
+    PathSegment::Kind roleKind(PathSegment::Role role, PathSegment::Kind kind);
 
     /** \brief Sum of the Euclidean distances between consecutive \e waypoints (joint space; pairs of different sizes,
         which no valid path has, count 0). */
@@ -45,6 +68,8 @@ namespace ompl_manip
         /** \brief Number of transfers minus one, for transfers separated by a transit (each is a release + regrasp). */
         unsigned int numRegrasps() const;
         unsigned int numTransfers() const;
+        /** \brief Number of segments whose role is not Free (approaches, retreats, lifts and set-downs). */
+        unsigned int numApproachMotions() const;
         double length() const;
         /** \brief World pose of the object at waypoint \e i of segment \e s (FK for transfers). */
         Pose objectPoseAt(const ManipulationProblem &problem, KinematicsData &data, std::size_t s, std::size_t i) const;
