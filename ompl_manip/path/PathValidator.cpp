@@ -79,6 +79,9 @@ namespace ompl_manip
                 for (std::size_t s = 0; s < ns; ++s)
                     if (segmentOk_[s])
                         checkCollisions(s);
+                for (std::size_t s = 0; s < ns; ++s)
+                    if (segmentOk_[s])
+                        checkApproachMotions(s);
                 return report_;
             }
 
@@ -375,6 +378,244 @@ namespace ompl_manip
                 }
             }
 
+            /** The straight line a segment of a role other than Free follows (docs/path-format.md). */
+            struct Line
+            {
+                /** Gripper pose at the grasp (approach, retreat) or object pose at the placement (lift, set-down). */
+                Pose reference{Pose::Identity()};
+                /** Unit world direction from the reference to the far end of the segment. */
+                Eigen::Vector3d direction{Eigen::Vector3d::UnitZ()};
+                double minLength{0.0}, maxLength{0.0};
+                /** Approach and set-down end at the reference: their first waypoint is the far end. */
+                bool farEndFirst{false};
+                /** Lift and set-down: the object follows the line (held at objectInGripper); else the gripper. */
+                bool object{false};
+                Pose objectInGripper{Pose::Identity()};
+                /** "the approach of class 'top'", "the lift of region 'table'". */
+                std::string what;
+            };
+
+            static std::string vec3(const Eigen::Vector3d &v)
+            {
+                return "(" + num(v.x()) + ", " + num(v.y()) + ", " + num(v.z()) + ")";
+            }
+
+            static std::string roleText(PathSegment::Role role)
+            {
+                return role == PathSegment::Role::SetDown ? "set-down" : roleName(role);
+            }
+
+            const GraspClass &graspClass(const Grasp &g) const
+            {
+                return problem_.grasps[static_cast<std::size_t>(g.graspClass)];
+            }
+
+            const PlacementRegion &region(const Placement &p) const
+            {
+                return problem_.placements[static_cast<std::size_t>(p.region)];
+            }
+
+            /** Where the object rests before segment s (the previous transit's placement, or the start's when s is the
+                first) and after it (the next transit's, or the goal's); false when there is none (a transfer). */
+            bool placementBefore(std::size_t s, Placement &p) const
+            {
+                if (s == 0)
+                    p = problem_.start.object;
+                else if (segmentOk_[s - 1] && path_.segments[s - 1].kind == PathSegment::Kind::Transit)
+                    p = path_.segments[s - 1].placement;
+                else
+                    return false;
+                return p.region >= 0 && static_cast<std::size_t>(p.region) < problem_.placements.size();
+            }
+            bool placementAfter(std::size_t s, Placement &p) const
+            {
+                if (s + 1 == path_.segments.size())
+                    p = problem_.goal.object;
+                else if (segmentOk_[s + 1] && path_.segments[s + 1].kind == PathSegment::Kind::Transit)
+                    p = path_.segments[s + 1].placement;
+                else
+                    return false;
+                return p.region >= 0 && static_cast<std::size_t>(p.region) < problem_.placements.size();
+            }
+            /** The transfer next to transit s (before it with \e before), or null. */
+            const PathSegment *transferNext(std::size_t s, bool before) const
+            {
+                if (before ? s == 0 : s + 1 >= path_.segments.size())
+                    return nullptr;
+                const std::size_t o = before ? s - 1 : s + 1;
+                return segmentOk_[o] && path_.segments[o].kind == PathSegment::Kind::Transfer ? &path_.segments[o]
+                                                                                              : nullptr;
+            }
+
+            static std::string gripperLineText(const GripperLine &l)
+            {
+                return num(l.minDistance) + " to " + num(l.maxDistance) + " m along " + vec3(l.direction) +
+                       " in the gripper frame";
+            }
+            std::string liftText(const PlacementRegion &r) const
+            {
+                return num(r.liftDistance) + " m along " + vec3(r.liftDirectionWorld()) + " in the world";
+            }
+
+            /** The motions the problem asks for at segment s: an approach before a grasp, a retreat after a release, a
+                lift where a transfer leaves a region with one, a set-down where it reaches one. */
+            void checkRequired(std::size_t s)
+            {
+                const PathSegment &sg = path_.segments[s];
+                const std::string head = seg(s) + " (" + kindName(sg.kind) + ", " + roleText(sg.role) + ")";
+                if (sg.kind == PathSegment::Kind::Transit)
+                {
+                    const PathSegment *next = transferNext(s, false), *prev = transferNext(s, true);
+                    if (next != nullptr && graspClass(next->grasp).approach && sg.role != PathSegment::Role::Approach)
+                        error(head + " ends at the grasp of " + seg(s + 1) + " without an approach: class '" +
+                              graspClass(next->grasp).name + "' asks for one (" +
+                              gripperLineText(*graspClass(next->grasp).approach) + ")");
+                    const std::optional<GripperLine> retreat =
+                        prev != nullptr ? graspClass(prev->grasp).retreatMotion() : std::nullopt;
+                    if (retreat && sg.role != PathSegment::Role::Retreat)
+                        error(head + " starts at the release of " + seg(s - 1) + " without a retreat: class '" +
+                              graspClass(prev->grasp).name + "' asks for one (" + gripperLineText(*retreat) + ")");
+                    return;
+                }
+                Placement p;
+                if (placementBefore(s, p) && region(p).hasLift() && sg.role != PathSegment::Role::Lift)
+                    error(head + " leaves region '" + region(p).name + "' without a lift: the region asks for " +
+                          liftText(region(p)));
+                if (placementAfter(s, p) && region(p).hasLift() && sg.role != PathSegment::Role::SetDown)
+                    error(head + " reaches region '" + region(p).name + "' without a set-down: the region asks for " +
+                          liftText(region(p)));
+            }
+
+            /** The line segment s of a role other than Free must follow; false (and an error) when the role is not
+                where such a motion can be. */
+            bool roleLine(std::size_t s, Line &line)
+            {
+                const PathSegment &sg = path_.segments[s];
+                const std::string head = seg(s) + " (" + roleText(sg.role) + ")";
+                if (roleKind(sg.role, sg.kind) != sg.kind)
+                {
+                    error(head + ": a " + kindName(sg.kind) +
+                          " cannot have this role (approach and retreat are "
+                          "transits, lift and set-down transfers)");
+                    return false;
+                }
+                if (sg.role == PathSegment::Role::Approach || sg.role == PathSegment::Role::Retreat)
+                {
+                    const bool approach = sg.role == PathSegment::Role::Approach;
+                    const PathSegment *t = transferNext(s, !approach);
+                    if (t == nullptr)
+                    {
+                        error(head + (approach ? ": not followed by a transfer (an approach ends at a grasp)"
+                                               : ": not preceded by a transfer (a retreat starts at a release)"));
+                        return false;
+                    }
+                    const GraspClass &gc = graspClass(t->grasp);
+                    const std::optional<GripperLine> gl = approach ? gc.approach : gc.retreatMotion();
+                    if (!gl)
+                    {
+                        error(head + ": grasp class '" + gc.name + "' has no " + roleText(sg.role));
+                        return false;
+                    }
+                    line.reference = problem_.objectPose(sg.placement) * problem_.gripperInObject(t->grasp);
+                    line.direction = (approach ? -1.0 : 1.0) * (line.reference.linear() * gl->direction);
+                    line.minLength = gl->minDistance;
+                    line.maxLength = gl->maxDistance;
+                    line.farEndFirst = approach;
+                    line.what = "the " + roleText(sg.role) + " of class '" + gc.name + "'";
+                    return true;
+                }
+                const bool lift = sg.role == PathSegment::Role::Lift;
+                Placement p;
+                if (!(lift ? placementBefore(s, p) : placementAfter(s, p)))
+                {
+                    error(head + (lift ? ": not preceded by a transit (a lift starts at a placement)"
+                                       : ": not followed by a transit (a set-down ends at a placement)"));
+                    return false;
+                }
+                const PlacementRegion &r = region(p);
+                if (!r.hasLift())
+                {
+                    error(head + ": region '" + r.name + "' has no lift (lift distance 0)");
+                    return false;
+                }
+                line.reference = problem_.objectPose(p);
+                line.direction = r.liftDirectionWorld();
+                line.minLength = line.maxLength = r.liftDistance;
+                line.farEndFirst = !lift;
+                line.object = true;
+                line.objectInGripper = problem_.gripperInObject(sg.grasp).inverse();
+                line.what = "the lift of region '" + r.name + "'";
+                return true;
+            }
+
+            /** Segment s follows \e line: every waypoint and the states between them at steps of resolution stay on
+                it (distance and turn within lineTolerance, never behind its reference), and its length is in range. */
+            void checkLine(std::size_t s, const Line &line)
+            {
+                const PathSegment &sg = path_.segments[s];
+                const double tol = options_.lineTolerance;
+                const std::string head = seg(s) + " (" + roleText(sg.role) + ")";
+                const char *moving = line.object ? "the object" : "the gripper";
+                // offset along the line of the moving frame at q; false (and an error) when it leaves the line
+                auto onLine = [&](const Eigen::VectorXd &q, const std::string &where, double &along)
+                {
+                    const Pose x = line.object ? Pose(gripper(q) * line.objectInGripper) : gripper(q);
+                    const Eigen::Vector3d off = x.translation() - line.reference.translation();
+                    along = off.dot(line.direction);
+                    const double away = (off - along * line.direction).norm();
+                    const double turn = logSO3(line.reference.linear().transpose() * x.linear()).norm();
+                    if (away > tol)
+                        error(head + ": " + moving + " leaves " + line.what + " at " + where + ": " + num(away) +
+                              " m from the line through " + vec3(line.reference.translation()) + " along " +
+                              vec3(line.direction) + " (tolerance " + num(tol) + " m)");
+                    else if (turn > tol)
+                        error(head + ": " + moving + " turns by " + num(turn) + " rad on " + line.what + " at " +
+                              where + " (tolerance " + num(tol) + " rad)");
+                    else if (along < -tol)
+                        error(head + ": " + moving + " is " + num(-along) + " m behind the start of " + line.what +
+                              " at " + where);
+                    else
+                        return true;
+                    return false;
+                };
+                double along = 0.0;
+                for (std::size_t i = 0; i < sg.waypoints.size(); ++i)
+                {
+                    if (!onLine(sg.waypoints[i], wp(s, i), along))
+                        return;
+                    if (i + 1 == sg.waypoints.size())
+                        break;
+                    const Eigen::VectorXd &qa = sg.waypoints[i], &qb = sg.waypoints[i + 1];
+                    const auto steps =
+                        std::max<long>(1, static_cast<long>(std::ceil((qb - qa).norm() / options_.resolution - 1e-12)));
+                    for (long k = 1; k < steps; ++k)
+                    {
+                        const double t = static_cast<double>(k) / static_cast<double>(steps);
+                        if (!onLine(qa + t * (qb - qa),
+                                    "t = " + num(t) + " of motion waypoints[" + std::to_string(i) + "] -> waypoints[" +
+                                        std::to_string(i + 1) + "]",
+                                    along))
+                            return;
+                    }
+                }
+                const std::size_t far = line.farEndFirst ? 0 : sg.waypoints.size() - 1;
+                onLine(sg.waypoints[far], wp(s, far), along);
+                if (along < line.minLength - tol || along > line.maxLength + tol)
+                    error(head + ": " + moving + " moves " + num(along) + " m along " + line.what + ", expected " +
+                          (line.minLength == line.maxLength
+                               ? num(line.minLength)
+                               : "[" + num(line.minLength) + ", " + num(line.maxLength) + "]") +
+                          " m (tolerance " + num(tol) + " m)");
+            }
+
+            void checkApproachMotions(std::size_t s)
+            {
+                checkRequired(s);
+                Line line;
+                if (path_.segments[s].role != PathSegment::Role::Free && roleLine(s, line))
+                    checkLine(s, line);
+            }
+
             const ManipulationProblem &problem_;
             const ManipulationPath &path_;
             const PathValidatorOptions &options_;
@@ -395,9 +636,9 @@ namespace ompl_manip
                 "ManipulationProblem::finalize())");
         if (!(options.resolution > 0.0) || !std::isfinite(options.resolution))
             throw Exception("validatePath: resolution must be a positive number, got " + num(options.resolution));
-        if (!(options.jointTolerance >= 0.0) || !(options.poseTolerance >= 0.0))
+        if (!(options.jointTolerance >= 0.0) || !(options.poseTolerance >= 0.0) || !(options.lineTolerance >= 0.0))
             throw Exception("validatePath: tolerances must be >= 0, got joint " + num(options.jointTolerance) +
-                            ", pose " + num(options.poseTolerance));
+                            ", pose " + num(options.poseTolerance) + ", line " + num(options.lineTolerance));
         Validator v(problem, path, options);
         return v.run();
     }
