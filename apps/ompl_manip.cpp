@@ -146,13 +146,28 @@ namespace
                 out << "    " << gp.name << ": "
                     << (gp.kind == GraspParameter::Kind::Translation ? "translate " : "rotate ") << "xyz"[gp.axis]
                     << " in [" << fmt(gp.lower) << ", " << fmt(gp.upper) << "]\n";
+            const auto line = [&out](const char *what, const GripperLine &l)
+            {
+                out << "    " << what << ": " << fmt(l.minDistance) << " to " << fmt(l.maxDistance) << " m along ("
+                    << fmt(l.direction.x()) << ", " << fmt(l.direction.y()) << ", " << fmt(l.direction.z())
+                    << ") in the gripper frame\n";
+            };
+            if (gc.approach)
+                line("approach", *gc.approach);
+            if (const auto retreat = gc.retreatMotion())
+                line(gc.retreat ? "retreat" : "retreat (the approach reversed)", *retreat);
         }
         out << "placement regions: " << p.placements.size() << "\n";
         for (const auto &r : p.placements)
             out << "  " << r.name << ": support " << toString(r.support) << ", stable " << toString(r.stable)
                 << "\n    x in [" << fmt(r.xMin) << ", " << fmt(r.xMax) << "], y in [" << fmt(r.yMin) << ", "
                 << fmt(r.yMax) << "], theta in [" << fmt(r.thetaMin) << ", " << fmt(r.thetaMax) << "], clearance "
-                << fmt(r.clearance) << " m\n";
+                << fmt(r.clearance) << " m"
+                << (r.hasLift()
+                        ? ", lift " + fmt(r.liftDistance) + " m along (" + fmt(r.liftDirectionWorld().x()) + ", " +
+                              fmt(r.liftDirectionWorld().y()) + ", " + fmt(r.liftDirectionWorld().z()) + ")"
+                        : std::string())
+                << "\n";
         out << "start: robot " << vec(p.start.robot) << ", object " << placementText(p, p.start.object) << "\n";
         out << "goal:  robot " << vec(p.goal.robot) << ", object " << placementText(p, p.goal.object) << "\n";
         out << "planner: time limit " << fmt(p.timeLimit) << " s, seed " << p.seed << ", robot meshes checked as "
@@ -168,6 +183,16 @@ namespace
         out << "segments: " << path.segments.size() << " (transits " << path.segments.size() - transfers
             << ", transfers " << transfers << "), regrasps " << path.numRegrasps() << "\n";
         out << "path length: " << fmt(path.length()) << " (joint space)\n";
+        if (path.numApproachMotions() == 0)
+            return;
+        unsigned int counts[5] = {0, 0, 0, 0, 0};
+        for (const PathSegment &s : path.segments)
+            ++counts[static_cast<int>(s.role)];
+        out << "approach motions: " << path.numApproachMotions() << " (approaches "
+            << counts[static_cast<int>(PathSegment::Role::Approach)] << ", retreats "
+            << counts[static_cast<int>(PathSegment::Role::Retreat)] << ", lifts "
+            << counts[static_cast<int>(PathSegment::Role::Lift)] << ", set-downs "
+            << counts[static_cast<int>(PathSegment::Role::SetDown)] << ")\n";
     }
 
     /** ompl_manip validate PROBLEM.yaml PATH.json */
@@ -429,6 +454,12 @@ int main(int argc, char **argv)
         ->check(CLI::NonNegativeNumber);
     validateCmd
         ->add_option("--pose-tolerance", vOptions.poseTolerance, "tolerance on object and gripper poses (m and rad)")
+        ->capture_default_str()
+        ->check(CLI::NonNegativeNumber);
+    validateCmd
+        ->add_option(
+            "--line-tolerance", vOptions.lineTolerance,
+            "tolerance of approach, retreat, lift and set-down segments on their lines and lengths (m and rad)")
         ->capture_default_str()
         ->check(CLI::NonNegativeNumber);
     validateCmd->footer(EXIT_CODES_HELP);

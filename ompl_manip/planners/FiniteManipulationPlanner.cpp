@@ -16,6 +16,7 @@
 #include <numeric>
 #include <queue>
 
+#include "ompl_manip/planners/ApproachMotions.h"
 #include "ompl_manip/planners/ManipulationGraphData.h"
 #include "ompl_manip/planners/PlannerParams.h"
 #include "ompl_manip/planners/PlannerUtil.h"
@@ -222,6 +223,9 @@ namespace ompl_manip
                     continue;
                 q = x.head(nq);
                 if (!ctx->validAtRest(q, p) || !ctx->validAttached(q, g))
+                    continue;
+                // hook (issue 19, ApproachMotions.h): the node's approach, retreat and lift, when the problem asks
+                if (!approachMotionsFeasible(*ctx, q, g, p))
                     continue;
                 out.placement = pi;
                 out.grasp = gi;
@@ -452,6 +456,16 @@ namespace ompl_manip
                 ScopedTimer timer(s.kind == PathSegment::Kind::Transit ? owner->counters_.timeTransit
                                                                        : owner->counters_.timeTransfer);
                 shortcutSegment(*ctx, *transit, *transfer, common->shortcutSteps, *rng, ctx->resolution(), s);
+            }
+            // hook (issue 19, ApproachMotions.h): the approach motions the problem asks for; when a segment's cannot
+            // be added (a re-planned motion failed), its edges are invalidated
+            std::size_t failed = 0;
+            if (!addApproachMotions(*ctx, *transit, *transfer, segs, ptc, &failed))
+            {
+                if (!stop())
+                    for (const auto &key : segEdges[failed])
+                        invalidate(key);
+                return false;
             }
             out.segments = std::move(segs);
             return true;

@@ -149,6 +149,7 @@ namespace ompl_manip
             solution_ = std::move(*solved);
             st.regrasps = solution_.numRegrasps();
             st.pathSegments = static_cast<unsigned int>(solution_.segments.size());
+            st.approachMotions = solution_.numApproachMotions();
             pdef_->addSolutionPath(toPathGeometric(si_, solution_), false, 0.0, getName());
             status = ob::PlannerStatus::EXACT_SOLUTION;
         }
@@ -219,5 +220,6 @@ namespace ompl_manip
         run["time transit REAL"] = std::to_string(st.timeTransit);
         run["time transfer REAL"] = std::to_string(st.timeTransfer);
         run["path segments INTEGER"] = std::to_string(st.pathSegments);
+        run["approach motions INTEGER"] = std::to_string(st.approachMotions);
     }
 }  // namespace ompl_manip

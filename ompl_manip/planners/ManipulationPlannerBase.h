@@ -34,6 +34,8 @@ namespace ompl_manip
         double timeTransfer{0.0};
         /** \brief Segments of the manipulation path of the last solution (0 if none). */
         unsigned int pathSegments{0};
+        /** \brief Approach, retreat, lift and set-down segments of the last solution (0 if none). */
+        unsigned int approachMotions{0};
     };
 
     /** \brief Readable name of a planner status. OMPL 1.5.2's PlannerStatus::asString() has no entry for ABORT
@@ -83,8 +85,8 @@ namespace ompl_manip
 
         /** \brief For ompl::tools::Benchmark::setPostRunEvent: fills "nodes INTEGER", "components INTEGER",
             "manipulation paths INTEGER", "regrasps INTEGER", "time cgcp REAL", "time transit REAL",
-            "time transfer REAL", "path segments INTEGER" from the planner's statistics() (no-op for planners that
-            are not a ManipulationPlannerBase). */
+            "time transfer REAL", "path segments INTEGER", "approach motions INTEGER" from the planner's statistics()
+           (no-op for planners that are not a ManipulationPlannerBase). */
         static void postRunEvent(const ompl::base::PlannerPtr &planner, ompl::tools::Benchmark::RunProperties &run);
 
     protected:

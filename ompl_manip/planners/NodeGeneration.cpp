@@ -5,6 +5,7 @@
 #include <limits>
 #include <map>
 
+#include "ompl_manip/planners/ApproachMotions.h"
 #include "ompl_manip/planners/PlannerUtil.h"
 
 namespace ompl_manip
@@ -17,6 +18,10 @@ namespace ompl_manip
             return false;
         Eigen::VectorXd x = sp.pack(q, g, p);
         if (!sp.constraint()->projectJoints(x) || !sp.isValid(x))
+            return false;
+        // hook (issue 19, ApproachMotions.h): a node without its approach, retreat or lift is not kept (a no-op when
+        // the problem asks for none of them)
+        if (!approachMotionsFeasible(*c_.ctx, x.head(c_.ctx->dimension()), g, p))
             return false;
         out.kind = ManipulationNode::Kind::CGCP;
         out.q = x.head(c_.ctx->dimension());

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 
+#include "ompl_manip/planners/ApproachMotions.h"
 #include "ompl_manip/planners/PlannerUtil.h"
 
 namespace ompl_manip
@@ -193,6 +194,10 @@ namespace ompl_manip
             shortcutSegment(*c_.ctx, *c_.transit, *c_.transfer, c_.common->shortcutSteps, *c_.rng, c_.ctx->resolution(),
                             s);
         }
+        // hook (issue 19, ApproachMotions.h): the approach, retreat, lift and set-down motions the problem asks for
+        // (a no-op when it asks for none); when they cannot be added, badEdge is set like a failed refinement's
+        if (!addRouteApproachMotions(c_, edges, segs, badEdge))
+            return false;
         path.segments = std::move(segs);
         return true;
     }
