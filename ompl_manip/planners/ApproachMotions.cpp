@@ -109,15 +109,43 @@ namespace ompl_manip
             return s;
         }
 
-        /** The free middle of a segment from \e a to \e b in \e like's mode: a sub-query, then the re-check. */
-        bool replan(const ManipulationContext &ctx, SubQuerySolver &solver, const PathSegment &like,
+        /** The waypoints of \e original (a segment from A to B) with its ends replaced by \e a and \e b (near A and
+            B): a joined by a straight motion to the first inner waypoint it reaches, the last inner waypoint that
+            reaches b joined to b. False when \e original has no inner waypoint or no such pair exists. */
+        bool splice(const ManipulationContext &ctx, const PathSegment &original, const Eigen::VectorXd &a,
+                    const Eigen::VectorXd &b, std::vector<Eigen::VectorXd> &out)
+        {
+            const std::vector<Eigen::VectorXd> &W = original.waypoints;
+            const ObjectState object = segmentObject(ctx, original);
+            const double res = ctx.resolution();
+            for (std::size_t j = 1; j + 1 < W.size(); ++j)
+            {
+                if (!solutionMotionValid(ctx, a, W[j], object, res))
+                    continue;
+                for (std::size_t k = W.size() - 2; k >= j; --k)
+                    if (solutionMotionValid(ctx, W[k], b, object, res))
+                    {
+                        out.assign(1, a);
+                        out.insert(out.end(), W.begin() + static_cast<long>(j), W.begin() + static_cast<long>(k) + 1);
+                        out.push_back(b);
+                        return true;
+                    }
+                return false;
+            }
+            return false;
+        }
+
+        /** The free middle of a segment from \e a to \e b replacing \e original (same mode): the original motion
+            spliced to the new ends, else a sub-query of \e solver; then the re-check. */
+        bool replan(const ManipulationContext &ctx, SubQuerySolver &solver, const PathSegment &original,
                     const Eigen::VectorXd &a, const Eigen::VectorXd &b,
                     const ompl::base::PlannerTerminationCondition *ptc, PathSegment &out)
         {
-            out = like;
+            out = original;
             out.role = PathSegment::Role::Free;
             out.waypoints.clear();
-            if (!solver.solve(a, b, segmentObject(ctx, like), out.waypoints, ptc))
+            if (!splice(ctx, original, a, b, out.waypoints) &&
+                !solver.solve(a, b, segmentObject(ctx, original), out.waypoints, ptc))
                 return false;
             return verifySegment(ctx, out, ctx.resolution());
         }
