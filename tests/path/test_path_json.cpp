@@ -99,6 +99,7 @@ namespace
         {
             const PathSegment &x = a.segments[s], &y = b.segments[s];
             EXPECT_EQ(x.kind, y.kind) << s;
+            EXPECT_EQ(x.role, y.role) << s;
             if (x.kind == PathSegment::Kind::Transit)
             {
                 EXPECT_EQ(x.placement.region, y.placement.region) << s;
@@ -330,4 +331,52 @@ TEST_F(PathJsonTest, ResourcePathFilesMatchTheHandMadePaths)
         EXPECT_EQ(e.key(), "segments[2].placement.region");
         EXPECT_EQ(e.file(), bad);
     }
+}
+
+TEST_F(PathJsonTest, SegmentRoles)
+{
+    // transit, transfer, transit, transfer, transit
+    ManipulationPath path = gantry::withRegrasp(gantry::placement(0.1, 0.4, -0.5));
+    path.segments[0].role = PathSegment::Role::Approach;
+    path.segments[1].role = PathSegment::Role::Lift;
+    path.segments[2].role = PathSegment::Role::Retreat;
+    path.segments[3].role = PathSegment::Role::SetDown;
+    const std::string f = file("roles.path.json");
+    writePathJson(*problem_, path, f);
+    const ManipulationPath back = readPathJson(*problem_, f);
+    expectSamePath(path, back);
+    EXPECT_EQ(back.numApproachMotions(), 4u);
+    const Json j = Json::parse(pathToJson(*problem_, path));
+    EXPECT_EQ(j["segments"][0]["role"], "approach");
+    EXPECT_EQ(j["segments"][3]["role"], "set_down");
+    EXPECT_EQ(j["segments"][4]["role"], "free");
+
+    // files without roles (written before roles existed) read as free segments
+    Json old = validJson();
+    for (Json &seg : old["segments"])
+        seg.erase("role");
+    const ManipulationPath plain = readPathJson(*problem_, writeText("no_roles.path.json", old.dump(1)));
+    for (const PathSegment &seg : plain.segments)
+        EXPECT_EQ(seg.role, PathSegment::Role::Free);
+    EXPECT_EQ(plain.numApproachMotions(), 0u);
+
+    Json bad = validJson();
+    bad["segments"][1]["role"] = "carry";
+    expectError("role_name.json", bad, "segments[1].role",
+                "expected \"free\", \"approach\", \"retreat\", \"lift\" or \"set_down\", got \"carry\"");
+    bad = validJson();
+    bad["segments"][1]["role"] = "approach";
+    expectError("role_kind.json", bad, "segments[1].role",
+                "a transfer cannot be an approach (approach and retreat are transits, lift and set_down transfers)");
+    bad = validJson();
+    bad["segments"][0]["role"] = "set_down";
+    expectError("role_kind2.json", bad, "segments[0].role", "a transit cannot be a set_down");
+    bad = validJson();
+    bad["segments"][0]["role"] = 3;
+    expectError("role_type.json", bad, "segments[0].role", "expected a string, got 3");
+
+    // the writer refuses a role its kind cannot have
+    ManipulationPath wrong = path;
+    wrong.segments[0].role = PathSegment::Role::Lift;
+    EXPECT_THROW(pathToJson(*problem_, wrong), Exception);
 }

@@ -696,3 +696,121 @@ TEST_F(ProblemLoaderTest, PlacementsMustBeSupported)
     expectError(s, "placements[0]", "and scene body 'post' is within 5 mm below the support plane there (only table)",
                 0);
 }
+
+TEST_F(ProblemLoaderTest, ApproachRetreatAndLift)
+{
+    // absent keys: no approach, no retreat, no lift (today's behaviour)
+    const auto plain = loadProblem(write(base()));
+    EXPECT_FALSE(plain->grasps[0].approach.has_value());
+    EXPECT_FALSE(plain->grasps[0].retreatMotion().has_value());
+    EXPECT_FALSE(plain->placements[0].hasLift());
+    EXPECT_FALSE(plain->asksForApproachMotions());
+
+    std::string t = edit("      - {name: yaw, rotate: z, interval: [-0.5, 0.5]}\n",
+                         "      - {name: yaw, rotate: z, interval: [-0.5, 0.5]}\n"
+                         "    approach: {direction: [0, 0, -2], min: 0.02, max: 0.06}\n");
+    t = edit("    clearance: 0.002\n", "    clearance: 0.002\n    lift: {distance: 0.03}\n", t);
+    auto pb = loadProblem(write(t));
+    ASSERT_TRUE(pb->grasps[0].approach.has_value());
+    EXPECT_TRUE(pb->grasps[0].approach->direction.isApprox(Eigen::Vector3d(0, 0, -1)));  // normalised
+    EXPECT_DOUBLE_EQ(pb->grasps[0].approach->minDistance, 0.02);
+    EXPECT_DOUBLE_EQ(pb->grasps[0].approach->maxDistance, 0.06);
+    // the default retreat: the approach reversed, the same distances
+    const auto retreat = pb->grasps[0].retreatMotion();
+    ASSERT_TRUE(retreat.has_value());
+    EXPECT_FALSE(pb->grasps[0].retreat.has_value());
+    EXPECT_TRUE(retreat->direction.isApprox(Eigen::Vector3d(0, 0, 1)));
+    EXPECT_DOUBLE_EQ(retreat->maxDistance, 0.06);
+    // the default lift direction: the support's +z
+    EXPECT_TRUE(pb->placements[0].hasLift());
+    EXPECT_DOUBLE_EQ(pb->placements[0].liftDistance, 0.03);
+    EXPECT_TRUE(pb->placements[0].liftDirectionWorld().isApprox(Eigen::Vector3d::UnitZ()));
+    EXPECT_TRUE(pb->asksForApproachMotions());
+
+    // an explicit retreat, a tilted support with its own lift direction, and a lift of 0: no lift
+    t = edit("      - {name: yaw, rotate: z, interval: [-0.5, 0.5]}\n",
+             "      - {name: yaw, rotate: z, interval: [-0.5, 0.5]}\n"
+             "    retreat: {direction: [1, 0, 1], min: 0, max: 0.1}\n");
+    t = edit("    clearance: 0.002\n", "    clearance: 0.002\n    lift: {direction: [0, 3, 4], distance: 0}\n", t);
+    pb = loadProblem(write(t));
+    EXPECT_FALSE(pb->grasps[0].approach.has_value());
+    ASSERT_TRUE(pb->grasps[0].retreatMotion().has_value());
+    EXPECT_TRUE(pb->grasps[0].retreatMotion()->direction.isApprox(Eigen::Vector3d(1, 0, 1).normalized()));
+    EXPECT_FALSE(pb->placements[0].hasLift());
+    EXPECT_TRUE(pb->placements[0].liftDirectionWorld().isApprox(Eigen::Vector3d(0, 0.6, 0.8)));
+    EXPECT_TRUE(pb->asksForApproachMotions());  // the retreat
+    pb->placements[0].support = poseFromXyzRpy(Eigen::Vector3d::Zero(), Eigen::Vector3d(0.3, 0, 0));
+    pb->placements[0].liftDirection.reset();
+    EXPECT_TRUE(pb->placements[0].liftDirectionWorld().isApprox(Eigen::Vector3d(0, -std::sin(0.3), std::cos(0.3))));
+}
+
+TEST_F(ProblemLoaderTest, BadApproachAndLiftValues)
+{
+    const std::string params = "      - {name: yaw, rotate: z, interval: [-0.5, 0.5]}\n";
+    // each case: the line added to the grasp class (or the region), the key and message of its error; the error
+    // is reported at the line of the entry
+    struct Case
+    {
+        bool region;
+        const char *line, *key, *message;
+    };
+    const Case cases[] = {
+        {false, "approach: {direction: [0, 0, 0], min: 0.01, max: 0.05}", "grasps[0].approach.direction",
+         "expected a non-zero direction [x, y, z], got [0, 0, 0]"},
+        {false, "approach: {direction: [0, 0, 1], min: 0.2, max: 0.1}", "grasps[0].approach",
+         "expected min <= max, got min = 0.2, max = 0.1"},
+        {false, "approach: {direction: [0, 0, 1], min: -0.01, max: 0.1}", "grasps[0].approach.min",
+         "expected a finite distance >= 0 of at most 1000000 m, got -0.01"},
+        {false, "approach: {direction: [0, 0, 1], min: 0, max: 0}", "grasps[0].approach.max",
+         "expected a finite distance > 0 of at most 1000000 m, got 0"},
+        {false, "approach: {direction: [0, 0, 1], min: 0, max: .nan}", "grasps[0].approach.max",
+         "expected a finite number, got '.nan'"},
+        {false, "approach: {direction: [0, 2e6, 1], min: 0, max: 0.1}", "grasps[0].approach.direction[1]",
+         "expected a number of magnitude at most 1000000, got '2e6'"},
+        {false, "approach: {direction: [0, 0, 1], min: 0, dist: 0.1}", "grasps[0].approach.dist",
+         "unknown key 'dist' (allowed keys: direction, min, max)"},
+        {false, "approach: {direction: [0, 0, 1], max: 0.1}", "grasps[0].approach.min", "missing required key 'min'"},
+        {false, "retreat: {direction: [0, 0], min: 0, max: 0.1}", "grasps[0].retreat.direction",
+         "expected [x, y, z], got a list of 2 values"},
+        {false, "retreat: {direction: [0, 0, 0], min: 0, max: 0.1}", "grasps[0].retreat.direction",
+         "expected a non-zero direction"},
+        {true, "lift: {distance: -0.05}", "placements[0].lift.distance",
+         "expected a finite distance >= 0 of at most 1000000 m, got -0.05"},
+        {true, "lift: {distance: 1e7}", "placements[0].lift.distance",
+         "expected a number of magnitude at most 1000000, got '1e7'"},
+        {true, "lift: {direction: [0, 0, 0], distance: 0.05}", "placements[0].lift.direction",
+         "expected a non-zero direction [x, y, z], got [0, 0, 0]"},
+        {true, "lift: {direction: [0, 0, .inf], distance: 0.05}", "placements[0].lift.direction[2]",
+         "expected a finite number, got '.inf'"},
+        {true, "lift: 0.05", "placements[0].lift", "expected a map with keys {direction, distance}, got '0.05'"},
+    };
+    for (const Case &c : cases)
+    {
+        const std::string added = std::string("    ") + c.line + "\n";
+        const std::string t =
+            c.region ? edit("    clearance: 0.002\n", "    clearance: 0.002\n" + added) : edit(params, params + added);
+        expectError(t, c.key, c.message, lineOf(t, c.line));
+    }
+
+    // a problem built in code is checked by finalize() with the same keys
+    auto pb = loadProblem(write(base()));
+    ManipulationProblem copy = *pb;
+    copy.sourceFile = "built-in-code";
+    GripperLine line;
+    line.direction = Eigen::Vector3d(std::nan(""), 0, 1);
+    line.maxDistance = 0.1;
+    copy.grasps[0].approach = line;
+    const InputError e1 = thrown([&] { copy.finalize(); });
+    EXPECT_EQ(e1.file(), "built-in-code");
+    EXPECT_EQ(e1.key(), "grasps[0].approach.direction");
+    EXPECT_NE(e1.message().find("expected a finite direction"), std::string::npos) << e1.what();
+    copy = *pb;
+    copy.placements[0].liftDistance = std::nan("");
+    const InputError e2 = thrown([&] { copy.finalize(); });
+    EXPECT_EQ(e2.key(), "placements[0].lift.distance");
+    copy = *pb;
+    line.direction = Eigen::Vector3d(0, 0, 5);
+    copy.grasps[0].retreat = line;
+    copy.finalize();
+    EXPECT_TRUE(copy.grasps[0].retreat->direction.isApprox(Eigen::Vector3d::UnitZ()));  // normalised
+}
