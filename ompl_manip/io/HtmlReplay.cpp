@@ -364,7 +364,7 @@ namespace ompl_manip
         {
             const PathSegment &seg = path.segments[s];
             Pose objectAtRest = Pose::Identity(), objectInGripper = Pose::Identity();
-            json j = {{"index", s}, {"kind", segmentKind(seg.kind)}};
+            json j = {{"index", s}, {"kind", segmentKind(seg.kind)}, {"role", roleName(seg.role)}};
             std::string label;
             if (seg.kind == PathSegment::Kind::Transit)
             {
@@ -393,6 +393,22 @@ namespace ompl_manip
                         label += (k ? ", " : "") + fmt(seg.grasp.params[k]);
                     label += ")";
                 }
+            }
+            if (seg.role != PathSegment::Role::Free)
+            {
+                // an approach, retreat, lift or set-down: labelled first, and the straight line it follows drawn
+                // through the waypoints (the gripper for an approach or retreat, the object for a lift or set-down)
+                label = std::string(seg.role == PathSegment::Role::SetDown ? "set-down" : roleName(seg.role)) + ": " +
+                        label;
+                json trace = json::array();
+                for (const Eigen::VectorXd &q : seg.waypoints)
+                {
+                    forwardKinematics(group, q, kd);
+                    const Pose g = gripperPose(group, kd);
+                    const Pose at = seg.kind == PathSegment::Kind::Transit ? g : Pose(g * objectInGripper);
+                    trace.push_back({at.translation().x(), at.translation().y(), at.translation().z()});
+                }
+                j["trace"] = std::move(trace);
             }
             j["label"] = label;
             const std::size_t startFrame = frame;
@@ -443,6 +459,7 @@ namespace ompl_manip
                       {{"segments", path.segments.size()},
                        {"transfers", numTransfers},
                        {"regrasps", path.numRegrasps()},
+                       {"approachMotions", path.numApproachMotions()},
                        {"length", path.length()},
                        {"duration", static_cast<double>(frame) / options.samplesPerSecond}}},
                      {"info", path.info}};

@@ -102,4 +102,36 @@ namespace ompl_manip_test
         f.path.info["source"] = "hand-made test path (tests/io/ReplayFixture.h)";
         return f;
     }
+
+    /** \brief The fixture's path with its vertical pieces as approach, retreat, lift and set-down segments (13
+        segments): each transit before a grasp ends with the approach (its last motion, straight down), each one after
+        a release starts with the retreat, each transfer starts with the lift and ends with the set-down. */
+    inline ompl_manip::ManipulationPath withRoles(const ompl_manip::ManipulationPath &path)
+    {
+        using ompl_manip::PathSegment;
+        ompl_manip::ManipulationPath out;
+        out.info = path.info;
+        for (std::size_t s = 0; s < path.segments.size(); ++s)
+        {
+            const PathSegment &seg = path.segments[s];
+            const std::vector<Eigen::VectorXd> &w = seg.waypoints;
+            const bool transit = seg.kind == PathSegment::Kind::Transit;
+            const bool first = transit ? s > 0 : true, last = transit ? s + 1 < path.segments.size() : true;
+            const auto piece = [&](std::size_t a, std::size_t b, PathSegment::Role role)
+            {
+                PathSegment p = seg;
+                p.role = role;
+                p.waypoints.assign(w.begin() + static_cast<long>(a), w.begin() + static_cast<long>(b) + 1);
+                out.segments.push_back(p);
+            };
+            const std::size_t n = w.size() - 1;
+            const std::size_t a = first ? 1 : 0, b = last ? n - 1 : n;
+            if (first)
+                piece(0, 1, transit ? PathSegment::Role::Retreat : PathSegment::Role::Lift);
+            piece(a, b, PathSegment::Role::Free);
+            if (last)
+                piece(n - 1, n, transit ? PathSegment::Role::Approach : PathSegment::Role::SetDown);
+        }
+        return out;
+    }
 }  // namespace ompl_manip_test

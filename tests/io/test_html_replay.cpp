@@ -159,6 +159,47 @@ TEST(HtmlReplay, EmbeddedFramesAndSegmentsMatchThePath)
     expectPoseNear(poseOf(d["framePoses"][0], moving - 1), pb.objectPose(pb.start.object), "start object");
 }
 
+TEST(HtmlReplay, RolesLabelledAndTheirLinesTraced)
+{
+    const auto &f = fixture();
+    const ManipulationProblem &pb = *f.problem;
+    const ManipulationPath path = ompl_manip_test::withRoles(f.path);
+    ASSERT_EQ(path.segments.size(), 13u);
+    const json d = embeddedData(htmlReplay(pb, path));
+    const json &segs = d["segments"];
+    ASSERT_EQ(segs.size(), path.segments.size());
+    EXPECT_EQ(d["summary"]["approachMotions"], path.numApproachMotions());
+    EXPECT_EQ(path.numApproachMotions(), 8u);
+    KinematicsData kd(*pb.robot);
+    for (std::size_t s = 0; s < segs.size(); ++s)
+    {
+        const PathSegment &seg = path.segments[s];
+        EXPECT_EQ(segs[s]["role"], roleName(seg.role)) << s;
+        if (seg.role == PathSegment::Role::Free)
+        {
+            EXPECT_FALSE(segs[s].contains("trace")) << s;
+            continue;
+        }
+        // labelled by the role, the trace through the gripper (approach, retreat) or the object (lift, set-down)
+        const std::string role = seg.role == PathSegment::Role::SetDown ? "set-down" : roleName(seg.role);
+        EXPECT_EQ(segs[s]["label"].get<std::string>().rfind(role + ": ", 0), 0u) << segs[s]["label"];
+        ASSERT_EQ(segs[s]["trace"].size(), seg.waypoints.size()) << s;
+        for (std::size_t i = 0; i < seg.waypoints.size(); ++i)
+        {
+            forwardKinematics(*pb.group, seg.waypoints[i], kd);
+            Pose at = gripperPose(*pb.group, kd);
+            if (seg.kind == PathSegment::Kind::Transfer)
+                at = at * pb.gripperInObject(seg.grasp).inverse();
+            const json &p = segs[s]["trace"][i];
+            EXPECT_LT((Eigen::Vector3d(p[0], p[1], p[2]) - at.translation()).norm(), 1e-9) << s << " " << i;
+        }
+    }
+    EXPECT_EQ(segs[1]["role"], "approach");
+    EXPECT_EQ(segs[2]["role"], "lift");
+    EXPECT_EQ(segs[4]["role"], "set_down");
+    EXPECT_EQ(segs[5]["role"], "retreat");
+}
+
 TEST(HtmlReplay, WritesTheFile)
 {
     const auto &f = fixture();

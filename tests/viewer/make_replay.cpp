@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Writes the HTML replay of the hand-made test path (tests/io/ReplayFixture.h) on a problem file, with a small
-// manipulation graph drawn in the scene, for the browser test (tests/viewer/replay.test.mjs) and the README picture.
+// Writes the HTML replay of the hand-made test path (tests/io/ReplayFixture.h, with its approach, retreat, lift and
+// set-down segments: withRoles()) on a problem file, with a small manipulation graph drawn in the scene, for the
+// browser test (tests/viewer/replay.test.mjs) and the README picture.
 // Usage: make_replay PROBLEM.yaml OUT.html
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/SpaceInformation.h>
@@ -23,7 +24,8 @@ int main(int argc, char **argv)
     }
     try
     {
-        const ompl_manip_test::ReplayFixture f = ompl_manip_test::makeReplayFixture(argv[1]);
+        ompl_manip_test::ReplayFixture f = ompl_manip_test::makeReplayFixture(argv[1]);
+        f.path = ompl_manip_test::withRoles(f.path);
         // The graph: every waypoint of the path as a node (component = segment index / 2), consecutive ones joined
         // by an edge of the segment's kind.
         const unsigned int dim = static_cast<unsigned int>(f.problem->group->dimension());

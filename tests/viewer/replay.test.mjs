@@ -102,14 +102,16 @@ test('moving the slider changes the frame and the picture', { skip }, async () =
   assert.equal(await frame(), 0);
   const before0 = await pixels();
   const shot0 = await page.locator('#canvas').screenshot();
-  const target = data.segments[1].startFrame + Math.floor(data.segments[1].frames / 2);
+  const t = data.segments.findIndex((seg) => seg.kind === 'transfer' && seg.role === 'free');
+  assert.ok(t > 0, 'the test path has a free transfer');
+  const target = data.segments[t].startFrame + Math.floor(data.segments[t].frames / 2);
   await moveSlider(target);
   assert.equal(await frame(), target);
   const after0 = await pixels();
   assert.notEqual(after0.checksum, before0.checksum, 'the picture did not change');
   const shot1 = await page.locator('#canvas').screenshot();
   assert.ok(!shot0.equals(shot1), 'the screenshot did not change');
-  assert.match(await page.locator('#status').textContent(), /segment 2\/\d+: transfer/);
+  assert.match(await page.locator('#status').textContent(), new RegExp(`segment ${t + 1}/\\d+: transfer`));
 });
 
 test('the segment list matches the data, clicking one jumps there', { skip }, async () => {
@@ -120,6 +122,19 @@ test('the segment list matches the data, clicking one jumps there', { skip }, as
   const badges = await items.evaluateAll((lis) => lis.map((li) => li.querySelector('.badge') !== null));
   assert.deepEqual(badges, data.segments.map((s) => s.regrasp));
   assert.ok(data.segments.some((s) => s.regrasp), 'the test path has a regrasp');
+  // approach, retreat, lift and set-down: their role in the list (a labelled badge) and in the status line
+  const roles = await items.evaluateAll((lis) => lis.map((li) => li.dataset.role));
+  assert.deepEqual(roles, data.segments.map((s) => s.role));
+  const roleBadges = await items.evaluateAll((lis) => lis.map((li) => li.querySelector('.role')?.textContent || ''));
+  assert.deepEqual(roleBadges, data.segments.map((s) => (s.role === 'free' ? '' : s.role.replace('_', '-'))));
+  for (const role of ['approach', 'retreat', 'lift', 'set_down']) {
+    assert.ok(data.segments.some((s) => s.role === role), `the test path has a ${role}`);
+  }
+  assert.equal(await replay(() => window.omplManipReplay.roleLines()),
+    data.segments.filter((s) => s.role !== 'free').length);
+  const a = data.segments.findIndex((s) => s.role === 'approach');
+  await items.nth(a).click();
+  assert.match(await page.locator('#status').textContent(), new RegExp(`segment ${a + 1}/\\d+: transit · approach`));
   for (const k of [3, 0, data.segments.length - 1]) {
     await items.nth(k).click();
     assert.equal(await frame(), data.segments[k].startFrame);
@@ -147,7 +162,7 @@ async function items0() {
 }
 
 test('screenshot of a transfer for the README', { skip }, async () => {
-  const seg = data.segments[3];
+  const seg = data.segments[data.segments.findIndex((s) => s.kind === 'transfer' && s.role === 'free')];
   await moveSlider(seg.startFrame + Math.floor(seg.frames * 0.6));
   const png = await page.screenshot();
   writeFileSync(path.join(outDir, 'replay.png'), png);

@@ -164,14 +164,35 @@ const fps = data.samplesPerSecond;
 const fmt = (x, d = 2) => Number(x).toFixed(d);
 const s = data.summary;
 $('summary').textContent = `${s.segments} segments, ${s.transfers} transfers, ${s.regrasps} regrasps; `
+  + (s.approachMotions ? `${s.approachMotions} approach motions; ` : '')
   + `${fmt(s.duration, 1)} s at 1x, ${frameCount} frames, joint-space length ${fmt(s.length)}`;
+// approach, retreat, lift and set-down segments: a badge in the list, a line in the scene
+const roleColors = { approach: '#2ca02c', retreat: '#17becf', lift: '#ff7f0e', set_down: '#8c564b' };
+const roleText = (role) => (role === 'set_down' ? 'set-down' : role);
+const roleOf = (seg) => seg.role || 'free';
+const roleLines = new THREE.Group();
+for (const seg of data.segments) {
+  if (roleOf(seg) === 'free' || !seg.trace || seg.trace.length < 2) continue;
+  const g = new THREE.BufferGeometry();
+  g.setAttribute('position', new THREE.Float32BufferAttribute(seg.trace.flat(), 3));
+  roleLines.add(new THREE.Line(g, new THREE.LineBasicMaterial({ color: roleColors[roleOf(seg)] })));
+}
+scene.add(roleLines);
 const segmentItems = data.segments.map((seg, i) => {
   const li = document.createElement('li');
   li.className = seg.kind;
   li.dataset.index = String(i);
   li.dataset.kind = seg.kind;
+  li.dataset.role = roleOf(seg);
   const head = document.createElement('div');
   head.textContent = `${i + 1}. ${seg.kind}`;
+  if (roleOf(seg) !== 'free') {
+    const role = document.createElement('span');
+    role.className = 'role';
+    role.style.background = roleColors[roleOf(seg)];
+    role.textContent = roleText(roleOf(seg));
+    head.appendChild(role);
+  }
   if (seg.regrasp) {
     const badge = document.createElement('span');
     badge.className = 'badge';
@@ -199,6 +220,11 @@ for (const kind of ['robot', 'gripper', 'object', 'scene']) {
 }
 legendRow('#1f77b4', 'transit segment (object at rest)');
 legendRow('#d62728', 'transfer segment (object grasped)');
+for (const role of Object.keys(roleColors)) {
+  if (data.segments.some((seg) => roleOf(seg) === role)) {
+    legendRow(roleColors[role], `${roleText(role)} (${role === 'lift' || role === 'set_down' ? 'object' : 'gripper'} line)`);
+  }
+}
 if (graphGroup) {
   data.graph.components.slice(0, 12).forEach((c) => legendRow(c.color, `graph component ${c.tag}`));
   if (data.graph.components.length > 12) legendRow('#ffffff', `(${data.graph.components.length - 12} more components)`);
@@ -232,7 +258,8 @@ function setFrame(i, fromPlayback = false) {
     const seg = segmentOf(f);
     segmentItems.forEach((li, k) => li.classList.toggle('current', k === seg));
     const sd = data.segments[seg];
-    $('status').textContent = `segment ${seg + 1}/${data.segments.length}: ${sd.kind}${sd.regrasp ? ' (regrasp)' : ''}`;
+    const role = roleOf(sd) === 'free' ? '' : ` · ${roleText(roleOf(sd))}`;
+    $('status').textContent = `segment ${seg + 1}/${data.segments.length}: ${sd.kind}${role}${sd.regrasp ? ' (regrasp)' : ''}`;
     $('time').textContent = `${fmt(f / fps)} / ${fmt((frameCount - 1) / fps)} s · frame ${f}`;
   }
   render();
@@ -290,6 +317,8 @@ window.omplManipReplay = {
   currentSegment: () => segmentOf(current),
   setFrame: (i) => setFrame(i),
   isPlaying: () => playing,
+  /** Lines drawn for the approach, retreat, lift and set-down segments. */
+  roleLines: () => roleLines.children.length,
   setPlaying,
   /** Renders, then reads the drawing buffer: {width, height, distinctColors, checksum}. */
   pixelStats: () => {
