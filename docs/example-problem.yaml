@@ -73,10 +73,15 @@ grasps:                            # required, at least one continuous grasp cla
     params:
       - {name: along, translate: x, interval: [-0.25, 0.25]}
       - {name: yaw, rotate: z, interval: [-0.5, 0.5]}
+    # Optional: the gripper comes to each grasp of this class straight along this direction (gripper frame; here
+    # down: the gripper's z is up) for min to max metres, the fingers open; and leaves a release the way it came
+    # (the approach reversed) unless `retreat` says otherwise.
+    approach: {direction: [0, 0, -1], min: 0.02, max: 0.06}
   - name: along_flipped            # the same grasp, hand turned by half a turn
     base: {rpy: [0, 0, 3.14159265358979]}
     params:
       - {name: along, translate: x, interval: [-0.25, 0.25]}
+    retreat: {direction: [0, 0, 1], min: 0.01, max: 0.05}   # optional: a straight retreat after each release
   # A grasp about an axis that does not pass through the gripper frame (as around a cylinder): move to a point of
   # the axis, rotate about it, then go out to the gripper frame by a fixed translation (an interval with
   # lower == upper). Here the frame turns about the bar's long axis (x) and stays 0.02 m from it. (This 4-DOF
@@ -98,6 +103,9 @@ placements:                        # required, at least one continuous placement
     clearance: 0.002               # optional (default 0.001): the object is held this high above the surface
     support_body: table            # optional: the scene body it rests on (default: any); the centre of the
                                    # object's bounding box must be over it everywhere in the region
+    lift: {direction: [0, 0, 1], distance: 0.03}    # optional: the object leaves (and reaches) the region by a
+                                   # straight lift (set-down) of this length along this world direction (default:
+                                   # the support's +z); distance 0 or no lift: none (e.g. a push along the floor)
 
 start:                             # required
   robot: [-1.5, 1.2, 0.05, 0.0]    # group variables, in PlanningGroup order (extra joints, then base -> tip)

@@ -214,6 +214,12 @@ TEST_F(ProblemLoaderTest, DocumentedExampleLoads)
     EXPECT_GE(pb->robot->findLink("camera"), 0);
     EXPECT_EQ(pb->group->upperBounds()[1], 2.5);
     EXPECT_EQ(pb->placements[0].supportBody, "table");
+    ASSERT_TRUE(pb->grasps[0].approach.has_value());
+    EXPECT_DOUBLE_EQ(pb->grasps[0].approach->maxDistance, 0.06);
+    EXPECT_TRUE(pb->grasps[0].retreatMotion()->direction.isApprox(Eigen::Vector3d::UnitZ()));  // reversed approach
+    ASSERT_TRUE(pb->grasps[1].retreat.has_value());
+    EXPECT_FALSE(pb->grasps[1].approach.has_value());
+    EXPECT_DOUBLE_EQ(pb->placements[0].liftDistance, 0.03);
     EXPECT_EQ(pb->seed, 42u);
     EXPECT_EQ(pb->plannerParams.at("max_nodes"), "200");
     EXPECT_TRUE(pb->collisionOptions.robotMeshesAsConvexHulls);
