@@ -18,44 +18,6 @@ namespace ompl_manip
 {
     namespace
     {
-        /** Damped least squares from \e q (in/out) until the gripper is at \e target within options.tolerance. */
-        bool moveGripperTo(const ManipulationContext &ctx, const Pose &target, Eigen::VectorXd &q,
-                           const CartesianLineOptions &options)
-        {
-            const PlanningGroup &group = ctx.group();
-            KinematicsData &kd = ctx.data().kinematics;
-            const Eigen::Index n = q.size();
-            Eigen::MatrixXd J(6, n);
-            for (unsigned int it = 0;; ++it)
-            {
-                forwardKinematics(group, q, kd);
-                const Eigen::Matrix<double, 6, 1> e = poseError(gripperPose(group, kd), target);
-                if (!e.allFinite())
-                    return false;
-                if (e.head<3>().norm() <= options.tolerance && e.tail<3>().norm() <= options.tolerance)
-                    return true;
-                if (it >= options.iterations)
-                    return false;
-                gripperJacobian(group, kd, J);
-                Eigen::VectorXd dq;
-                if (n >= 6)
-                {
-                    Eigen::Matrix<double, 6, 6> A = J * J.transpose();
-                    A.diagonal().array() += options.damping;
-                    dq = J.transpose() * A.ldlt().solve(e);
-                }
-                else
-                {
-                    Eigen::MatrixXd B = J.transpose() * J;
-                    B.diagonal().array() += options.damping;
-                    dq = B.ldlt().solve(J.transpose() * e);
-                }
-                if (!dq.allFinite())
-                    return false;
-                q += dq;
-            }
-        }
-
         /** The class of \e g and the region of \e p. */
         const GraspClass &classOf(const ManipulationContext &ctx, const Grasp &g)
         {
@@ -250,6 +212,43 @@ namespace ompl_manip
             return best;
         }
     }  // namespace
+
+    bool moveGripperTo(const ManipulationContext &ctx, const Pose &target, Eigen::VectorXd &q,
+                       const CartesianLineOptions &options)
+    {
+        const PlanningGroup &group = ctx.group();
+        KinematicsData &kd = ctx.data().kinematics;
+        const Eigen::Index n = q.size();
+        Eigen::MatrixXd J(6, n);
+        for (unsigned int it = 0;; ++it)
+        {
+            forwardKinematics(group, q, kd);
+            const Eigen::Matrix<double, 6, 1> e = poseError(gripperPose(group, kd), target);
+            if (!e.allFinite())
+                return false;
+            if (e.head<3>().norm() <= options.tolerance && e.tail<3>().norm() <= options.tolerance)
+                return true;
+            if (it >= options.iterations)
+                return false;
+            gripperJacobian(group, kd, J);
+            Eigen::VectorXd dq;
+            if (n >= 6)
+            {
+                Eigen::Matrix<double, 6, 6> A = J * J.transpose();
+                A.diagonal().array() += options.damping;
+                dq = J.transpose() * A.ldlt().solve(e);
+            }
+            else
+            {
+                Eigen::MatrixXd B = J.transpose() * J;
+                B.diagonal().array() += options.damping;
+                dq = B.ldlt().solve(J.transpose() * e);
+            }
+            if (!dq.allFinite())
+                return false;
+            q += dq;
+        }
+    }
 
     double cartesianLine(const ManipulationContext &ctx, const Eigen::VectorXd &q0, const Eigen::Vector3d &direction,
                          double distance, const ObjectState &object, double resolution,

@@ -27,6 +27,12 @@ namespace ompl_manip
         double tolerance{1e-8};
     };
 
+    /** \brief Damped least squares (options.iterations, options.damping) from the group configuration \e q (in/out)
+        until the gripper is at \e target (world frame) within options.tolerance; no restart, so the solution stays
+        on the branch of the arm \e q is on. False when it does not converge or the pose error is not finite. */
+    bool moveGripperTo(const ManipulationContext &ctx, const Pose &target, Eigen::VectorXd &q,
+                       const CartesianLineOptions &options = CartesianLineOptions());
+
     /** \brief Moves the gripper straight from group configuration \e q0 along the world unit vector \e direction,
         its orientation fixed, for up to \e distance metres: equal Cartesian steps of at most options.step, each
         waypoint solved by damped least squares from the previous one (so the joints move continuously, each by at

@@ -36,9 +36,13 @@ namespace ompl_manip
         std::vector<Eigen::VectorXd> cgcp;
         std::vector<PathSegment> segments;
         double length{0.0};
-        /** \brief Regrasps the edge makes (a release and a new grasp between two CG∩CP nodes: a transit edge or the
-            transit of a transit-transfer edge); counted by shortestPath()'s regrasp cost. */
+        /** \brief Regrasps the edge makes (a release and a new grasp): 1 for a transit edge between two CG∩CP nodes
+            or a transit-transfer edge, the transits of its refinement for a refined CGCP edge (0 until then);
+            counted by shortestPath()'s regrasp cost. */
         unsigned int regrasps{0};
+        /** \brief CGCP: set once the edge is refined alone (SolutionBuilder::refineEdge()): \e segments then hold
+            its transfer and transit pieces, \e regrasps and \e length are theirs. */
+        bool refined{false};
         /** \brief Set once the planner has re-checked (and repaired) the segments at its final resolution. */
         bool verified{false};
         /** \brief Set when refinement of the edge failed: ignored by shortestPath(). */

@@ -1,61 +1,178 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "ompl_manip/planners/RegraspRemoval.h"
 
+#include <algorithm>
+#include <cmath>
+
+#include "ompl_manip/planners/ApproachMotions.h"
 #include "ompl_manip/planners/CGCPRefinement.h"
 #include "ompl_manip/planners/PlannerUtil.h"
 
 namespace ompl_manip
 {
-    bool RegraspRemover::shortcutTo(const std::vector<PathSegment> &segs, std::size_t a, std::size_t t, bool &reachable,
-                                    unsigned int &plannedCarries, PathSegment &carry, PathSegment &release)
+    namespace
     {
-        const Grasp gA = segs[a].grasp;
-        const Placement pt = segs[t].placement;
-        ManipulationNode v;
-        // holding g_A at p_t must be possible at all (IK, cheap): placements out of reach with g_A do not use up one
-        // of the few sub-query tries
-        reachable = nodes_.nodeAt(pt, gA, segs[t].waypoints.front(), v);
-        if (!reachable)
-            return false;
-        std::vector<Eigen::VectorXd> carried, released;
-        const Eigen::VectorXd &from = segs[a].waypoints.front();
-        const bool ok = c_.straightTransfer(from, v.q, gA, carried) ||
-                        (plannedCarries++ < c_.params.removalQueries && c_.transferPath(from, v.q, gA, carried));
-        if (!ok || !c_.transitPath(v.q, segs[t].waypoints.back(), pt, released))
-            return false;
-        carry = transferSegment(gA, std::move(carried));
-        release = transitSegment(pt, std::move(released));
+        /** Whether \e segs alternates transit, transfer, ..., transit (transfers at the odd indices). */
+        bool alternates(const std::vector<PathSegment> &segs)
+        {
+            if (segs.size() < 3 || segs.size() % 2 == 0)
+                return false;
+            for (std::size_t k = 0; k < segs.size(); ++k)
+                if ((segs[k].kind == PathSegment::Kind::Transfer) != (k % 2 == 1))
+                    return false;
+            return true;
+        }
+
+        /** \e a followed by \e b without b's first waypoint (the same configuration as a's last). */
+        std::vector<Eigen::VectorXd> joined(std::vector<Eigen::VectorXd> a, const std::vector<Eigen::VectorXd> &b)
+        {
+            a.insert(a.end(), b.begin() + (b.empty() ? 0 : 1), b.end());
+            return a;
+        }
+    }  // namespace
+
+    bool RegraspRemover::track(const PathSegment &s, const Grasp &g, bool backward,
+                               std::vector<Eigen::VectorXd> &W) const
+    {
+        const ManipulationContext &ctx = *c_.ctx;
+        const ManipulationProblem &pb = ctx.problem();
+        // gripper of g = object * gripperInObject(g), object = gripper of s.grasp * gripperInObject(s.grasp)^-1
+        const Pose change = pb.gripperInObject(s.grasp).inverse() * pb.gripperInObject(g);
+        const ObjectState held = ctx.attached(g);
+        const double res = ctx.resolution();
+        const CartesianLineOptions options;
+        std::vector<Eigen::VectorXd> source = s.waypoints;
+        if (backward)
+            std::reverse(source.begin(), source.end());
+        for (std::size_t k = 1; k < source.size(); ++k)
+        {
+            const Eigen::VectorXd &a = source[k - 1], &b = source[k];
+            const int n = std::max(1, static_cast<int>(std::ceil((b - a).cwiseAbs().maxCoeff() / kTrackStep)));
+            for (int t = 1; t <= n; ++t)
+            {
+                if (c_.stop())
+                    return false;
+                const Pose target = ctx.gripperPose(a + (b - a) * (static_cast<double>(t) / n)) * change;
+                const Eigen::VectorXd &last = W.back();
+                // first-order prediction from the last step: fewer iterations, and the same branch of the arm
+                Eigen::VectorXd q = W.size() < 2 ? last : Eigen::VectorXd(2.0 * last - W[W.size() - 2]);
+                if (!moveGripperTo(ctx, target, q, options) ||
+                    (q - last).cwiseAbs().maxCoeff() > options.maxJointStep || !ctx.withinBounds(q) ||
+                    !solutionMotionValid(ctx, last, q, held, res))
+                    return false;
+                W.push_back(std::move(q));
+            }
+        }
         return true;
+    }
+
+    std::vector<Eigen::VectorXd> RegraspRemover::thin(const std::vector<Eigen::VectorXd> &W, const Grasp &g) const
+    {
+        const ManipulationContext &ctx = *c_.ctx;
+        const ObjectState held = ctx.attached(g);
+        const double res = ctx.resolution();
+        std::vector<Eigen::VectorXd> out;
+        if (W.empty())
+            return out;
+        out.push_back(W.front());
+        std::size_t i = 0;
+        while (i + 1 < W.size())
+        {
+            std::size_t best = i + 1;
+            for (std::size_t jump = 2; i + jump < W.size(); jump *= 2)
+            {
+                if (!solutionMotionValid(ctx, W[i], W[i + jump], held, res))
+                    break;
+                best = i + jump;
+            }
+            out.push_back(W[best]);
+            i = best;
+        }
+        return out;
+    }
+
+    bool RegraspRemover::keepsApproachMotions(const Eigen::VectorXd &q, const Grasp &g, const Placement &p) const
+    {
+        return !c_.ctx->problem().asksForApproachMotions() || approachMotionsFeasible(*c_.ctx, q, g, p);
+    }
+
+    bool RegraspRemover::extendForward(std::vector<PathSegment> &segs, std::size_t a)
+    {
+        const Grasp g = segs[a].grasp;
+        // W: the joints holding g through the later transfers; ends[r]: W's size at the end of transfer a + 2 (r + 1)
+        std::vector<Eigen::VectorXd> W{segs[a].waypoints.back()};
+        std::vector<std::size_t> ends;
+        for (std::size_t b = a + 2; b + 1 < segs.size() && track(segs[b], g, false, W); b += 2)
+            ends.push_back(W.size());
+        unsigned int tries = 0;
+        for (std::size_t r = ends.size(); r-- > 0 && tries < c_.params.removalQueries && !c_.stop();)
+        {
+            const std::size_t b = a + 2 * (r + 1);
+            const PathSegment &release = segs[b + 1];
+            const Eigen::VectorXd &q = W[ends[r] - 1];
+            if (!keepsApproachMotions(q, g, release.placement))
+                continue;
+            ++tries;
+            std::vector<Eigen::VectorXd> transit;
+            if (!c_.transitPath(q, release.waypoints.back(), release.placement, transit))
+                continue;
+            const std::vector<Eigen::VectorXd> carried(W.begin(), W.begin() + static_cast<long>(ends[r]));
+            PathSegment carry = transferSegment(g, joined(segs[a].waypoints, thin(carried, g)));
+            std::vector<PathSegment> out(segs.begin(), segs.begin() + static_cast<long>(a));
+            out.push_back(std::move(carry));
+            out.push_back(transitSegment(release.placement, std::move(transit)));
+            out.insert(out.end(), segs.begin() + static_cast<long>(b) + 2, segs.end());
+            segs = std::move(out);
+            return true;
+        }
+        return false;
+    }
+
+    std::size_t RegraspRemover::extendBackward(std::vector<PathSegment> &segs, std::size_t b)
+    {
+        const Grasp g = segs[b].grasp;
+        // W: the joints holding g back through the earlier transfers; starts[r]: W's size at the start of b - 2 (r + 1)
+        std::vector<Eigen::VectorXd> W{segs[b].waypoints.front()};
+        std::vector<std::size_t> starts;
+        for (std::size_t a = b; a >= 3 && track(segs[a - 2], g, true, W); a -= 2)
+            starts.push_back(W.size());
+        unsigned int tries = 0;
+        for (std::size_t r = starts.size(); r-- > 0 && tries < c_.params.removalQueries && !c_.stop();)
+        {
+            const std::size_t a = b - 2 * (r + 1);
+            const PathSegment &grasp = segs[a - 1];
+            const Eigen::VectorXd &q = W[starts[r] - 1];
+            if (!keepsApproachMotions(q, g, grasp.placement))
+                continue;
+            ++tries;
+            std::vector<Eigen::VectorXd> transit;
+            if (!c_.transitPath(grasp.waypoints.front(), q, grasp.placement, transit))
+                continue;
+            std::vector<Eigen::VectorXd> carried(W.begin(), W.begin() + static_cast<long>(starts[r]));
+            std::reverse(carried.begin(), carried.end());
+            PathSegment carry = transferSegment(g, joined(thin(carried, g), segs[b].waypoints));
+            std::vector<PathSegment> out(segs.begin(), segs.begin() + static_cast<long>(a) - 1);
+            out.push_back(transitSegment(grasp.placement, std::move(transit)));
+            out.push_back(std::move(carry));
+            out.insert(out.end(), segs.begin() + static_cast<long>(b) + 1, segs.end());
+            segs = std::move(out);
+            return a;
+        }
+        return b;
     }
 
     void RegraspRemover::removeRegrasps(std::vector<PathSegment> &segs)
     {
-        unsigned int plannedCarries = 0;
-        for (std::size_t a = 0; a < segs.size(); ++a)
+        mergeSegments(segs);
+        if (!alternates(segs))
+            return;
+        for (std::size_t a = 1; a + 2 < segs.size() && !c_.stop();)
+            if (!extendForward(segs, a))
+                a += 2;
+        for (std::size_t b = segs.size() - 2; b >= 3 && !c_.stop();)
         {
-            if (segs[a].kind != PathSegment::Kind::Transfer)
-                continue;
-            unsigned int tries = 0;
-            for (std::size_t t = segs.size() - 1; t > a + 1 && tries < 4; --t)
-            {
-                if (c_.stop())
-                    return;
-                if (segs[t].kind != PathSegment::Kind::Transit || segs[t - 1].kind != PathSegment::Kind::Transfer)
-                    continue;
-                bool reachable = false;
-                PathSegment carry, release;
-                const bool ok = shortcutTo(segs, a, t, reachable, plannedCarries, carry, release);
-                if (reachable)
-                    ++tries;
-                if (!ok)
-                    continue;
-                std::vector<PathSegment> out(segs.begin(), segs.begin() + static_cast<long>(a));
-                out.push_back(std::move(carry));
-                out.push_back(std::move(release));
-                out.insert(out.end(), segs.begin() + static_cast<long>(t) + 1, segs.end());
-                segs = std::move(out);
-                break;
-            }
+            const std::size_t moved = extendBackward(segs, b);
+            b = moved == b ? b - 2 : moved;
         }
         mergeSegments(segs);
     }

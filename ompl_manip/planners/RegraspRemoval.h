@@ -1,34 +1,63 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Internal to the planners module: "unnecessary regrasps removed" (section 3.3 of the paper).
-#include "ompl_manip/planners/NodeGeneration.h"
 #include "ompl_manip/planners/PlannerCore.h"
 
 namespace ompl_manip
 {
-    /** \brief Removes regrasps from a solution: for each transfer A (grasp g_A), tries (furthest first; at most 4
-        candidates at which g_A is reachable by IK) to carry the object with g_A directly to the placement of a later
-        release transit T and to move from there to T's end: transfer(g_A) + transit replace every segment from A to
-        T. The carry is the straight joint-space motion, and a transfer sub-query only for the first removal_queries
-        carries of a solution whose straight line is blocked; the release is a transit sub-query. */
+    /** \brief Removes regrasps from a solution (segments alternating transit, transfer, ..., transit, as
+        mergeSegments() leaves them) by carrying the object along the solution's own object trajectory with fewer
+        grasps.
+
+        Tracking: a grasp g follows the object through a transfer made with another grasp when, at each step of that
+        transfer (its motions subdivided into joint steps of at most kTrackStep), the gripper pose the object's pose
+        asks of g is reached by damped least squares from the previous joints (moveGripperTo(), no restart: the arm
+        stays on its branch), each joint moving at most CartesianLineOptions::maxJointStep, within the bounds, and
+        every motion collision-free with the object held at g. The tracked joints are then thinned (each waypoint
+        joined to the furthest later one the straight motion reaches).
+
+        Forward pass: each transfer's grasp tracks the later transfers as far as it can; the furthest reach first,
+        the release there (a transit sub-query to the configuration the solution reaches at the end of that release)
+        replaces every segment in between. Backward pass: each transfer's grasp tracks the earlier transfers
+        backwards, and a transit sub-query from the start of the release before the earliest one reached replaces
+        the segments in between (the final grasp carrying the object from an early placement: the case the forward
+        pass cannot see). At most removal_queries releases are tried per transfer and direction. When the problem
+        asks for approach motions, a new grasp or release is kept only where they are feasible
+        (approachMotionsFeasible()). */
     class RegraspRemover
     {
     public:
-        RegraspRemover(PlannerCore &core, NodeGenerator &nodes) : c_(core), nodes_(nodes)
+        explicit RegraspRemover(PlannerCore &core) : c_(core)
         {
         }
 
-        /** \brief Rewrites \e segs (then merged by mergeSegments()). */
+        /** \brief Rewrites \e segs (then merged by mergeSegments()). Bounded by the sub-query budgets and the
+            termination condition; a removal that fails leaves the segments it would have replaced as they were. */
         void removeRegrasps(std::vector<PathSegment> &segs);
 
+        /** \brief Largest joint step (rad or m, max norm) of the tracked transfer's motions between two tracking
+            steps. */
+        static constexpr double kTrackStep = 0.02;
+
+        /** \brief Tracking (see the class): grasp \e g follows the object through transfer \e s, forwards from its
+            first waypoint or (\e backward) from its last; \e W holds the joints holding \e g where the tracking
+            starts (W.back()) and gets one configuration per tracking step appended. False at the first step that
+            fails (W then holds the steps before it). */
+        bool track(const PathSegment &s, const Grasp &g, bool backward, std::vector<Eigen::VectorXd> &W) const;
+
+        /** \brief \e W (motions holding \e g, each valid) with as few waypoints as greedy furthest jumps give: from
+            each kept waypoint, the furthest later one (found by doubling the jump) the straight motion reaches. */
+        std::vector<Eigen::VectorXd> thin(const std::vector<Eigen::VectorXd> &W, const Grasp &g) const;
+
     private:
-        /** \brief The transfer holding \e segs[a]'s grasp from its start to the placement of the release segs[t],
-            and the transit from there to segs[t]'s end; false if the grasp does not reach that placement (IK) or
-            \e reachable is set and a motion fails. \e plannedCarries counts the carries given a sub-query. */
-        bool shortcutTo(const std::vector<PathSegment> &segs, std::size_t a, std::size_t t, bool &reachable,
-                        unsigned int &plannedCarries, PathSegment &carry, PathSegment &release);
+        /** \brief Forward pass from transfer \e a; true when it removed a regrasp (segs rewritten). */
+        bool extendForward(std::vector<PathSegment> &segs, std::size_t a);
+        /** \brief Backward pass from transfer \e b; returns the index of the rewritten transfer, or \e b. */
+        std::size_t extendBackward(std::vector<PathSegment> &segs, std::size_t b);
+        /** \brief The new grasp or release of \e g with joints \e q and the object at rest at \e p keeps the motions
+            the problem asks for. */
+        bool keepsApproachMotions(const Eigen::VectorXd &q, const Grasp &g, const Placement &p) const;
 
         PlannerCore &c_;
-        NodeGenerator &nodes_;
     };
 }  // namespace ompl_manip

@@ -93,8 +93,55 @@ namespace ompl_manip
         return true;
     }
 
+    bool SolutionBuilder::refineEdge(int e)
+    {
+        ManipulationEdge &E = c_.graph.edge(e);
+        if (E.kind != ManipulationEdgeKind::CGCP || E.refined)
+            return true;
+        const ResolutionScope fine(*c_.ctx, c_.params.finalResolution);
+        const ManipulationNode &na = c_.graph.node(E.a);
+        std::vector<PathSegment> pieces;
+        if (!refiner_.refine(*c_.pairSpace(na.grasp.graspClass, na.placement.region), E.cgcp, pieces))
+        {
+            if (c_.stop())
+                return false;
+            c_.graph.disableEdge(e);
+            c_.updateProgress();
+            return false;
+        }
+        mergeSegments(pieces);
+        E.segments = std::move(pieces);
+        E.regrasps = 0;
+        for (const PathSegment &s : E.segments)
+            E.regrasps += s.kind == PathSegment::Kind::Transit ? 1 : 0;
+        E.length = segmentsLength(E.segments);
+        E.refined = true;
+        E.verified = true;  // refined at the fine resolution
+        return true;
+    }
+
+    bool SolutionBuilder::costRoute(const std::vector<int> &edges)
+    {
+        bool changed = false;
+        for (int e : edges)
+        {
+            if (c_.stop())
+                return false;
+            const ManipulationEdge &E = c_.graph.edge(e);
+            if (E.kind != ManipulationEdgeKind::CGCP || E.refined)
+                continue;
+            const double geodesic = E.length;
+            if (!refineEdge(e))
+                return !c_.stop();
+            changed = changed || E.regrasps > 0 || E.length > geodesic * (1.0 + 1e-9);
+        }
+        return changed;
+    }
+
     bool SolutionBuilder::edgeSegments(int e, int &cur, std::vector<PathSegment> &segs)
     {
+        if (!refineEdge(e))
+            return false;
         ManipulationEdge &E = c_.graph.edge(e);
         if (!E.verified)
         {
@@ -131,6 +178,15 @@ namespace ompl_manip
             cur = forward ? C.b : C.a;
         }
         --k;
+        if (k == first)  // one edge: its refinement alone (cached by refineEdge())
+        {
+            int at = c_.graph.edge(edges[k]).a == cur ? c_.graph.edge(edges[k]).b : c_.graph.edge(edges[k]).a;
+            if (edgeSegments(edges[k], at, segs))
+                return true;
+            if (!c_.stop())
+                badEdge = edges[k];
+            return false;
+        }
         if (refiner_.refine(*sp, std::move(X), segs))
             return true;
         // the chain fails as a whole: disable its first edge that fails alone (or its first edge)
@@ -214,11 +270,21 @@ namespace ompl_manip
         }
         if (!c_.graph.connected(c_.startNode, c_.goalNode))
             return false;
-        for (int attempt = 0; attempt < 20 && !c_.stop(); ++attempt)
+        for (int attempt = 0; attempt < 20 && !c_.stop();)
         {
             std::vector<int> edges;
             if (!c_.graph.shortestPath(c_.startNode, c_.goalNode, edges, c_.common->regraspCost))
                 return false;
+            // each pass refines at least one more CG∩CP edge (or disables one): finitely many passes
+            if (costRoute(edges))
+            {
+                if (!c_.graph.connected(c_.startNode, c_.goalNode))
+                    return false;
+                continue;
+            }
+            if (c_.stop())
+                return false;
+            ++attempt;
             int bad = -1;
             if (buildSolution(c_.startNode, edges, path, bad))
                 return true;

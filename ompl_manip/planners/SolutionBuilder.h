@@ -10,16 +10,19 @@
 namespace ompl_manip
 {
     /** \brief The query: start and goal become graph nodes linked by transit paths to nodes at their own placements;
-        Dijkstra finds the cheapest route (joint-space length + regrasp_cost per regrasp edge); the route's
-        transit/transfer edges are re-checked (and repaired) at the fine resolution, chains of consecutive CG∩CP
-        edges are refined as one geodesic (CGCPRefiner); unnecessary regrasps are removed (RegraspRemover); each
-        segment is shortcut inside its own mode and re-checked on both grids (solutionMotionValid()). An edge that
-        cannot be refined or repaired is disabled and the search is repeated. */
+        Dijkstra finds the cheapest route, an edge costing its joint-space length plus regrasp_cost per regrasp it
+        makes. A CG∩CP edge's regrasps are known only once it is refined (CGCPRefiner): the first time it is on a
+        route it is refined, its regrasp count and length replace the geodesic's (cached with its pieces), and the
+        route is searched again, until every CG∩CP edge of the route is refined (lazy, as LazyPRM checks edges).
+        Consecutive CG∩CP edges of the route are then refined as one geodesic; the route's transit/transfer edges are
+       then re-checked (and repaired) at the fine resolution; unnecessary regrasps are removed (RegraspRemover); each
+       segment is shortcut inside its own mode and re-checked on both grids (solutionMotionValid()). An edge that cannot
+       be refined or repaired is disabled and the search is repeated. */
     class SolutionBuilder
     {
     public:
         SolutionBuilder(PlannerCore &core, NodeGenerator &nodes, GraphLinker &links)
-            : c_(core), nodes_(nodes), links_(links), refiner_(core), remover_(core, nodes)
+            : c_(core), nodes_(nodes), links_(links), refiner_(core), remover_(core)
         {
         }
 
@@ -38,10 +41,17 @@ namespace ompl_manip
         /** \brief The segments of the transit/transfer edge \e e traversed from node \e cur (re-checked and repaired
             at the fine resolution the first time); false if that fails. */
         bool edgeSegments(int e, int &cur, std::vector<PathSegment> &segs);
-        /** \brief Refines the chain of consecutive CG∩CP edges starting at \e edges[k] (all of one (class, region)
-            pair: they share nodes) as one geodesic, so that the object is carried across the nodes in between
-            without a regrasp at each; \e k is left at the chain's last edge. On failure \e badEdge is the chain's
-            first edge that fails alone (or its first edge). */
+        /** \brief Refines the CG∩CP edge \e e at the fine resolution (once): its pieces become its segments, its
+            regrasps and length theirs. False (and the edge disabled) when the refinement fails and the planner was
+            not interrupted. */
+        bool refineEdge(int e);
+        /** \brief refineEdge() for each CG∩CP edge of the route not refined yet; true when the route's cost
+            changed (a refined edge regrasps, is longer than its geodesic, or was disabled): search again. */
+        bool costRoute(const std::vector<int> &edges);
+        /** \brief The chain of consecutive CG∩CP edges starting at \e edges[k] (all of one (class, region) pair: they
+            share nodes): one edge gives its cached refinement; two or more are refined as one geodesic, so that the
+            object is carried across the nodes in between without a regrasp at each. \e k is left at the chain's
+            last edge. On failure \e badEdge is the chain's first edge that fails alone (or its first edge). */
         bool chainSegments(const std::vector<int> &edges, std::size_t &k, int &cur, std::vector<PathSegment> &segs,
                            int &badEdge);
         /** \brief Re-checks \e s at the current (fine) resolution and on the validator's grid, and repairs each

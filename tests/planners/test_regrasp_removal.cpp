@@ -1,0 +1,207 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The steps of the query (section 3.3 of the paper) on their own: the route cost of ManipulationGraph on a
+// hand-built graph, and the regrasp removal by tracking (RegraspRemover) on a hand-built path of the pick_place
+// problem whose one regrasp is unnecessary.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <memory>
+
+#include "ompl_manip/path/PathValidator.h"
+#include "ompl_manip/planners/ManipulationGraph.h"
+#include "ompl_manip/planners/PlannerCore.h"
+#include "ompl_manip/planners/PlannerUtil.h"
+#include "ompl_manip/planners/RegraspRemoval.h"
+#include "ompl_manip/planners/SubQuerySolver.h"
+#include "ompl_manip/spaces/ManipulationContext.h"
+#include "test_util.h"
+
+using namespace ompl_manip;
+
+namespace
+{
+    ManipulationNode node(ManipulationNode::Kind kind)
+    {
+        ManipulationNode n;
+        n.kind = kind;
+        n.q = Eigen::VectorXd::Zero(2);
+        n.grasp.graspClass = 0;
+        n.placement.region = 0;
+        return n;
+    }
+
+    int addEdge(ManipulationGraph &G, int a, int b, ManipulationEdgeKind kind, double length, unsigned int regrasps)
+    {
+        ManipulationEdge e;
+        e.a = a;
+        e.b = b;
+        e.kind = kind;
+        e.length = length;
+        e.regrasps = regrasps;
+        return G.addEdge(std::move(e));
+    }
+}  // namespace
+
+// S -(transit 1)- A -(CG∩CP 1)- G, and S -(transit 2)- B -(transfer 2)- G. Before A-G is refined its regrasps are
+// unknown (0) and the short route wins; once its refinement counts 3 regrasps, 2 + 3 * 5 > 4 and the route via B
+// wins at regrasp_cost 5, while at regrasp_cost 0.5 (2 + 1.5 < 4) the short one still does.
+TEST(RouteCost, RefinedRegraspsOfACGCPEdgeChangeTheRoute)
+{
+    ManipulationGraph G;
+    G.reset(1, 1);
+    const int S = G.addNode(node(ManipulationNode::Kind::Start));
+    const int A = G.addNode(node(ManipulationNode::Kind::CGCP));
+    const int B = G.addNode(node(ManipulationNode::Kind::CGCP));
+    const int T = G.addNode(node(ManipulationNode::Kind::Goal));
+    const int sa = addEdge(G, S, A, ManipulationEdgeKind::Transit, 1.0, 0);
+    const int ag = addEdge(G, A, T, ManipulationEdgeKind::CGCP, 1.0, 0);
+    const int sb = addEdge(G, S, B, ManipulationEdgeKind::Transit, 2.0, 0);
+    const int bg = addEdge(G, B, T, ManipulationEdgeKind::Transfer, 2.0, 0);
+    std::vector<int> route;
+    ASSERT_TRUE(G.shortestPath(S, T, route, 5.0));
+    EXPECT_EQ(route, (std::vector<int>{sa, ag}));
+    G.edge(ag).regrasps = 3;
+    G.edge(ag).refined = true;
+    ASSERT_TRUE(G.shortestPath(S, T, route, 5.0));
+    EXPECT_EQ(route, (std::vector<int>{sb, bg}));
+    ASSERT_TRUE(G.shortestPath(S, T, route, 0.5));
+    EXPECT_EQ(route, (std::vector<int>{sa, ag}));
+    G.disableEdge(bg);
+    ASSERT_TRUE(G.shortestPath(S, T, route, 5.0));
+    EXPECT_EQ(route, (std::vector<int>{sa, ag}));
+}
+
+class RegraspRemovalTest : public ::testing::Test
+{
+protected:
+    void SetUp() override
+    {
+        ompl_manip_test::seedOmpl(7);
+        problem_ = loadProblem(ompl_manip_test::resource("problems/pick_place.yaml"));
+        ctx_ = std::make_shared<ManipulationContext>(problem_);
+        ctx_->setResolution(core_.params.finalResolution);
+        transit_ = std::make_unique<SubQuerySolver>(ctx_);
+        transfer_ = std::make_unique<SubQuerySolver>(ctx_);
+        core_.problem = problem_;
+        core_.ctx = ctx_;
+        core_.transit = transit_.get();
+        core_.transfer = transfer_.get();
+        core_.timeCGCP = &timeCGCP_;
+        core_.timeTransit = &timeTransit_;
+        core_.timeTransfer = &timeTransfer_;
+        core_.resetRng(7);
+    }
+
+    /** Joints holding \e g with the object at \e p, by IK from \e seed. */
+    Eigen::VectorXd holding(const Grasp &g, const Placement &p, const Eigen::VectorXd &seed)
+    {
+        Eigen::VectorXd q;
+        ompl::RNG rng(3);
+        EXPECT_TRUE(ctx_->ik().solve(ctx_->graspTarget(p, g), seed, rng, ctx_->data().kinematics, q));
+        EXPECT_TRUE(ctx_->validAtRest(q, p));
+        return q;
+    }
+
+    Grasp grasp(double along, double yaw) const
+    {
+        Grasp g;
+        g.graspClass = 0;
+        g.params = Eigen::Vector2d(along, yaw);
+        return g;
+    }
+
+    /** transit at \e p or transfer holding \e g from \e a to \e b by a sub-query. */
+    PathSegment transit(const Placement &p, const Eigen::VectorXd &a, const Eigen::VectorXd &b)
+    {
+        std::vector<Eigen::VectorXd> w;
+        EXPECT_TRUE(transit_->solve(a, b, ctx_->atRest(p), w, nullptr));
+        return transitSegment(p, std::move(w));
+    }
+    PathSegment transfer(const Grasp &g, const Eigen::VectorXd &a, const Eigen::VectorXd &b)
+    {
+        std::vector<Eigen::VectorXd> w;
+        EXPECT_TRUE(transfer_->solve(a, b, ctx_->attached(g), w, nullptr));
+        return transferSegment(g, std::move(w));
+    }
+
+    ManipulationProblem::Ptr problem_;
+    ManipulationContext::Ptr ctx_;
+    std::unique_ptr<SubQuerySolver> transit_, transfer_;
+    std::atomic<double> timeCGCP_{0.0}, timeTransit_{0.0}, timeTransfer_{0.0};
+    PlannerCore core_;
+};
+
+// The object goes start -> a middle placement -> goal with a regrasp in the middle (grasp along = 0 then along =
+// 0.08, yaw 0.1) that the first grasp does not need: the removal leaves one transfer holding the first grasp, no
+// regrasp, and a path the independent validator accepts.
+TEST_F(RegraspRemovalTest, TrackingRemovesARegraspTheFirstGraspDoesNotNeed)
+{
+    const Placement P0 = problem_->start.object, P1 = problem_->goal.object;
+    Placement Pm = P0;
+    Pm.x = 0.3;
+    Pm.y = 0.15;
+    Pm.theta = 0.0;
+    const Grasp g1 = grasp(0.0, 0.0), g2 = grasp(0.08, 0.1);
+    const Eigen::VectorXd &start = problem_->start.robot, &goal = problem_->goal.robot;
+    const Eigen::VectorXd a = holding(g1, P0, start);
+    const Eigen::VectorXd b = holding(g1, Pm, a);
+    const Eigen::VectorXd c = holding(g2, Pm, b);
+    const Eigen::VectorXd d = holding(g2, P1, c);
+    ManipulationPath path;
+    path.segments = {transit(P0, start, a), transfer(g1, a, b), transit(Pm, b, c), transfer(g2, c, d),
+                     transit(P1, d, goal)};
+    ASSERT_EQ(path.numRegrasps(), 1u);
+    const PathValidationReport before = validatePath(*problem_, path);
+    ASSERT_TRUE(before.valid) << before.errors.front();
+
+    RegraspRemover remover(core_);
+    remover.removeRegrasps(path.segments);
+    EXPECT_EQ(path.numRegrasps(), 0u);
+    ASSERT_EQ(path.segments.size(), 3u);
+    EXPECT_TRUE(sameGrasp(path.segments[1].grasp, g1));
+    const PathValidationReport after = validatePath(*problem_, path);
+    EXPECT_TRUE(after.valid) << (after.errors.empty() ? "" : after.errors.front());
+}
+
+// Tracking: each configuration grasp g1 gets while following the transfer made with g2 holds the object where that
+// transfer holds it at the same step (object pose = gripper pose * gripperInObject^-1, compared with the transfer's
+// own object pose at the interpolated joints).
+TEST_F(RegraspRemovalTest, TrackedConfigurationsHoldTheObjectOnTheTransfersTrajectory)
+{
+    const Placement P0 = problem_->start.object;
+    Placement Pm = P0;
+    Pm.x = 0.3;
+    Pm.y = 0.15;
+    Pm.theta = 0.0;
+    const Grasp g1 = grasp(0.0, 0.0), g2 = grasp(0.08, 0.1);
+    const Eigen::VectorXd c = holding(g2, P0, problem_->start.robot);
+    const Eigen::VectorXd d = holding(g2, Pm, c);
+    const PathSegment carried = transferSegment(g2, {c, d});  // the straight motion (checked below)
+    ASSERT_TRUE(solutionMotionValid(*ctx_, c, d, ctx_->attached(g2), ctx_->resolution()));
+    RegraspRemover remover(core_);
+    std::vector<Eigen::VectorXd> W{holding(g1, P0, c)};
+    ASSERT_TRUE(remover.track(carried, g1, false, W));
+    const int n = static_cast<int>(std::ceil((d - c).cwiseAbs().maxCoeff() / RegraspRemover::kTrackStep));
+    ASSERT_EQ(W.size(), static_cast<std::size_t>(n) + 1);
+    const Pose in1 = problem_->gripperInObject(g1).inverse(), in2 = problem_->gripperInObject(g2).inverse();
+    for (int t = 0; t <= n; ++t)
+    {
+        const Pose expected = ctx_->gripperPose(c + (d - c) * (static_cast<double>(t) / n)) * in2;
+        const Pose got = ctx_->gripperPose(W[static_cast<std::size_t>(t)]) * in1;
+        EXPECT_LT((got.translation() - expected.translation()).norm(), 1e-7) << "step " << t;
+        EXPECT_LT((got.linear() - expected.linear()).norm(), 1e-7) << "step " << t;
+    }
+    // backwards from the end gives the same object poses in the reverse order
+    std::vector<Eigen::VectorXd> V{W.back()};
+    ASSERT_TRUE(remover.track(carried, g1, true, V));
+    ASSERT_EQ(V.size(), W.size());
+    EXPECT_LT((ctx_->gripperPose(V.back()).translation() - ctx_->gripperPose(W.front()).translation()).norm(), 1e-7);
+    // the thinned carry keeps its ends and only motions that are valid
+    const std::vector<Eigen::VectorXd> thinned = remover.thin(W, g1);
+    ASSERT_GE(thinned.size(), 2u);
+    EXPECT_LE(thinned.size(), W.size());
+    EXPECT_EQ((thinned.front() - W.front()).norm(), 0.0);
+    EXPECT_EQ((thinned.back() - W.back()).norm(), 0.0);
+    for (std::size_t k = 1; k < thinned.size(); ++k)
+        EXPECT_TRUE(solutionMotionValid(*ctx_, thinned[k - 1], thinned[k], ctx_->attached(g1), ctx_->resolution()));
+}
