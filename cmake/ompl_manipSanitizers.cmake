@@ -21,7 +21,7 @@ if(OMPL_MANIP_SANITIZE STREQUAL "address" OR OMPL_MANIP_SANITIZE STREQUAL "fuzze
   # built without ASan. Its ProjectionMatrix::ComputeRandom calls Eigen::JacobiSVD::allocate, a weak symbol that
   # our executables define too, so the dynamic linker binds the call to our instrumented copy (allocation with
   # the offset), while libompl's inlined destructor frees with plain free: ASan's "bad-free". Verified with a
-  # 10-line program (docs/architecture.md, "Sanitizers"). With this definition our copies allocate as libompl's.
+  # 10-line program (docs/architecture.md, "Reliability"). With this definition our copies allocate as libompl's.
   add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
 elseif(OMPL_MANIP_SANITIZE STREQUAL "thread")
   set(_flags -fsanitize=thread)

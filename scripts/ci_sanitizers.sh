@@ -17,9 +17,9 @@ common=(-DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -DNDEBUG" -DOM
 # Tests that run threads > 1, found by name; ctest selects them with the same expression.
 threaded='Thread|Race|Concurrent'
 
-# The planner tests (tests/planners) assert outcomes of runs limited by wall-clock time (sub-query and IK budgets,
-# solve(seconds)); 2-3 times slower under a sanitizer, on a loaded machine, some miss them. Their failures are
-# listed; only a sanitizer report in their output fails the stage, until the planner's budgets are work counts.
+# The planner tests (tests/planners) assert outcomes of runs limited by the wall-clock time of solve(seconds); 2-3
+# times slower under a sanitizer, on a loaded machine, some miss them. Their failures are listed; only a sanitizer
+# report in their output fails the stage.
 mapfile -t wallClockSuites < <(grep -hoE "^TEST(_F)?\([A-Za-z_]+" tests/planners/*.cpp | sed 's/.*(//' | sort -u)
 
 # check DIR LOG: fails on a sanitizer report in LOG, or on a failed test of DIR outside wallClockSuites.

@@ -6,8 +6,8 @@
 #   out/demo.path.json   the manipulation path (docs/path-format.md)
 # Usage: scripts/run_demo.sh [PROBLEM.yaml] [extra `ompl_manip plan` options]
 # The default problem is the paper's Cage (problems/cage/cage.yaml: a 6-DOF arm slides a bar out of a low cage with
-# many pushes and regrasps, carries it to its goal and returns home; 2-15 s of planning, seed 1: 3.6 s). Other problems:
-# problems/{mobm,robr,ur5}/*.yaml, tests/resources/problems/*.yaml (small, fast).
+# many pushes and regrasps, carries it to its goal and returns home). Other problems: problems/{mobm,robr,ur5}/*.yaml,
+# problems/suite/*/*.yaml, tests/resources/problems/*.yaml (small, fast).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 problem=${1:-problems/cage/cage.yaml}

@@ -575,7 +575,8 @@ namespace ompl_manip
         /** \brief Whether the oriented boxes around the pair's geometries (their local AABBs at their poses) are
             disjoint (separating axis test, fcl::obbDisjoint): a cheap exact rejection where the world AABBs of
             rotated shapes overlap but the shapes are apart, before FCL's GJK (a box against a cylinder costs
-            ~1 us there; MobM: 15 % of the run time was the wrist cylinder against the held frame's bars). */
+            ~1 us there, and on MobM the wrist cylinder meets the held frame's bars' boxes far more often than the
+            bars; docs/architecture.md, "Hot paths"). */
         bool orientedBoxesDisjoint(const WorldImpl &w, const DataImpl &d, const Pair &p)
         {
             const Geom &ga = w.geoms[p.a], &gb = w.geoms[p.b];

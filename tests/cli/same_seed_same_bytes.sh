@@ -2,8 +2,8 @@
 # SPDX-License-Identifier: BSD-3-Clause
 # Two `ompl_manip plan` runs with one seed that find the same path write byte-identical path files: wall-clock
 # times are written only with --timing (docs/path-format.md, "timing"), and then the files hold them.
-# While sub-queries are limited by wall-clock time a seed does not always fix the path (docs/architecture.md,
-# "Known weaknesses"): two runs that found different segments are compared on everything else.
+# A run that the time limit ends is not reproducible (docs/architecture.md, "Determinism"): two runs that found
+# different segments are compared on everything else.
 # usage: same_seed_same_bytes.sh CLI PROBLEM.yaml WORKDIR [plan options...]
 set -u
 cli="$1"; problem="$2"; work="$3"; shift 3

@@ -284,7 +284,8 @@ TEST(BodyLoader, OnlyFixedJointsAndSomeGeometry)
     EXPECT_EQ(
         errorOf([&] { loadRigidBodyUrdfString(R"(<robot name="ghost"><link name="a"/></robot>)", "ghost.urdf", ""); }),
         "ghost.urdf: body 'ghost' has no <collision> geometry");
-    // Links in a cycle (formerly an endless loop): the file, the line and a joint of the cycle.
+    // Links in a cycle (a traversal that followed the joints would never end): the file, the line and a joint of the
+    // cycle.
     const std::string cycle = resource("bad/object_cycle.urdf");
     EXPECT_EQ(
         errorOf([&] { loadRigidBodyUrdf(cycle); }),
@@ -324,7 +325,7 @@ TEST(BodyLoader, ConcurrentLoadsShareCachedMeshes)
 
 TEST(MeshLoader, ColladaWithAStrayCharacterInANumberListIsRejected)
 {
-    // Found by fuzz_mesh: "0$3" in a <p> made assimp 5.2 allocate until std::bad_alloc (12 GB in 40 s).
+    // Found by fuzz_mesh: "0$3" in a <p> makes assimp 5.2 allocate until std::bad_alloc (12 GB in 40 s).
     const std::string dae = resource("bad/stray_character.dae");
     EXPECT_EQ(errorOf([&] { loadMesh(dae); }), dae + ":21: COLLADA <p> holds '$' where only numbers belong");
     const fs::path d = tempDir();

@@ -260,7 +260,7 @@ TEST(ModelErrors, LinksThatAreNotATreeNameTheFileAndTheJoint)
         }
         return InputError("", "", "no error");
     };
-    // A cycle of links apart from the root (each has one parent), formerly an endless recursion (SIGSEGV).
+    // A cycle of links apart from the root (each has one parent; a recursive traversal would never end).
     const std::string cycle = resource("bad/robot_cycle.urdf");
     InputError e = errorOf(cycle);
     EXPECT_EQ(e.file(), cycle);
@@ -273,7 +273,7 @@ TEST(ModelErrors, LinksThatAreNotATreeNameTheFileAndTheJoint)
     EXPECT_EQ(e.file(), twoParentsCycle);
     EXPECT_EQ(e.key(), "link 'b'");
     EXPECT_EQ(e.message().rfind("has two parent joints, 'a_b' and 'd_b'", 0), 0u) << e.what();
-    // A link with two parents and no cycle (formerly "two links are named 'forearm'", without the file).
+    // A link with two parents and no cycle: named as such, with the file and the line.
     const std::string twoParents = resource("bad/two_parents.urdf");
     EXPECT_STREQ(errorOf(twoParents).what(),
                  (twoParents + ":13: link 'forearm': has two parent joints, 'elbow' and 'shortcut' (the links of a "

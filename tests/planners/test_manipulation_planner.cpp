@@ -549,8 +549,8 @@ TEST_F(PlannerTest, LazyTransitsArePlannedOnlyOnTheRoute)
               << "\n";
 }
 
-// Roadmap sub-planners: every sub-query used to fail with PRM and LazyPRM (their max_nearest_neighbors read before
-// setup() is 0, and copying it onto the query's planner left its roadmap without edges)
+// Roadmap sub-planners solve: PRM's and LazyPRM's max_nearest_neighbors reads 0 before setup(), and copying that
+// onto a query's planner would leave its roadmap without edges (SubQuerySolver copies only changed values)
 TEST_F(PlannerTest, RoadmapSubPlannersSolve)
 {
     for (const char *name : {"PRM", "LazyPRM"})
