@@ -221,6 +221,7 @@ namespace
         std::string html;
         std::string graph;
         bool timing{false};
+        bool optimize{false};
         bool quiet{false};
         bool verbose{false};
     };
@@ -344,6 +345,8 @@ namespace
             ro.seed = parseSeed(opt.seed, COMMAND_LINE, "--seed");
         ro.planner = opt.planner;
         ro.params = parseParameterOverrides(opt.params);
+        if (opt.optimize)
+            ro.params["optimize"] = "1";
         ro.pathFile =
             !opt.out.empty() ? opt.out : std::filesystem::path(opt.problemFile).stem().string() + ".path.json";
         ro.pathTiming = opt.timing;
@@ -414,6 +417,9 @@ int main(int argc, char **argv)
     planCmd->add_option("--graph", plan.graph, "also write the manipulation graph (.graphml, .dot/.gv or .png)");
     planCmd->add_flag("--timing", plan.timing,
                       "also write the run's wall-clock times into the path file (then two runs of one seed differ)");
+    planCmd->add_flag("--optimize", plan.optimize,
+                      "keep improving the solution until the time limit: fewer regrasps, then shorter (--param "
+                      "optimize=1)");
     planCmd->add_flag("--quiet,-q", plan.quiet, "no progress on stderr, only OMPL errors");
     planCmd->add_flag("--verbose,-v", plan.verbose, "OMPL informational messages too");
     planCmd->footer(EXIT_CODES_HELP);

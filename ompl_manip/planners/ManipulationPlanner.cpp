@@ -39,6 +39,7 @@ namespace ompl_manip
         declareExplorationParams();
         declareRoutingParams();
         declareBudgetParams();
+        declareImprovement();
     }
 
     ManipulationPlanner::~ManipulationPlanner() = default;
@@ -218,12 +219,16 @@ namespace ompl_manip
             b->clear();
         for (const auto &r : impl_->racers)
             r->planner()->clear();
+        impl_->bestRegrasps = -1;
+        impl_->bestLength = 0.0;
+        impl_->improvements = 0;
     }
 
     ob::PlannerStatus ManipulationPlanner::solve(const ob::PlannerTerminationCondition &ptc)
     {
         checkValidity();
-        return impl_->core.params.threads > 1 ? solveRace(ptc) : solveHere(ptc);
+        // the anytime improvement runs on the calling thread: threads races for a first solution only
+        return impl_->core.params.threads > 1 && !optimizing() ? solveRace(ptc) : solveHere(ptc);
     }
 
     void ManipulationPlanner::addQueryNodes(const Query &query)
@@ -281,6 +286,8 @@ namespace ompl_manip
             if (impl_->query.tryQuery(path))
             {
                 solved = true;
+                if (optimizing())
+                    improveSolution(ptc, path);
                 break;
             }
             if (ptc())

@@ -23,15 +23,25 @@ namespace ompl_manip
         resolution (the solution's collision-checking step, rad/m), explore_resolution (the exploration's),
         geodesic_step, use_visibility, expand_in_cgcp, remove_regrasps, link_candidates, transfer_candidates,
         transfer_components, query_nodes, adaptive_strategy, ik_seed_ratio, near_sample_ratio, near_sample_std,
-        frontier_ratio, keep_frontier_regrasps, axis_walk_ratio, subquery_budget_factor, subquery_min_time,
-        subquery_full_ratio, subquery_full_share, lazy_transits, removal_queries, threads. What each of the
-        additions to the paper does: docs/architecture.md, "The planner loop".
+        frontier_ratio, keep_frontier_regrasps, axis_walk_ratio, subquery_budget_factor, subquery_min_checks,
+        subquery_full_ratio, subquery_full_share, lazy_transits, removal_queries, threads, optimize. What each of the
+        additions to the paper does: docs/architecture.md ("The planner loop", "Exploration", "Budgets in work
+        counts").
+
+        optimize (default 0; on as well when the problem definition has an ompl::base::OptimizationObjective): after
+        the first solution, solve() keeps improving it until the termination condition (improveSolution()): fewer
+        regrasps first, then a shorter joint-space length; progress properties "best regrasps", "best length",
+        "improvements". It runs on the calling thread (threads then races for nothing). Without it the first
+        solution is returned.
 
         threads (default 1): with N > 1, solve() races this planner against N - 1 others on their own threads, each
         with its own ManipulationSetup (context, graph, RNG) of the same problem, these parameters and this
-        problem definition's start and goal; the first exact solution stops the others, and its path, statistics
-        and graph become this planner's (the next solve() continues from that graph). Which racer wins depends on
-        timing, so a seed no longer fixes the run: the default keeps one thread. */
+        problem definition's start and goal, each seeded from this planner's RNG. The winner is the racer whose exact
+        solution took the least work (collision checks), not the first in time: a racer stops once its work exceeds
+        the best solution's, and the winner's path, statistics and graph become this planner's (the next solve()
+        continues from that graph). So a seed fixes the run with threads > 1 as well (sub-planners that keep an RNG
+        of their own, e.g. RRT or KPIECE1, draw its seed from OMPL's global sequence in thread order: with them only
+        threads = 1 is reproducible; docs/architecture.md, "Determinism"). */
     class ManipulationPlanner : public ManipulationPlannerBase
     {
     public:
@@ -65,6 +75,15 @@ namespace ompl_manip
         void declareExplorationParams();
         void declareRoutingParams();
         void declareBudgetParams();
+        /** \brief The parameter optimize and the best-cost progress properties (AnytimeImprovement.cpp). */
+        void declareImprovement();
+        /** \brief Whether solve() keeps improving after the first solution: optimize, or an optimization objective
+            on the problem definition. */
+        bool optimizing() const;
+        /** \brief The anytime improvement: from the solution \e best, grows the graph and builds the cheapest new
+            route's solution, keeping it when it regrasps less (or as often, and is shorter), until \e ptc, the
+            graph cannot grow, or the objective (if any) is satisfied by a solution without regrasps. */
+        void improveSolution(const ompl::base::PlannerTerminationCondition &ptc, ManipulationPath &best);
 
         struct Impl;
         std::unique_ptr<Impl> impl_;

@@ -2,6 +2,7 @@
 #pragma once
 // Internal to the planners module: the parts of ManipulationPlanner (its shell in ManipulationPlanner.cpp, the
 // race of threads > 1 in PlannerRace.cpp).
+#include <atomic>
 #include <memory>
 #include <vector>
 
@@ -24,6 +25,12 @@ namespace ompl_manip
         SolutionBuilder query{core, nodes, links};
         /** \brief threads > 1: the other racers (created at the first racing solve(), cleared with this planner). */
         std::vector<std::unique_ptr<ManipulationSetup>> racers;
+        /** \brief optimize: the anytime improvement after the first solution (AnytimeImprovement.cpp). */
+        bool optimize{false};
+        /** \brief The best solution's regrasps (-1: none yet) and length, for the progress properties. */
+        std::atomic<int> bestRegrasps{-1};
+        std::atomic<double> bestLength{0.0};
+        std::atomic<unsigned int> improvements{0};
     };
 
     /** \brief Parameters that select a sub-planner (and so declare its "<name>." parameters): set before the

@@ -21,7 +21,8 @@
 namespace ompl_manip
 {
     /** \brief The parameters of ManipulationPlanner that its steps read, with their defaults (the planner declares
-        each one; docs/architecture.md, "The planner loop", says what each addition to the paper does). */
+        each one; docs/architecture.md, "The planner loop", "Exploration" and "Budgets in work counts", say what each
+       addition to the paper does). */
     struct ManipulationPlannerParams
     {
         unsigned int maxNtry{500};

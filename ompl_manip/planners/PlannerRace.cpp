@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// ManipulationPlanner::solve() with threads > 1: independent planners race, the first exact solution wins.
+// ManipulationPlanner::solve() with threads > 1: independent planners race, the exact solution of least work wins.
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/goals/GoalState.h>
 

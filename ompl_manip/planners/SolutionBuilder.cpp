@@ -160,69 +160,20 @@ namespace ompl_manip
         return true;
     }
 
-    bool SolutionBuilder::chainSegments(const std::vector<int> &edges, std::size_t &k, int &cur,
-                                        std::vector<PathSegment> &segs, int &badEdge)
-    {
-        const ManipulationNode &na = c_.graph.node(c_.graph.edge(edges[k]).a);
-        const CGCPSpace *sp = c_.pairSpace(na.grasp.graspClass, na.placement.region);
-        std::vector<Eigen::VectorXd> X;
-        const std::size_t first = k;
-        for (; k < edges.size() && c_.graph.edge(edges[k]).kind == ManipulationEdgeKind::CGCP; ++k)
-        {
-            const ManipulationEdge &C = c_.graph.edge(edges[k]);
-            const bool forward = C.a == cur;
-            std::vector<Eigen::VectorXd> Y = C.cgcp;
-            if (!forward)
-                std::reverse(Y.begin(), Y.end());
-            X.insert(X.end(), Y.begin() + (X.empty() ? 0 : 1), Y.end());
-            cur = forward ? C.b : C.a;
-        }
-        --k;
-        if (k == first)  // one edge: its refinement alone (cached by refineEdge())
-        {
-            int at = c_.graph.edge(edges[k]).a == cur ? c_.graph.edge(edges[k]).b : c_.graph.edge(edges[k]).a;
-            if (edgeSegments(edges[k], at, segs))
-                return true;
-            if (!c_.stop())
-                badEdge = edges[k];
-            return false;
-        }
-        if (refiner_.refine(*sp, std::move(X), segs))
-            return true;
-        // the chain fails as a whole: disable its first edge that fails alone (or its first edge)
-        badEdge = edges[first];
-        for (std::size_t c = first; c <= k && k > first; ++c)
-        {
-            std::vector<PathSegment> scratch;
-            if (!refiner_.refine(*sp, c_.graph.edge(edges[c]).cgcp, scratch))
-            {
-                badEdge = edges[c];
-                break;
-            }
-        }
-        return false;
-    }
-
     bool SolutionBuilder::buildSolution(int from, const std::vector<int> &edges, ManipulationPath &path, int &badEdge)
     {
         const ResolutionScope fine(*c_.ctx, c_.params.finalResolution);
         std::vector<PathSegment> segs;
         int cur = from;
-        for (std::size_t k = 0; k < edges.size(); ++k)
-        {
-            if (c_.graph.edge(edges[k]).kind != ManipulationEdgeKind::CGCP)
+        // each CG∩CP edge by its own refinement (the one its route cost counted); the regrasp removal below carries
+        // the object across the nodes between them where one grasp can
+        for (int e : edges)
+            if (!edgeSegments(e, cur, segs))
             {
-                if (!edgeSegments(edges[k], cur, segs))
-                {
-                    if (!c_.stop())
-                        badEdge = edges[k];
-                    return false;
-                }
-                continue;
-            }
-            if (!chainSegments(edges, k, cur, segs, badEdge))
+                if (!c_.stop())
+                    badEdge = e;
                 return false;
-        }
+            }
         mergeSegments(segs);
         if (c_.params.removeRegrasps)
         {
@@ -258,6 +209,14 @@ namespace ompl_manip
         return true;
     }
 
+    bool SolutionBuilder::tryNewRoute(ManipulationPath &path)
+    {
+        skipLastRoute_ = true;
+        const bool solved = tryQuery(path);
+        skipLastRoute_ = false;
+        return solved;
+    }
+
     bool SolutionBuilder::tryQuery(ManipulationPath &path)
     {
         for (int qn : {c_.startNode, c_.goalNode})
@@ -282,12 +241,15 @@ namespace ompl_manip
                     return false;
                 continue;
             }
-            if (c_.stop())
+            if (c_.stop() || (skipLastRoute_ && edges == lastRoute_))
                 return false;
             ++attempt;
             int bad = -1;
             if (buildSolution(c_.startNode, edges, path, bad))
+            {
+                lastRoute_ = edges;
                 return true;
+            }
             if (bad < 0)
                 return false;
             c_.graph.disableEdge(bad);

@@ -14,7 +14,7 @@ namespace ompl_manip
         makes. A CG∩CP edge's regrasps are known only once it is refined (CGCPRefiner): the first time it is on a
         route it is refined, its regrasp count and length replace the geodesic's (cached with its pieces), and the
         route is searched again, until every CG∩CP edge of the route is refined (lazy, as LazyPRM checks edges).
-        Consecutive CG∩CP edges of the route are then refined as one geodesic; the route's transit/transfer edges are
+        The route's transit/transfer edges are
        then re-checked (and repaired) at the fine resolution; unnecessary regrasps are removed (RegraspRemover); each
        segment is shortcut inside its own mode and re-checked on both grids (solutionMotionValid()). An edge that cannot
        be refined or repaired is disabled and the search is repeated. */
@@ -29,6 +29,9 @@ namespace ompl_manip
         /** \brief Attaches start and goal if they are not connected yet, then searches routes and builds the first
             one that refines into a valid path (at most 20 routes). */
         bool tryQuery(ManipulationPath &path);
+        /** \brief tryQuery() for the anytime improvement: false at once when the cheapest route is the one the last
+            solution was built on (its path would be the same). */
+        bool tryNewRoute(ManipulationPath &path);
 
     private:
         /** \brief Links the query node \e qn (start or goal) by a transit path to a new node at its own placement
@@ -38,8 +41,9 @@ namespace ompl_manip
         /** \brief Builds the manipulation path along \e edges from node \e from; false (and \e badEdge set) when an
             edge cannot be refined or repaired (\e badEdge stays -1 when the termination condition interrupted). */
         bool buildSolution(int from, const std::vector<int> &edges, ManipulationPath &path, int &badEdge);
-        /** \brief The segments of the transit/transfer edge \e e traversed from node \e cur (re-checked and repaired
-            at the fine resolution the first time); false if that fails. */
+        /** \brief The segments of edge \e e traversed from node \e cur: a transit/transfer edge's re-checked and
+            repaired at the fine resolution the first time, a CG∩CP edge's refinement (refineEdge()); false if that
+            fails. */
         bool edgeSegments(int e, int &cur, std::vector<PathSegment> &segs);
         /** \brief Refines the CG∩CP edge \e e at the fine resolution (once): its pieces become its segments, its
             regrasps and length theirs. False (and the edge disabled) when the refinement fails and the planner was
@@ -48,17 +52,15 @@ namespace ompl_manip
         /** \brief refineEdge() for each CG∩CP edge of the route not refined yet; true when the route's cost
             changed (a refined edge regrasps, is longer than its geodesic, or was disabled): search again. */
         bool costRoute(const std::vector<int> &edges);
-        /** \brief The chain of consecutive CG∩CP edges starting at \e edges[k] (all of one (class, region) pair: they
-            share nodes): one edge gives its cached refinement; two or more are refined as one geodesic, so that the
-            object is carried across the nodes in between without a regrasp at each. \e k is left at the chain's
-            last edge. On failure \e badEdge is the chain's first edge that fails alone (or its first edge). */
-        bool chainSegments(const std::vector<int> &edges, std::size_t &k, int &cur, std::vector<PathSegment> &segs,
-                           int &badEdge);
         /** \brief Re-checks \e s at the current (fine) resolution and on the validator's grid, and repairs each
             motion that fails by a sub-query between its two waypoints (the exploration checked it at a coarser step,
             so a grazing contact may have been stepped over). False if a waypoint is out of bounds or in collision,
             or a repair fails. */
         bool verifyAndRepair(PathSegment &s);
+
+        /** \brief The route of the last solution built (edge indices). */
+        std::vector<int> lastRoute_;
+        bool skipLastRoute_{false};
 
         PlannerCore &c_;
         NodeGenerator &nodes_;

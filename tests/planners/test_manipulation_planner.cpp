@@ -111,9 +111,11 @@ namespace
         {
             EXPECT_TRUE(si->isValid(simplified.getState(i))) << "state " << i;
             if (i > 0)
+            {
                 EXPECT_NE(space->classify(simplified.getState(i - 1), simplified.getState(i)),
                           ManipulationStateSpace::Motion::Other)
                     << "state " << i;
+            }
         }
     }
 }  // namespace
@@ -317,51 +319,6 @@ TEST_F(PlannerTest, PlannerDataTagsComponentsAndEdgeKinds)
         }
     }
     EXPECT_GE(transit, 2u);  // start and goal are linked by transit paths
-}
-
-// Success rate and median time over 20 seeds for each test problem (run with --gtest_also_run_disabled_tests).
-TEST_F(PlannerTest, DISABLED_Statistics)
-{
-    for (const char *name : {"pick_place", "regrasp", "infeasible"})
-    {
-        auto problem = load(name);
-        std::vector<double> times;
-        int solved = 0;
-        unsigned int regrasps = 0;
-        const int runs = std::getenv("OMPL_MANIP_RUNS") ? std::atoi(std::getenv("OMPL_MANIP_RUNS")) : 20;
-        for (int seed = 1; seed <= runs; ++seed)
-        {
-            problem->seed = static_cast<unsigned long>(seed);
-            ManipulationSetup setup(problem);
-            setup.applyParameters();
-            const RunResult r = solve(setup, problem->timeLimit);
-            times.push_back(r.seconds);
-            if (std::getenv("OMPL_MANIP_VERBOSE"))
-            {
-                const ManipulationStatistics st = setup.planner()->statistics();
-                std::printf(
-                    "  seed %d: %s %.3f s, %u nodes, %u components, %u manip paths, %u regrasps, cgcp %.2f "
-                    "transit %.2f transfer %.2f\n",
-                    seed, r.status.asString().c_str(), r.seconds, st.nodes, st.components, st.manipulationPaths,
-                    st.regrasps, st.timeCGCP, st.timeTransit, st.timeTransfer);
-            }
-            if (r.status == ob::PlannerStatus::EXACT_SOLUTION)
-            {
-                const PathValidationReport rep = validatePath(*problem, setup.manipulationPath());
-                const bool valid = rep.valid;
-                if (!valid)
-                    std::printf("  seed %d: %s\n", seed, rep.errors.front().c_str());
-                solved += valid ? 1 : 0;
-                regrasps += setup.manipulationPath().numRegrasps();
-                if (!valid)
-                    std::printf("  seed %d: solution fails validatePath\n", seed);
-            }
-        }
-        std::sort(times.begin(), times.end());
-        std::printf("%s: solved %d/%zu, median time %.3f s (limit %.1f s), max %.3f s, mean regrasps %.2f\n", name,
-                    solved, times.size(), times[times.size() / 2], problem->timeLimit, times.back(),
-                    solved ? double(regrasps) / solved : 0.0);
-    }
 }
 
 TEST(PlannerStatusString, NamesAbortWhichOmpl152Cannot)

@@ -9,6 +9,7 @@
 
 #include "ompl_manip/path/PathValidator.h"
 #include "ompl_manip/planners/ManipulationGraph.h"
+#include "ompl_manip/planners/ManipulationPlanner.h"
 #include "ompl_manip/planners/PlannerCore.h"
 #include "ompl_manip/planners/PlannerUtil.h"
 #include "ompl_manip/planners/RegraspRemoval.h"
@@ -204,4 +205,35 @@ TEST_F(RegraspRemovalTest, TrackedConfigurationsHoldTheObjectOnTheTransfersTraje
     EXPECT_EQ((thinned.back() - W.back()).norm(), 0.0);
     for (std::size_t k = 1; k < thinned.size(); ++k)
         EXPECT_TRUE(solutionMotionValid(*ctx_, thinned[k - 1], thinned[k], ctx_->attached(g1), ctx_->resolution()));
+}
+
+// optimize: the planner keeps improving after the first solution until the time limit; the solution it returns
+// regrasps no more than the first one of the same seed, is valid, and the progress properties report it.
+TEST(AnytimeImprovement, NeverReturnsWorseThanTheFirstSolutionAndReportsTheBest)
+{
+    auto problem = loadProblem(ompl_manip_test::resource("problems/regrasp.yaml"));
+    const auto run = [&](bool optimize, unsigned int &regrasps, double &length)
+    {
+        ompl_manip_test::seedOmpl(8);
+        ManipulationSetup setup(problem);
+        setup.applyParameters({{"optimize", optimize ? "1" : "0"}});
+        ASSERT_EQ(setup.solve(3.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
+        const ManipulationPath &path = setup.manipulationPath();
+        const PathValidationReport rep = validatePath(*problem, path);
+        ASSERT_TRUE(rep.valid) << rep.errors.front();
+        regrasps = path.numRegrasps();
+        length = path.length();
+        if (optimize)
+        {
+            const auto &props = setup.planner()->getPlannerProgressProperties();
+            EXPECT_EQ(props.at("best regrasps INTEGER")(), std::to_string(regrasps));
+            EXPECT_NEAR(std::stod(props.at("best length REAL")()), length, 1e-6 * length);
+        }
+    };
+    unsigned int first = 0, improved = 0;
+    double firstLength = 0.0, improvedLength = 0.0;
+    run(false, first, firstLength);
+    run(true, improved, improvedLength);
+    EXPECT_TRUE(improved < first || (improved == first && improvedLength <= firstLength + 1e-9))
+        << first << " regrasps, length " << firstLength << " -> " << improved << ", " << improvedLength;
 }
