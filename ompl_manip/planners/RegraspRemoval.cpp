@@ -161,6 +161,75 @@ namespace ompl_manip
         return b;
     }
 
+    bool RegraspRemover::replaceAround(std::vector<PathSegment> &segs, std::size_t k)
+    {
+        const ManipulationContext &ctx = *c_.ctx;
+        const Placement p = segs[k].placement;
+        const int cls = segs[k - 1].grasp.graspClass;
+        struct Candidate
+        {
+            Grasp g;
+            // joints tracked from the regrasp's placement backwards and forwards, cut at the last whole transfer
+            std::vector<Eigen::VectorXd> back, forward;
+            std::size_t nb{0}, nf{0};  // whole transfers tracked backwards and forwards
+        };
+        std::vector<Candidate> candidates;
+        for (unsigned int i = 0; i < kSampledGrasps && !c_.stop(); ++i)
+        {
+            Candidate cand;
+            cand.g = ctx.sampleGrasp(*c_.rng, cls);
+            Eigen::VectorXd q;
+            if (!ctx.ik().solve(ctx.graspTarget(p, cand.g), segs[k].waypoints.front(), *c_.rng, ctx.data().kinematics,
+                                q) ||
+                !ctx.validAtRest(q, p) || !ctx.validAttached(q, cand.g))
+                continue;
+            cand.back.assign(1, q);
+            std::size_t whole = 1;
+            // transfers k - 1, k - 3, ..., 1 (odd indices), backwards
+            for (std::size_t a = k; a >= 2 && track(segs[a - 1], cand.g, true, cand.back); a -= 2, ++cand.nb)
+                whole = cand.back.size();
+            cand.back.resize(whole);
+            cand.forward.assign(1, q);
+            whole = 1;
+            for (std::size_t b = k + 1; b + 1 < segs.size() && track(segs[b], cand.g, false, cand.forward);
+                 b += 2, ++cand.nf)
+                whole = cand.forward.size();
+            cand.forward.resize(whole);
+            if (cand.nb + cand.nf >= 2)
+                candidates.push_back(std::move(cand));
+        }
+        // the furthest reaching first (stable: ties keep the sampling order)
+        std::stable_sort(candidates.begin(), candidates.end(),
+                         [](const Candidate &x, const Candidate &y) { return x.nb + x.nf > y.nb + y.nf; });
+        unsigned int tries = 0;
+        for (Candidate &cand : candidates)
+        {
+            if (tries >= c_.params.removalQueries || c_.stop())
+                break;
+            const std::size_t before = k - 2 * cand.nb, after = k + 2 * cand.nf;  // the transits around the carry
+            const Eigen::VectorXd &first = cand.back.back(), &last = cand.forward.back();
+            const Placement &pb = segs[before].placement, &pa = segs[after].placement;
+            if (!keepsApproachMotions(first, cand.g, pb) || !keepsApproachMotions(last, cand.g, pa))
+                continue;
+            ++tries;
+            std::vector<Eigen::VectorXd> in, out;
+            if (!c_.transitPath(segs[before].waypoints.front(), first, pb, in) ||
+                !c_.transitPath(last, segs[after].waypoints.back(), pa, out))
+                continue;
+            std::vector<Eigen::VectorXd> carried =
+                thin(std::vector<Eigen::VectorXd>(cand.back.rbegin(), cand.back.rend()), cand.g);
+            carried = joined(std::move(carried), thin(cand.forward, cand.g));
+            std::vector<PathSegment> rewritten(segs.begin(), segs.begin() + static_cast<long>(before));
+            rewritten.push_back(transitSegment(pb, std::move(in)));
+            rewritten.push_back(transferSegment(cand.g, std::move(carried)));
+            rewritten.push_back(transitSegment(pa, std::move(out)));
+            rewritten.insert(rewritten.end(), segs.begin() + static_cast<long>(after) + 1, segs.end());
+            segs = std::move(rewritten);
+            return true;
+        }
+        return false;
+    }
+
     void RegraspRemover::removeRegrasps(std::vector<PathSegment> &segs)
     {
         mergeSegments(segs);
@@ -174,6 +243,9 @@ namespace ompl_manip
             const std::size_t moved = extendBackward(segs, b);
             b = moved == b ? b - 2 : moved;
         }
+        for (std::size_t k = 2; k + 2 < segs.size() && !c_.stop();)
+            if (!replaceAround(segs, k))
+                k += 2;
         mergeSegments(segs);
     }
 }  // namespace ompl_manip

@@ -21,7 +21,10 @@ namespace ompl_manip
         replaces every segment in between. Backward pass: each transfer's grasp tracks the earlier transfers
         backwards, and a transit sub-query from the start of the release before the earliest one reached replaces
         the segments in between (the final grasp carrying the object from an early placement: the case the forward
-        pass cannot see). At most removal_queries releases are tried per transfer and direction. When the problem
+        pass cannot see). Sampled pass: at each remaining regrasp, kSampledGrasps grasps of the class are sampled (IK
+        at the regrasp's placement, seeded by the release); the one whose tracking reaches furthest over the
+        transfers on both sides (at least two of them) replaces them, joined by transit sub-queries at both ends.
+        At most removal_queries releases are tried per transfer and direction. When the problem
         asks for approach motions, a new grasp or release is kept only where they are feasible
         (approachMotionsFeasible()). */
     class RegraspRemover
@@ -38,6 +41,8 @@ namespace ompl_manip
         /** \brief Largest joint step (rad or m, max norm) of the tracked transfer's motions between two tracking
             steps. */
         static constexpr double kTrackStep = 0.02;
+        /** \brief Grasps sampled at each regrasp by the sampled pass. */
+        static constexpr unsigned int kSampledGrasps = 8;
 
         /** \brief Tracking (see the class): grasp \e g follows the object through transfer \e s, forwards from its
             first waypoint or (\e backward) from its last; \e W holds the joints holding \e g where the tracking
@@ -54,6 +59,9 @@ namespace ompl_manip
         bool extendForward(std::vector<PathSegment> &segs, std::size_t a);
         /** \brief Backward pass from transfer \e b; returns the index of the rewritten transfer, or \e b. */
         std::size_t extendBackward(std::vector<PathSegment> &segs, std::size_t b);
+        /** \brief Sampled pass at the regrasp transit \e k (between transfers k - 1 and k + 1); true when it removed
+            a regrasp (segs rewritten). */
+        bool replaceAround(std::vector<PathSegment> &segs, std::size_t k);
         /** \brief The new grasp or release of \e g with joints \e q and the object at rest at \e p keeps the motions
             the problem asks for. */
         bool keepsApproachMotions(const Eigen::VectorXd &q, const Grasp &g, const Placement &p) const;
