@@ -489,8 +489,6 @@ namespace ompl_manip
             params(), "k",
             [p](int v)
             {
-                if (v < 1)
-                    throw Exception("FiniteManipulationPlanner: k must be >= 1, got " + std::to_string(v));
                 if (v != p->k)
                 {
                     p->k = v;
@@ -501,6 +499,16 @@ namespace ompl_manip
     }
 
     FiniteManipulationPlanner::~FiniteManipulationPlanner() = default;
+
+    void FiniteManipulationPlanner::setK(int k)
+    {
+        setCheckedParam(params(), "k", k);
+    }
+
+    int FiniteManipulationPlanner::getK() const
+    {
+        return impl_->k;
+    }
 
     void FiniteManipulationPlanner::setup()
     {
@@ -560,6 +568,11 @@ namespace ompl_manip
     }
 
     ob::PlannerStatus FiniteManipulationPlanner::solve(const ob::PlannerTerminationCondition &ptc)
+    {
+        return guardedSolve([this, &ptc] { return solveHere(ptc); });
+    }
+
+    ob::PlannerStatus FiniteManipulationPlanner::solveHere(const ob::PlannerTerminationCondition &ptc)
     {
         checkValidity();
         Impl &I = *impl_;

@@ -55,10 +55,18 @@ namespace ompl_manip
     {
     public:
         /** \brief \e si must be built on a ManipulationStateSpace (see ManipulationSetup or
-            createManipulationSpaceInformation()) for \e problem (null: the space's problem); throws Exception
+            createManipulationSpaceInformation()) for \e problem (null: the space's problem, so that
+            `std::make_shared<FiniteManipulationPlanner>(si)` is an ompl::base::PlannerAllocator); throws Exception
             otherwise. */
-        FiniteManipulationPlanner(const ompl::base::SpaceInformationPtr &si, ManipulationProblem::ConstPtr problem);
+        explicit FiniteManipulationPlanner(const ompl::base::SpaceInformationPtr &si,
+                                           ManipulationProblem::ConstPtr problem = nullptr);
         ~FiniteManipulationPlanner() override;
+
+        /** \brief "k": the grasps sampled per grasp class and the placements per placement region, in [1, 64];
+            a new value discards the graph. Throws Exception naming the value and the range where setParam("k")
+            returns false. */
+        void setK(int k);
+        int getK() const;
 
         ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &ptc) override;
         void clear() override;
@@ -73,6 +81,8 @@ namespace ompl_manip
         std::size_t numSampledPlacements() const;
 
     private:
+        /** \brief solve() without its guard against exceptions. */
+        ompl::base::PlannerStatus solveHere(const ompl::base::PlannerTerminationCondition &ptc);
         /** \brief The lazy search (see the class comment) until a route's solution is built (true), the finite graph
             is exhausted (\e status ABORT) or \e ptc is true. */
         bool searchRoutes(const ompl::base::PlannerTerminationCondition &ptc, ManipulationPath &path,

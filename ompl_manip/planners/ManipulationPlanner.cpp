@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
+#include <vector>
 
 #include "ompl_manip/planners/ManipulationPlannerImpl.h"
 #include "ompl_manip/planners/PlannerParams.h"
@@ -36,6 +38,8 @@ namespace ompl_manip
         transfer_->setBudget(c.transferBudget);
         c.dropRng();
         c.graph.reset(static_cast<int>(problem_->grasps.size()), static_cast<int>(problem_->placements.size()));
+        // solve() races several planners when threads > 1
+        specs_.multithreaded = true;
         declareExplorationParams();
         declareRoutingParams();
         declareBudgetParams();
@@ -43,51 +47,84 @@ namespace ompl_manip
 
     ManipulationPlanner::~ManipulationPlanner() = default;
 
+    void ManipulationPlanner::setMaxNtry(unsigned int tries)
+    {
+        setCheckedParam(params(), "max_ntry", tries);
+    }
+    unsigned int ManipulationPlanner::getMaxNtry() const
+    {
+        return impl_->core.params.maxNtry;
+    }
+    void ManipulationPlanner::setMaxNodes(unsigned int nodes)
+    {
+        setCheckedParam(params(), "max_nodes", nodes);
+    }
+    unsigned int ManipulationPlanner::getMaxNodes() const
+    {
+        return impl_->core.params.maxNodes;
+    }
+    void ManipulationPlanner::setInGnPBias(double bias)
+    {
+        setCheckedParam(params(), "in_gnp_bias", bias);
+    }
+    double ManipulationPlanner::getInGnPBias() const
+    {
+        return impl_->core.params.inGnPBias;
+    }
+    void ManipulationPlanner::setResolution(double step)
+    {
+        setCheckedParam(params(), "resolution", step);
+    }
+    double ManipulationPlanner::getResolution() const
+    {
+        return impl_->core.params.finalResolution;
+    }
+    void ManipulationPlanner::setExploreResolution(double step)
+    {
+        setCheckedParam(params(), "explore_resolution", step);
+    }
+    double ManipulationPlanner::getExploreResolution() const
+    {
+        return impl_->core.params.exploreResolution;
+    }
+    void ManipulationPlanner::setRemoveRegrasps(bool remove)
+    {
+        setCheckedParam(params(), "remove_regrasps", remove);
+    }
+    bool ManipulationPlanner::getRemoveRegrasps() const
+    {
+        return impl_->core.params.removeRegrasps;
+    }
+    void ManipulationPlanner::setThreads(unsigned int threads)
+    {
+        setCheckedParam(params(), "threads", threads);
+    }
+    unsigned int ManipulationPlanner::getThreads() const
+    {
+        return impl_->core.params.threads;
+    }
+
     void ManipulationPlanner::declareExplorationParams()
     {
         ManipulationPlannerParams *P = &impl_->core.params;
-        declarePlannerParam<unsigned int>(
-            params(), "max_ntry", [P](unsigned int v) { P->maxNtry = std::max(1u, v); }, [P] { return P->maxNtry; },
-            "1:10000");
-        declarePlannerParam<unsigned int>(
-            params(), "max_nodes", [P](unsigned int v) { P->maxNodes = std::max(3u, v); }, [P] { return P->maxNodes; },
-            "3:100000");
+        declareValueParam(params(), "max_ntry", &P->maxNtry, "1:1000000000");
+        declareValueParam(params(), "max_nodes", &P->maxNodes, "3:1000000000");
         // probabilities in [0, 1]: the strategy bias, the choices of SAME_PLACEMENT_NODES and the sample biases
-        auto declareRatio = [this](const std::string &name, double *value)
-        {
-            declarePlannerParam<double>(
-                params(), name,
-                [name, value](double v)
-                {
-                    if (!(v >= 0.0 && v <= 1.0))
-                        throw Exception(name + " must be in [0, 1], got " + std::to_string(v));
-                    *value = v;
-                },
-                [value] { return *value; }, "0.:0.05:1.");
-        };
-        declareRatio("in_gnp_bias", &P->inGnPBias);
-        declareRatio("regrasp_ratio", &P->regraspRatio);
-        declareRatio("existing_node_ratio", &P->existingNodeRatio);
-        declareRatio("ik_seed_ratio", &P->ikSeedRatio);
-        declareRatio("near_sample_ratio", &P->nearSampleRatio);
-        declareRatio("frontier_ratio", &P->frontierRatio);
-        declareRatio("axis_walk_ratio", &P->axisWalkRatio);
-        declarePlannerParam<double>(
-            params(), "near_sample_std",
-            [P](double v)
-            {
-                if (!(v > 0.0) || !std::isfinite(v))
-                    throw Exception("near_sample_std must be a positive number (m, rad), got " + std::to_string(v));
-                P->nearSampleStd = v;
-            },
-            [P] { return P->nearSampleStd; }, "0.001:0.01:1.");
+        for (const auto &ratio :
+             std::vector<std::pair<const char *, double *>>{{"in_gnp_bias", &P->inGnPBias},
+                                                            {"regrasp_ratio", &P->regraspRatio},
+                                                            {"existing_node_ratio", &P->existingNodeRatio},
+                                                            {"ik_seed_ratio", &P->ikSeedRatio},
+                                                            {"near_sample_ratio", &P->nearSampleRatio},
+                                                            {"frontier_ratio", &P->frontierRatio},
+                                                            {"axis_walk_ratio", &P->axisWalkRatio}})
+            declareValueParam(params(), ratio.first, ratio.second, "0.:0.05:1.");
+        declareValueParam(params(), "near_sample_std", &P->nearSampleStd, "0.001:0.01:1.");
         PlannerCore *c = &impl_->core;
         declarePlannerParam<double>(
             params(), "geodesic_step",
             [c](double v)
             {
-                if (!(v > 0.0))
-                    throw Exception("geodesic_step must be positive, got " + std::to_string(v));
                 c->params.geodesicStep = v;
                 for (auto &row : c->pairSpaces)
                     for (auto &s : row)
@@ -95,25 +132,14 @@ namespace ompl_manip
                             s->setDelta(v);
             },
             [P] { return P->geodesicStep; }, "0.005:0.005:1.");
-        auto declareFlag = [this](const std::string &name, bool *value)
-        {
-            declarePlannerParam<bool>(
-                params(), name, [value](bool v) { *value = v; }, [value] { return *value; }, "0,1");
-        };
-        declareFlag("use_visibility", &P->useVisibility);
-        declareFlag("expand_in_cgcp", &P->expandInCGCP);
-        declareFlag("keep_frontier_regrasps", &P->keepFrontierRegrasps);
-        declareFlag("adaptive_strategy", &P->adaptiveStrategy);
-        declareFlag("lazy_transits", &P->lazyTransits);
-        declarePlannerParam<unsigned int>(
-            params(), "threads",
-            [P](unsigned int v)
-            {
-                if (v < 1 || v > 64)
-                    throw Exception("threads must be in [1, 64], got " + std::to_string(v));
-                P->threads = v;
-            },
-            [P] { return P->threads; }, "1:64");
+        for (const auto &flag :
+             std::vector<std::pair<const char *, bool *>>{{"use_visibility", &P->useVisibility},
+                                                          {"expand_in_cgcp", &P->expandInCGCP},
+                                                          {"keep_frontier_regrasps", &P->keepFrontierRegrasps},
+                                                          {"adaptive_strategy", &P->adaptiveStrategy},
+                                                          {"lazy_transits", &P->lazyTransits}})
+            declareValueParam(params(), flag.first, flag.second, "0,1");
+        declareValueParam(params(), "threads", &P->threads, "1:64");
     }
 
     void ManipulationPlanner::declareRoutingParams()
@@ -128,30 +154,14 @@ namespace ompl_manip
                 P->finalResolution = v;
             },
             [P] { return P->finalResolution; }, "0.001:0.001:1.");
-        declarePlannerParam<double>(
-            params(), "explore_resolution",
-            [P](double v)
-            {
-                if (!(v > 0.0) || !std::isfinite(v))
-                    throw Exception("explore_resolution must be a positive number (rad/m), got " + std::to_string(v));
-                P->exploreResolution = v;
-            },
-            [P] { return P->exploreResolution; }, "0.001:0.001:1.");
-        declarePlannerParam<bool>(
-            params(), "remove_regrasps", [P](bool v) { P->removeRegrasps = v; }, [P] { return P->removeRegrasps; },
-            "0,1");
-        // counts: the value as given (0 allowed), or at least 1
-        auto declareCount = [this](const std::string &name, unsigned int *value, unsigned int least)
-        {
-            declarePlannerParam<unsigned int>(
-                params(), name, [value, least](unsigned int v) { *value = std::max(least, v); },
-                [value] { return *value; }, std::to_string(least) + ":1000");
-        };
-        declareCount("removal_queries", &P->removalQueries, 0);
-        declareCount("link_candidates", &P->linkCandidates, 1);
-        declareCount("transfer_candidates", &P->transferCandidates, 1);
-        declareCount("transfer_components", &P->transferComponents, 0);
-        declareCount("query_nodes", &P->queryNodes, 1);
+        declareValueParam(params(), "explore_resolution", &P->exploreResolution, "0.001:0.001:1.");
+        declareValueParam(params(), "remove_regrasps", &P->removeRegrasps, "0,1");
+        // counts: 0 allowed for removal_queries and transfer_components (none / every component)
+        declareValueParam(params(), "removal_queries", &P->removalQueries, "0:1000");
+        declareValueParam(params(), "link_candidates", &P->linkCandidates, "1:1000");
+        declareValueParam(params(), "transfer_candidates", &P->transferCandidates, "1:1000");
+        declareValueParam(params(), "transfer_components", &P->transferComponents, "0:1000");
+        declareValueParam(params(), "query_nodes", &P->queryNodes, "1:1000");
     }
 
     void ManipulationPlanner::declareBudgetParams()
@@ -222,8 +232,12 @@ namespace ompl_manip
 
     ob::PlannerStatus ManipulationPlanner::solve(const ob::PlannerTerminationCondition &ptc)
     {
-        checkValidity();
-        return impl_->core.params.threads > 1 ? solveRace(ptc) : solveHere(ptc);
+        return guardedSolve(
+            [this, &ptc]
+            {
+                checkValidity();
+                return impl_->core.params.threads > 1 ? solveRace(ptc) : solveHere(ptc);
+            });
     }
 
     void ManipulationPlanner::addQueryNodes(const Query &query)

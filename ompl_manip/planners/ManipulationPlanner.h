@@ -36,10 +36,38 @@ namespace ompl_manip
     {
     public:
         /** \brief \e si must be built on a ManipulationStateSpace (see ManipulationSetup or
-            createManipulationSpaceInformation()) for \e problem (null: the space's problem); throws Exception
+            createManipulationSpaceInformation()) for \e problem (null: the space's problem, so that
+            `std::make_shared<ManipulationPlanner>(si)` is an ompl::base::PlannerAllocator); throws Exception
             otherwise. */
-        ManipulationPlanner(const ompl::base::SpaceInformationPtr &si, ManipulationProblem::ConstPtr problem);
+        explicit ManipulationPlanner(const ompl::base::SpaceInformationPtr &si,
+                                     ManipulationProblem::ConstPtr problem = nullptr);
         ~ManipulationPlanner() override;
+
+        /** \brief Typed setters and getters of the main parameters (those of ManipulationPlannerBase too). Each
+            setter checks its value as setParam() does, but throws Exception naming the parameter, the value and its
+            range where setParam() returns false. */
+        /** \brief "max_ntry": MAX_NTRY, the expansion tries that may fail in a row before solve() returns ABORT,
+            in [1, 1e9]. */
+        void setMaxNtry(unsigned int tries);
+        unsigned int getMaxNtry() const;
+        /** \brief "max_nodes": the most nodes of the manipulation graph, in [3, 1e9]. */
+        void setMaxNodes(unsigned int nodes);
+        unsigned int getMaxNodes() const;
+        /** \brief "in_gnp_bias": the probability of the expansion strategy that grows a new placement, in [0, 1]. */
+        void setInGnPBias(double bias);
+        double getInGnPBias() const;
+        /** \brief "resolution": the collision-checking step of the solution (rad, m), in [0.001, 1]. */
+        void setResolution(double step);
+        double getResolution() const;
+        /** \brief "explore_resolution": the collision-checking step of the exploration (rad, m), in [0.001, 1]. */
+        void setExploreResolution(double step);
+        double getExploreResolution() const;
+        /** \brief "remove_regrasps": whether the solution's unneeded regrasps are removed. */
+        void setRemoveRegrasps(bool remove);
+        bool getRemoveRegrasps() const;
+        /** \brief "threads": planners raced by solve() (see the class comment), in [1, 64]. */
+        void setThreads(unsigned int threads);
+        unsigned int getThreads() const;
 
         ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &ptc) override;
         void clear() override;

@@ -50,6 +50,7 @@ namespace ompl_manip
         // the validator's samples, which fall between ours, rarely find grazing contacts we stepped over
         context_->setResolution(0.001);
 
+        specs_.recognizedGoal = ob::GOAL_STATE;
         specs_.approximateSolutions = false;
         specs_.multithreaded = false;
         specs_.optimizingPaths = false;
@@ -62,20 +63,10 @@ namespace ompl_manip
                 transit_->setWorkLimit(v);
                 transfer_->setWorkLimit(v);
             },
-            [this] { return transit_->workLimit(); }, "1000.:1000.:10000000.");
-        declarePlannerParam<unsigned int>(
-            params(), "shortcut_steps", [this](unsigned int v) { common_.shortcutSteps = v; },
-            [this] { return common_.shortcutSteps; }, "0:10000");
-        declareNonNegativeParam(params(), "regrasp_cost", &common_.regraspCost, "0.:0.5:100.", name + ": ");
-        declarePlannerParam<unsigned int>(
-            params(), "ik_retries",
-            [this, name](unsigned int v)
-            {
-                if (v < 1)
-                    throw Exception(name + ": ik_retries must be >= 1, got " + std::to_string(v));
-                common_.ikRetries = v;
-            },
-            [this] { return common_.ikRetries; }, "1:1000");
+            [this] { return transit_->workLimit(); }, "1.:1000.:10000000.");
+        declareValueParam(params(), "shortcut_steps", &common_.shortcutSteps, "0:10000");
+        declareValueParam(params(), "regrasp_cost", &common_.regraspCost, "0.:0.5:100.");
+        declareValueParam(params(), "ik_retries", &common_.ikRetries, "1:1000");
         transit_->declarePlannerParameter(*this, "transit_planner");
         transfer_->declarePlannerParameter(*this, "transfer_planner");
 
@@ -87,6 +78,55 @@ namespace ompl_manip
     }
 
     ManipulationPlannerBase::~ManipulationPlannerBase() = default;
+
+    void ManipulationPlannerBase::setSubqueryChecks(double checks)
+    {
+        setCheckedParam(params(), "subquery_checks", checks);
+    }
+    double ManipulationPlannerBase::getSubqueryChecks() const
+    {
+        return transit_->workLimit();
+    }
+    void ManipulationPlannerBase::setShortcutSteps(unsigned int steps)
+    {
+        setCheckedParam(params(), "shortcut_steps", steps);
+    }
+    unsigned int ManipulationPlannerBase::getShortcutSteps() const
+    {
+        return common_.shortcutSteps;
+    }
+    void ManipulationPlannerBase::setIkRetries(unsigned int retries)
+    {
+        setCheckedParam(params(), "ik_retries", retries);
+    }
+    unsigned int ManipulationPlannerBase::getIkRetries() const
+    {
+        return common_.ikRetries;
+    }
+    void ManipulationPlannerBase::setRegraspCost(double cost)
+    {
+        setCheckedParam(params(), "regrasp_cost", cost);
+    }
+    double ManipulationPlannerBase::getRegraspCost() const
+    {
+        return common_.regraspCost;
+    }
+    void ManipulationPlannerBase::setTransitPlanner(const std::string &name)
+    {
+        setCheckedParam(params(), "transit_planner", name);
+    }
+    const std::string &ManipulationPlannerBase::getTransitPlanner() const
+    {
+        return transit_->plannerName();
+    }
+    void ManipulationPlannerBase::setTransferPlanner(const std::string &name)
+    {
+        setCheckedParam(params(), "transfer_planner", name);
+    }
+    const std::string &ManipulationPlannerBase::getTransferPlanner() const
+    {
+        return transfer_->plannerName();
+    }
 
     ManipulationStatistics ManipulationPlannerBase::statistics() const
     {
@@ -102,20 +142,40 @@ namespace ompl_manip
         stats_ = ManipulationStatistics();
     }
 
+    ob::PlannerStatus ManipulationPlannerBase::guardedSolve(const std::function<ob::PlannerStatus()> &body)
+    {
+        try
+        {
+            return body();
+        }
+        catch (const std::exception &e)
+        {
+            OMPL_ERROR("%s: planning stopped by an error: %s", getName().c_str(), e.what());
+        }
+        catch (...)
+        {
+            OMPL_ERROR("%s: planning stopped by an exception of an unknown type", getName().c_str());
+        }
+        return ob::PlannerStatus::CRASH;
+    }
+
     ob::PlannerStatus ManipulationPlannerBase::decodeQuery(Query &query) const
     {
         auto decode = [this](const ob::State *s, Eigen::VectorXd &q, Placement &p)
         {
-            if (!si_->isValid(s))
-                return false;
+            // a NaN or infinite coordinate is no configuration (the collision checks refuse it)
             q = space_->joints(s);
+            if (!q.allFinite() || !space_->objectPose(s).matrix().allFinite() || !si_->isValid(s))
+                return false;
             return context_->findPlacement(space_->objectPose(s), p);
         };
         const ob::State *start = pdef_->getStartStateCount() > 0 ? pdef_->getStartState(0) : nullptr;
         if (start == nullptr || !decode(start, query.startQ, query.startP))
         {
-            OMPL_ERROR("%s: start state is not valid (collision, bounds, or the object not at rest at a placement)",
-                       getName().c_str());
+            OMPL_ERROR(
+                "%s: start state is not valid (not finite, collision, bounds, or the object not at rest at a "
+                "placement)",
+                getName().c_str());
             return ob::PlannerStatus::INVALID_START;
         }
         const auto *goalState = dynamic_cast<const ob::GoalState *>(pdef_->getGoal().get());
@@ -126,8 +186,9 @@ namespace ompl_manip
         }
         if (!decode(goalState->getState(), query.goalQ, query.goalP))
         {
-            OMPL_ERROR("%s: goal state is not valid (collision, bounds, or the object not at rest at a placement)",
-                       getName().c_str());
+            OMPL_ERROR(
+                "%s: goal state is not valid (not finite, collision, bounds, or the object not at rest at a placement)",
+                getName().c_str());
             return ob::PlannerStatus::INVALID_GOAL;
         }
         return ob::PlannerStatus::UNKNOWN;

@@ -5,6 +5,7 @@
 #include <ompl/util/Time.h>
 
 #include <atomic>
+#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -83,6 +84,31 @@ namespace ompl_manip
             return problem_;
         }
 
+        /** \brief Typed setters and getters of the common parameters, as OMPL planners have them. Each setter
+            checks its value as setParam() does (the range params() lists), but throws Exception naming the
+            parameter, the value and its range where setParam() returns false. */
+        /** \brief "subquery_checks": the most collision checks one transit or transfer planner sub-query may do,
+            in [1, 1e7]. */
+        void setSubqueryChecks(double checks);
+        double getSubqueryChecks() const;
+        /** \brief "shortcut_steps": shortcut attempts per solution segment (0: none), in [0, 10000]. */
+        void setShortcutSteps(unsigned int steps);
+        unsigned int getShortcutSteps() const;
+        /** \brief "ik_retries": IK seeds tried for one node, in [1, 1000]. */
+        void setIkRetries(unsigned int retries);
+        unsigned int getIkRetries() const;
+        /** \brief "regrasp_cost": the joint-space length (rad, m) one regrasp costs in the route search, in [0, 100].
+         */
+        void setRegraspCost(double cost);
+        double getRegraspCost() const;
+        /** \brief "transit_planner" / "transfer_planner": the OMPL geometric planner of the transit / transfer
+            sub-queries, by name (one of geometricPlannerNames()); its parameters become "transit_planner.NAME" /
+            "transfer_planner.NAME". */
+        void setTransitPlanner(const std::string &name);
+        const std::string &getTransitPlanner() const;
+        void setTransferPlanner(const std::string &name);
+        const std::string &getTransferPlanner() const;
+
         /** \brief For ompl::tools::Benchmark::setPostRunEvent: fills "nodes INTEGER", "components INTEGER",
             "manipulation paths INTEGER", "regrasps INTEGER", "time cgcp REAL", "time transit REAL",
             "time transfer REAL", "path segments INTEGER", "approach motions INTEGER" from the planner's statistics()
@@ -147,6 +173,12 @@ namespace ompl_manip
             edges from one vertex to another (PlannerData holds one), the planned one, then the cheapest. */
         void exportPlannerData(ompl::base::PlannerData &data, const std::vector<DataVertex> &vertices,
                                const std::vector<DataEdge> &edges) const;
+
+        /** \brief Runs \e body (the work of a solve()) and returns its status, or, if it throws (a sub-planner, IK, the
+            collision check of a NaN configuration, checkValidity()), PlannerStatus::CRASH with an OMPL_ERROR giving
+            the exception's message: solve() never throws past the Planner API. The planner stays usable: clear()
+            then solve() plans afresh. */
+        ompl::base::PlannerStatus guardedSolve(const std::function<ompl::base::PlannerStatus()> &body);
 
         /** \brief Forgets the solution, the counters and the statistics (clear()). */
         void resetBase();

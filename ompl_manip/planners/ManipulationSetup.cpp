@@ -7,6 +7,7 @@
 
 #include "ompl_manip/planners/ManipulationPlanner.h"
 #include "ompl_manip/planners/ManipulationPlannerImpl.h"
+#include "ompl_manip/planners/PlannerParams.h"
 #include "ompl_manip/spaces/ManipulationStateSpace.h"
 #include "ompl_manip/util/Exception.h"
 
@@ -76,17 +77,28 @@ namespace ompl_manip
                     known += (known.empty() ? "" : ", ") + n;
                 blame(kv.first, "unknown planner parameter '" + kv.first + "' (known: " + known + ")");
             }
+            // the planner's own parameters say why they refuse a value (the value and the range); OMPL's
+            // sub-planner parameters return false or throw for a value that does not parse
             bool ok = false;
+            std::string why;
             try
             {
                 ok = ps.setParam(kv.first, kv.second);
+                const auto *checked = dynamic_cast<const CheckedParamBase *>(ps.getParam(kv.first).get());
+                if (checked != nullptr)
+                    why = checked->error();
             }
             catch (const std::exception &e)
             {
-                blame(kv.first, "bad value '" + kv.second + "': " + e.what());
+                why = e.what();
             }
             if (!ok)
-                blame(kv.first, "bad value '" + kv.second + "' for planner parameter '" + kv.first + "'");
+            {
+                const std::string range = ps.getParam(kv.first)->getRangeSuggestion();
+                blame(kv.first, "bad value '" + kv.second + "'" +
+                                    (why.empty() ? " for planner parameter '" + kv.first + "'" : ": " + why) +
+                                    (why.empty() && !range.empty() ? " (range " + range + ")" : ""));
+            }
         }
     }
 
@@ -102,6 +114,8 @@ namespace ompl_manip
 
     const ManipulationPath &ManipulationSetup::manipulationPath() const
     {
-        return planner_->manipulationPath();
+        static const ManipulationPath none;
+        const auto *current = dynamic_cast<const ManipulationPlannerBase *>(ss_->getPlanner().get());
+        return current != nullptr ? current->manipulationPath() : none;
     }
 }  // namespace ompl_manip

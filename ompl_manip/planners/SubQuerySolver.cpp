@@ -32,7 +32,10 @@
 #include <atomic>
 #include <cmath>
 #include <limits>
+#include <mutex>
+#include <utility>
 
+#include "ompl_manip/planners/PlannerParams.h"
 #include "ompl_manip/util/Exception.h"
 
 namespace ob = ompl::base;
@@ -40,61 +43,102 @@ namespace og = ompl::geometric;
 
 namespace ompl_manip
 {
-    const std::vector<std::string> &geometricPlannerNames()
+    namespace
     {
-        static const std::vector<std::string> names{"RRTConnect", "RRT",      "RRTstar", "LazyRRT",  "TRRT",
-                                                    "BiTRRT",     "PRM",      "PRMstar", "LazyPRM",  "LazyPRMstar",
-                                                    "SPARS",      "SPARStwo", "KPIECE1", "BKPIECE1", "LBKPIECE1",
-                                                    "EST",        "BiEST",    "SBL",     "STRIDE",   "PDST"};
+        template <typename P>
+        ob::PlannerAllocator allocatorOf()
+        {
+            return [](const ob::SpaceInformationPtr &si) { return std::make_shared<P>(si); };
+        }
+
+        /** The planners allocateGeometricPlanner() knows: OMPL's, then the registered ones, in that order. */
+        struct PlannerRegistry
+        {
+            std::mutex mutex;
+            std::vector<std::pair<std::string, ob::PlannerAllocator>> planners{
+                {"RRTConnect", allocatorOf<og::RRTConnect>()},
+                {"RRT", allocatorOf<og::RRT>()},
+                {"RRTstar", allocatorOf<og::RRTstar>()},
+                {"LazyRRT", allocatorOf<og::LazyRRT>()},
+                {"TRRT", allocatorOf<og::TRRT>()},
+                {"BiTRRT", allocatorOf<og::BiTRRT>()},
+                {"PRM", allocatorOf<og::PRM>()},
+                {"PRMstar", allocatorOf<og::PRMstar>()},
+                {"LazyPRM", allocatorOf<og::LazyPRM>()},
+                {"LazyPRMstar", allocatorOf<og::LazyPRMstar>()},
+                {"SPARS", allocatorOf<og::SPARS>()},
+                {"SPARStwo", allocatorOf<og::SPARStwo>()},
+                {"KPIECE1", allocatorOf<og::KPIECE1>()},
+                {"BKPIECE1", allocatorOf<og::BKPIECE1>()},
+                {"LBKPIECE1", allocatorOf<og::LBKPIECE1>()},
+                {"EST", allocatorOf<og::EST>()},
+                {"BiEST", allocatorOf<og::BiEST>()},
+                {"SBL", allocatorOf<og::SBL>()},
+                {"STRIDE", allocatorOf<og::STRIDE>()},
+                {"PDST", allocatorOf<og::PDST>()}};
+            const std::size_t builtins{planners.size()};
+        };
+
+        PlannerRegistry &plannerRegistry()
+        {
+            static PlannerRegistry registry;
+            return registry;
+        }
+
+        /** The names of geometricPlannerNames() separated by \e separator ("," : OMPL's range suggestion of an
+            enum). */
+        std::string joinedPlannerNames(const std::string &separator)
+        {
+            std::string known;
+            for (const std::string &n : geometricPlannerNames())
+                known += (known.empty() ? "" : separator) + n;
+            return known;
+        }
+    }  // namespace
+
+    std::vector<std::string> geometricPlannerNames()
+    {
+        PlannerRegistry &r = plannerRegistry();
+        std::lock_guard<std::mutex> lock(r.mutex);
+        std::vector<std::string> names;
+        for (const auto &p : r.planners)
+            names.push_back(p.first);
         return names;
+    }
+
+    void registerGeometricPlanner(const std::string &name, const ob::PlannerAllocator &allocator)
+    {
+        if (name.empty() || !allocator)
+            throw Exception("registerGeometricPlanner: a planner needs a name and an allocator");
+        PlannerRegistry &r = plannerRegistry();
+        std::lock_guard<std::mutex> lock(r.mutex);
+        for (std::size_t i = 0; i < r.planners.size(); ++i)
+            if (r.planners[i].first == name)
+            {
+                if (i < r.builtins)
+                    throw Exception("registerGeometricPlanner: '" + name + "' is one of OMPL's planners");
+                r.planners[i].second = allocator;
+                return;
+            }
+        r.planners.emplace_back(name, allocator);
     }
 
     ob::PlannerPtr allocateGeometricPlanner(const std::string &name, const ob::SpaceInformationPtr &si)
     {
-        if (name == "RRTConnect")
-            return std::make_shared<og::RRTConnect>(si);
-        if (name == "RRT")
-            return std::make_shared<og::RRT>(si);
-        if (name == "RRTstar")
-            return std::make_shared<og::RRTstar>(si);
-        if (name == "LazyRRT")
-            return std::make_shared<og::LazyRRT>(si);
-        if (name == "TRRT")
-            return std::make_shared<og::TRRT>(si);
-        if (name == "BiTRRT")
-            return std::make_shared<og::BiTRRT>(si);
-        if (name == "PRM")
-            return std::make_shared<og::PRM>(si);
-        if (name == "PRMstar")
-            return std::make_shared<og::PRMstar>(si);
-        if (name == "LazyPRM")
-            return std::make_shared<og::LazyPRM>(si);
-        if (name == "LazyPRMstar")
-            return std::make_shared<og::LazyPRMstar>(si);
-        if (name == "SPARS")
-            return std::make_shared<og::SPARS>(si);
-        if (name == "SPARStwo")
-            return std::make_shared<og::SPARStwo>(si);
-        if (name == "KPIECE1")
-            return std::make_shared<og::KPIECE1>(si);
-        if (name == "BKPIECE1")
-            return std::make_shared<og::BKPIECE1>(si);
-        if (name == "LBKPIECE1")
-            return std::make_shared<og::LBKPIECE1>(si);
-        if (name == "EST")
-            return std::make_shared<og::EST>(si);
-        if (name == "BiEST")
-            return std::make_shared<og::BiEST>(si);
-        if (name == "SBL")
-            return std::make_shared<og::SBL>(si);
-        if (name == "STRIDE")
-            return std::make_shared<og::STRIDE>(si);
-        if (name == "PDST")
-            return std::make_shared<og::PDST>(si);
-        std::string known;
-        for (const std::string &n : geometricPlannerNames())
-            known += (known.empty() ? "" : ", ") + n;
-        throw Exception("unknown planner '" + name + "' (expected one of: " + known + ")");
+        ob::PlannerAllocator allocator;
+        {
+            PlannerRegistry &r = plannerRegistry();
+            std::lock_guard<std::mutex> lock(r.mutex);
+            for (const auto &p : r.planners)
+                if (p.first == name)
+                    allocator = p.second;
+        }
+        if (!allocator)
+            throw Exception("unknown planner '" + name + "' (expected one of: " + joinedPlannerNames(", ") + ")");
+        ob::PlannerPtr planner = allocator(si);
+        if (planner == nullptr)
+            throw Exception("the allocator of planner '" + name + "' returned no planner");
+        return planner;
     }
 
     namespace
@@ -211,14 +255,21 @@ namespace ompl_manip
     void SubQuerySolver::declarePlannerParameter(ob::Planner &owner, const std::string &name)
     {
         ob::ParamSet &ps = owner.params();
-        ps.declareParam<std::string>(
-            name,
+        declarePlannerParam<std::string>(
+            ps, name,
             [this, &ps, name](const std::string &v)
             {
-                setPlannerName(v);
+                try
+                {
+                    setPlannerName(v);
+                }
+                catch (const Exception &e)
+                {
+                    throw Exception(name + ": " + e.what());
+                }
                 ps.include(prototype()->params(), name);
             },
-            [this] { return plannerName_; });
+            [this] { return plannerName_; }, joinedPlannerNames(","));
         ps.include(prototype()->params(), name);
     }
 

@@ -17,13 +17,22 @@
 
 namespace ompl_manip
 {
-    /** \brief Allocates an OMPL geometric planner by name on \e si: RRTConnect, RRT, RRTstar, LazyRRT, TRRT, BiTRRT,
-        PRM, PRMstar, LazyPRM, LazyPRMstar, SPARS, SPARStwo, KPIECE1, BKPIECE1, LBKPIECE1, EST, BiEST, SBL, STRIDE,
-        PDST. Throws Exception listing the known names otherwise. */
+    /** \brief Allocates a geometric planner by name on \e si: one of OMPL's (RRTConnect, RRT, RRTstar, LazyRRT, TRRT,
+        BiTRRT, PRM, PRMstar, LazyPRM, LazyPRMstar, SPARS, SPARStwo, KPIECE1, BKPIECE1, LBKPIECE1, EST, BiEST, SBL,
+        STRIDE, PDST) or one given to registerGeometricPlanner(). Throws Exception listing the known names
+        otherwise. */
     ompl::base::PlannerPtr allocateGeometricPlanner(const std::string &name, const ompl::base::SpaceInformationPtr &si);
 
-    /** \brief Names accepted by allocateGeometricPlanner(). */
-    const std::vector<std::string> &geometricPlannerNames();
+    /** \brief Names accepted by allocateGeometricPlanner(): OMPL's planners, then the registered ones. */
+    std::vector<std::string> geometricPlannerNames();
+
+    /** \brief Makes "transit_planner" / "transfer_planner" (and allocateGeometricPlanner()) accept \e name, a planner
+        of the caller's made by \e allocator on the sub-queries' joint-space SpaceInformation (a RealVectorStateSpace
+        of the group's joints, with a validity checker and a motion validator that count the collision checks).
+        A second registration of \e name replaces the first; OMPL's names cannot be replaced (Exception). Register
+        before the planners that select it are made: their parameter's range suggestion lists the names known then.
+        Thread-safe. */
+    void registerGeometricPlanner(const std::string &name, const ompl::base::PlannerAllocator &allocator);
 
     /** \brief Adaptive work budget of planner sub-queries (ManipulationPlanner gives its transit solver one and its
         transfer solver another). Work is counted in collision checks (CollisionData::checks: configurations checked

@@ -77,7 +77,7 @@ ompl_manip_cli_test(params_lists_defaults_and_overrides CODE 0
   REGEX "^planner parameters of ManipulationPlanner for 'pick_place'" "^  lazy_transits = 1  \\[0,1\\]$"
         "^  removal_queries = 4  \\[0:1000\\]$" "^  max_nodes = 77  " "^  transit_planner = RRTConnect"
   ARGS params ${_problems}/pick_place.yaml --param max_nodes=77)
-ompl_manip_cli_test(params_bad_value CODE 2 REGEX "^error: .*regrasp_cost must be finite and >= 0"
+ompl_manip_cli_test(params_bad_value CODE 2 REGEX "^error: command line: --param regrasp_cost: bad value '-1': regrasp_cost: -1 is out of range: expected a real number in \\[0, 100\\]$"
   ARGS params ${_problems}/pick_place.yaml --param regrasp_cost=-1)
 
 # A seed fixes the run under load (two busy loops on both cores), with one thread and with threads=2: every budget

@@ -208,22 +208,28 @@ TEST_F(FinitePlannerTest, BadParametersRefused)
 {
     FiniteSetup fs("pick_place", 4);
     ob::ParamSet &ps = fs.planner->params();
+    // refused by setParam() returning false (OMPL's convention), the value unchanged
+    for (const char *bad : {"0", "-3", "four", "2.5", "65", "1e30", "10abc"})
+        EXPECT_FALSE(ps.setParam("k", bad)) << bad;
+    EXPECT_EQ(ps.getParam("k")->getValue(), "4");
+    EXPECT_FALSE(ps.setParam("ik_retries", "0"));
+    EXPECT_EQ(ps.getParam("ik_retries")->getValue(), "10");
+    EXPECT_FALSE(ps.setParam("subquery_checks", "0"));
+    EXPECT_FALSE(ps.setParam("regrasp_cost", "-1"));
+    EXPECT_EQ(ps.getParam("regrasp_cost")->getValue(), "5");
+    EXPECT_FALSE(ps.setParam("transit_planner", "NoSuchPlanner"));
+    EXPECT_EQ(ps.getParam("transit_planner")->getValue(), "RRTConnect");
+    // the typed setter refuses the same values, by an Exception naming the value and the range
     try
     {
-        ps.setParam("k", "0");
+        fs.planner->setK(0);
         FAIL() << "k = 0 accepted";
     }
     catch (const Exception &e)
     {
-        EXPECT_STREQ(e.what(), "FiniteManipulationPlanner: k must be >= 1, got 0");
+        EXPECT_STREQ(e.what(), "k: 0 is out of range: expected an integer in [1, 64]");
     }
-    EXPECT_THROW(ps.setParam("k", "-3"), Exception);
-    EXPECT_FALSE(ps.setParam("k", "four"));
-    EXPECT_EQ(ps.getParam("k")->getValue(), "4");
-    EXPECT_THROW(ps.setParam("ik_retries", "0"), Exception);
-    EXPECT_THROW(ps.setParam("subquery_checks", "0"), Exception);
-    EXPECT_THROW(ps.setParam("regrasp_cost", "-1"), Exception);
-    EXPECT_THROW(ps.setParam("transit_planner", "NoSuchPlanner"), Exception);
+    EXPECT_EQ(fs.planner->getK(), 4);
     EXPECT_TRUE(ps.setParam("k", "16"));
     EXPECT_EQ(ps.getParam("k")->getValue(), "16");
     EXPECT_TRUE(ps.setParam("transfer_planner", "PRM"));

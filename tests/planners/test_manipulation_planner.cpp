@@ -418,44 +418,27 @@ TEST_F(PlannerTest, RoutingParametersAreCheckedAndDeclared)
           "subquery_budget_factor", "subquery_min_checks", "subquery_full_ratio", "subquery_full_share", "threads",
           "lazy_transits", "removal_queries"})
         EXPECT_TRUE(ps.hasParam(name)) << name;
-    EXPECT_THROW(ps.setParam("explore_resolution", "0"), Exception);
-    EXPECT_THROW(ps.setParam("axis_walk_ratio", "-0.5"), Exception);
-    EXPECT_THROW(ps.setParam("subquery_budget_factor", "-1"), Exception);
-    EXPECT_THROW(ps.setParam("subquery_min_checks", "0"), Exception);
-    EXPECT_THROW(ps.setParam("subquery_full_ratio", "2"), Exception);
-    EXPECT_THROW(ps.setParam("subquery_full_share", "-1"), Exception);
+    // out-of-range values are refused by setParam() returning false (OMPL's convention), the value unchanged
+    const auto refused = [&](const std::string &name, const std::string &value)
+    {
+        const std::string before = ps.getParam(name)->getValue();
+        const bool set = ps.setParam(name, value);
+        EXPECT_EQ(ps.getParam(name)->getValue(), before) << name << " = " << value;
+        return !set;
+    };
+    EXPECT_TRUE(refused("explore_resolution", "0"));
+    EXPECT_TRUE(refused("axis_walk_ratio", "-0.5"));
+    EXPECT_TRUE(refused("subquery_budget_factor", "-1"));
+    EXPECT_TRUE(refused("subquery_min_checks", "0"));
+    EXPECT_TRUE(refused("subquery_full_ratio", "2"));
+    EXPECT_TRUE(refused("subquery_full_share", "-1"));
     ASSERT_TRUE(ps.setParam("subquery_budget_factor", "0"));
     EXPECT_EQ(ps.getParam("subquery_budget_factor")->getValue(), "0");
-    EXPECT_THROW(ps.setParam("near_sample_std", "-0.1"), Exception);
-    EXPECT_THROW(ps.setParam("frontier_ratio", "1.5"), Exception);
-    // the setter throws for an out-of-range value
-    auto refused = [&](const std::string &value)
-    {
-        try
-        {
-            ps.setParam("regrasp_cost", value);
-            return false;
-        }
-        catch (const Exception &e)
-        {
-            return std::string(e.what()).find("regrasp_cost must be finite and >= 0") != std::string::npos;
-        }
-    };
-    EXPECT_TRUE(refused("-1"));
-    // OMPL's own lexical cast refuses what is not a number (and has no nan)
-    for (const char *bad : {"nan", "abc"})
-    {
-        try
-        {
-            ps.setParam("regrasp_cost", bad);
-            ADD_FAILURE() << bad << " accepted";
-        }
-        catch (const std::runtime_error &e)
-        {
-            EXPECT_NE(std::string(e.what()).find("Failed converting string to real number"), std::string::npos)
-                << e.what();
-        }
-    }
+    EXPECT_TRUE(refused("near_sample_std", "-0.1"));
+    EXPECT_TRUE(refused("frontier_ratio", "1.5"));
+    // what is not a finite number is refused too (OMPL's own lexical cast would throw for these)
+    for (const char *bad : {"-1", "nan", "inf", "abc", "2.5x", ""})
+        EXPECT_TRUE(refused("regrasp_cost", bad)) << bad;
     EXPECT_TRUE(ps.setParam("regrasp_cost", "2.5"));
     EXPECT_EQ(ps.getParam("regrasp_cost")->getValue(), "2.5");
     // the paper's non-adaptive strategy and "every component" transfers still solve the problem
@@ -595,18 +578,8 @@ TEST_F(PlannerTest, RacingThreadsGiveAValidPathAndTheWinnersGraph)
     }
 
     ob::ParamSet &ps = setup.planner()->params();
-    for (const char *bad : {"0", "65"})
-    {
-        try
-        {
-            ps.setParam("threads", bad);
-            ADD_FAILURE() << bad << " accepted";
-        }
-        catch (const Exception &e)
-        {
-            EXPECT_NE(std::string(e.what()).find("threads must be in [1, 64], got"), std::string::npos) << e.what();
-        }
-    }
+    for (const char *bad : {"0", "65", "-1", "2.5"})
+        EXPECT_FALSE(ps.setParam("threads", bad)) << bad;
     EXPECT_EQ(ps.getParam("threads")->getValue(), "2");
 
     // a start in collision: INVALID_START from the race too (the racers get this problem definition's states)
