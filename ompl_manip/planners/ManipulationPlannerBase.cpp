@@ -16,7 +16,7 @@ namespace ompl_manip
     std::string statusString(const ob::PlannerStatus &status)
     {
         if (status == ob::PlannerStatus::ABORT)
-            return "Aborted (graph exhausted)";
+            return "Aborted";
         return status.asString();
     }
 

@@ -41,7 +41,8 @@ namespace ompl_manip
 
     /** \brief Readable name of a planner status. OMPL 1.5.2's PlannerStatus::asString() has no entry for ABORT
         (it prints "Unknown status"); the manipulation planners return ABORT when their graph cannot grow any more,
-        which this names "Aborted (graph exhausted)". */
+        which this names "Aborted", as the Benchmark logs do (benchmarkStatusName(), tools/BenchmarkLog.h): the CLI's
+        status line, the planner's log and the Benchmark database read the same. */
     std::string statusString(const ompl::base::PlannerStatus &status);
 
     /** \brief The parameters both manipulation planners have (besides those of their sub-query solvers). */

@@ -367,7 +367,7 @@ TEST_F(PlannerTest, DISABLED_Statistics)
 TEST(PlannerStatusString, NamesAbortWhichOmpl152Cannot)
 {
     // OMPL 1.5.2's asString() prints "Unknown status" for ABORT; ours names it.
-    EXPECT_EQ(ompl_manip::statusString(ob::PlannerStatus::ABORT), "Aborted (graph exhausted)");
+    EXPECT_EQ(ompl_manip::statusString(ob::PlannerStatus::ABORT), "Aborted");
     EXPECT_EQ(ompl_manip::statusString(ob::PlannerStatus::TIMEOUT), "Timeout");
     EXPECT_EQ(ompl_manip::statusString(ob::PlannerStatus::EXACT_SOLUTION), "Exact solution");
 }
