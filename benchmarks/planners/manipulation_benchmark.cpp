@@ -48,7 +48,6 @@ int main(int argc, char **argv)
         ompl_manip::ManipulationSetup setup(problem);
         setup.applyParameters();
         auto &ss = setup.simpleSetup();
-        const auto si = setup.spaceInformation();
         if (logFile.empty())
             logFile = problem->name + ".log";
 
@@ -78,26 +77,33 @@ int main(int argc, char **argv)
         {
             if (!only.empty() && std::find(only.begin(), only.end(), c.name) == only.end())
                 continue;
-            ompl::base::PlannerPtr p;
+            // a PlannerAllocator of OMPL's: the planner takes its problem from the SpaceInformation (a
+            // ManipulationStateSpace of the problem), so the allocator needs nothing else but its configuration
+            b.addPlannerAllocator(
+                [c, problem](const ompl::base::SpaceInformationPtr &s) -> ompl::base::PlannerPtr
+                {
+                    std::shared_ptr<ompl_manip::ManipulationPlannerBase> p;
 #ifdef OMPL_MANIP_HAVE_FINITE_BASELINE
-            if (c.finite)
-            {
-                auto f = std::make_shared<ompl_manip::FiniteManipulationPlanner>(si, problem);
-                f->params().setParam("k", std::to_string(c.k));
-                p = f;
-            }
+                    if (c.finite)
+                    {
+                        auto f = std::make_shared<ompl_manip::FiniteManipulationPlanner>(s);
+                        f->setK(static_cast<int>(c.k));
+                        p = f;
+                    }
 #endif
-            if (!p)
-                p = std::make_shared<ompl_manip::ManipulationPlanner>(si, problem);
-            for (const auto &kv : problem->plannerParams)
-                if (p->params().hasParam(kv.first))
-                    p->params().setParam(kv.first, kv.second);
-            for (const auto &kv : c.params)
-                if (!p->params().setParam(kv.first, kv.second))
-                    throw ompl_manip::Exception("benchmark configuration " + c.name + ": cannot set " + kv.first +
-                                                " = " + kv.second);
-            p->setName(c.name);
-            b.addPlanner(p);
+                    if (!p)
+                        p = std::make_shared<ompl_manip::ManipulationPlanner>(s);
+                    for (const auto &kv : problem->plannerParams)
+                        if (p->params().hasParam(kv.first) && !p->params().setParam(kv.first, kv.second))
+                            throw ompl_manip::Exception("benchmark configuration " + c.name + ": cannot set " +
+                                                        kv.first + " = " + kv.second + " of the problem");
+                    for (const auto &kv : c.params)
+                        if (!p->params().setParam(kv.first, kv.second))
+                            throw ompl_manip::Exception("benchmark configuration " + c.name + ": cannot set " +
+                                                        kv.first + " = " + kv.second);
+                    p->setName(c.name);
+                    return p;
+                });
         }
         std::atomic<unsigned int> done{0};
         b.setPreRunEvent(
@@ -107,11 +113,8 @@ int main(int argc, char **argv)
         b.setPostRunEvent(
             [&](const ompl::base::PlannerPtr &p, ompl::tools::Benchmark::RunProperties &run)
             {
-                // each fills the run's manipulation figures for its own class and ignores the other
-                ompl_manip::ManipulationPlanner::postRunEvent(p, run);
-#ifdef OMPL_MANIP_HAVE_FINITE_BASELINE
-                ompl_manip::FiniteManipulationPlanner::postRunEvent(p, run);
-#endif
+                // the run's manipulation figures, for both planner classes
+                ompl_manip::ManipulationPlannerBase::postRunEvent(p, run);
                 ++done;
                 std::cerr << "[benchmark] " << p->getName() << " solved=" << run["solved BOOLEAN"]
                           << " time=" << run["time REAL"] << " s" << std::endl;
