@@ -25,8 +25,8 @@ namespace ompl_manip
         grasping nodes; the start/goal to the grasping nodes at their placement; the start to the goal if they
         share their placement), and a transfer between two grasping nodes of the same grasp at different
         placements. Edge validity is decided lazily by SubQuerySolver (straight joint-space line, then the
-        transit_planner / transfer_planner within subquery_time), one solver for transits and one for transfers;
-        both outcomes are cached (an edge interrupted by the termination condition stays unknown).
+        transit_planner / transfer_planner within subquery_checks collision checks), one solver for transits and one for
+       transfers; both outcomes are cached (an edge interrupted by the termination condition stays unknown).
 
         Search (as LazyPRM): Dijkstra from the start to the goal on an optimistic cost (joint-space distance between
         the end configurations, or the length of the found path once an edge is valid, + regrasp_cost per transit
@@ -40,11 +40,12 @@ namespace ompl_manip
 
         Statuses: INVALID_START / INVALID_GOAL (not a valid CS state at rest at a placement), UNRECOGNIZED_GOAL_TYPE
         (goal not an ompl::base::GoalState), TIMEOUT (ptc became true), ABORT (every node generated and no route of
-        edges that are not invalid is left: the finite graph is exhausted), EXACT_SOLUTION.
+        edges that are not invalid is left: the finite graph is exhausted), EXACT_SOLUTION, CRASH (an exception
+        inside solve(), see ManipulationPlannerBase::guardedSolve()).
         solve() twice continues with the same samples, nodes and edge cache; clear() forgets everything (and
         recreates the RNG); changing k also discards the graph.
 
-        Parameters (params()): k (>= 1, default 4) and those of ManipulationPlannerBase (subquery_time,
+        Parameters (params()): k (in [1, 64], default 4) and those of ManipulationPlannerBase (subquery_checks,
         shortcut_steps, ik_retries, regrasp_cost, transit_planner, transfer_planner and their planners' parameters).
         Statistics (statistics()): nodes, components, manipulationPaths (valid edges), regrasps, timeCGCP (sampling
         + IK/node generation), timeTransit, timeTransfer (edge evaluations and simplification), timeTotal,

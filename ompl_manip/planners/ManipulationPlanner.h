@@ -17,8 +17,10 @@ namespace ompl_manip
         pieces; each segment shortcut inside its mode). The graph is kept between solve() calls until clear().
         Statuses: INVALID_START / INVALID_GOAL (not a valid CS state at rest at a placement),
         UNRECOGNIZED_GOAL_TYPE (goal is not an ompl::base::GoalState), TIMEOUT (ptc became true),
-        ABORT (MAX_NTRY expansion tries failed in a row: the graph is exhausted), EXACT_SOLUTION.
-        Parameters (params(); `ompl_manip params PROBLEM.yaml` lists them with their values and ranges): those of
+        ABORT (MAX_NTRY expansion tries failed in a row: the graph is exhausted), EXACT_SOLUTION, CRASH (an
+        exception inside solve(), see ManipulationPlannerBase::guardedSolve()).
+        Parameters (params(); `ompl_manip params PROBLEM.yaml` lists them with their values and the ranges they
+        accept, setParam() returns false outside them): those of
         ManipulationPlannerBase and max_ntry, max_nodes, in_gnp_bias, regrasp_ratio, existing_node_ratio,
         resolution (the solution's collision-checking step, rad/m), explore_resolution (the exploration's),
         geodesic_step, use_visibility, expand_in_cgcp, remove_regrasps, link_candidates, transfer_candidates,
