@@ -344,6 +344,32 @@ TEST(PlannerAllocation, FromTheSpaceInformationAlone)
     }
 }
 
+TEST(PlannerAllocation, SeveralPlannersOnOneSpaceInformation)
+{
+    // as a Benchmark runs them: one after the other on one SpaceInformation, each cleared between its runs
+    ompl_manip_test::seedOmpl(2);
+    ManipulationSetup setup(load("regrasp"));
+    const ob::SpaceInformationPtr &si = setup.spaceInformation();
+    const double fine = setup.context()->resolution();
+    auto coarse = std::make_shared<ManipulationPlanner>(si);
+    coarse->setExploreResolution(0.03);
+    auto finite = std::make_shared<FiniteManipulationPlanner>(si);
+    finite->setK(16);
+    const std::vector<std::shared_ptr<ManipulationPlannerBase>> planners{setup.planner(), coarse, finite};
+    for (int round = 0; round < 2; ++round)
+        for (const auto &planner : planners)
+        {
+            planner->clear();
+            setup.simpleSetup().setPlanner(planner);
+            ASSERT_EQ(setup.solve(60.0), ob::PlannerStatus::EXACT_SOLUTION) << planner->getName() << " " << round;
+            expectValid(*setup.problem(), setup.manipulationPath());
+            EXPECT_EQ(setup.manipulationPath().info.at("planner"), planner->getName());
+            // the SpaceInformation's motion validator (users' PathGeometric::check()) is back at the fine step
+            EXPECT_EQ(setup.context()->resolution(), fine) << planner->getName();
+            EXPECT_TRUE(setup.simpleSetup().getSolutionPath().check()) << planner->getName();
+        }
+}
+
 TEST(PlannerStatusNames, CliLogAndBenchmarkAgree)
 {
     for (int i = 0; i < ob::PlannerStatus::TYPE_COUNT; ++i)
