@@ -309,14 +309,21 @@ namespace ompl_manip
             if (segs.size() > 1 && dropEmptyBetweenMergeable(segs))
                 changed = true;
         }
+        // waypoints closer than kDuplicateWaypoint to the previous kept one are dropped (a projection's residual
+        // leaves a node's joints and the refinement's first sample 1e-9 apart: a motion in which the object does not
+        // move, which the top-level space would read as a transit); the segment keeps its exact ends
         for (PathSegment &s : segs)
         {
+            if (s.waypoints.empty())
+                continue;
             std::vector<Eigen::VectorXd> w;
             for (const Eigen::VectorXd &q : s.waypoints)
-                if (w.empty() || (q - w.back()).norm() > 0.0)
+                if (w.empty() || (q - w.back()).norm() > kDuplicateWaypoint)
                     w.push_back(q);
             if (w.size() == 1)
-                w.push_back(w.front());
+                w.push_back(s.waypoints.back());
+            else
+                w.back() = s.waypoints.back();
             s.waypoints = std::move(w);
         }
     }

@@ -82,8 +82,12 @@ namespace ompl_manip
         PlannerCore &c_;
     };
 
+    /** \brief Joint-space distance (rad, m) below which mergeSegments() takes two consecutive waypoints as one. */
+    constexpr double kDuplicateWaypoint = 1e-8;
+
     /** \brief Merges consecutive segments of the same mode (same placement / grasp) and drops zero-length segments
         whose neighbours then merge (except the first and last: the transits at the start and the goal); removes
-        consecutive duplicate waypoints inside segments (keeping at least two). */
+        consecutive duplicate waypoints inside segments (closer than kDuplicateWaypoint; the segment's ends are kept
+        exactly, at least two waypoints). */
     void mergeSegments(std::vector<PathSegment> &segs);
 }  // namespace ompl_manip
