@@ -2,6 +2,7 @@
 #include "ompl_manip/planners/ExpansionStrategies.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "ompl_manip/planners/PlannerUtil.h"
 
@@ -143,24 +144,20 @@ namespace ompl_manip
         const int n = nodes_.existingNode();
         if (n < 0)
             return false;
-        const int own = c_.graph.component(n);
+        // while stalled, candidates beyond the nearest node of a component, and more components
+        const unsigned int widen = 1 + c_.stallLevel;
         std::vector<std::pair<double, std::vector<int>>> targets;
-        for (int comp : c_.graph.components())
-        {
-            if (comp == own)
-                continue;
-            std::vector<int> cands = links_.transferCandidatesOf(n, comp);
-            if (!cands.empty())
-                targets.emplace_back(links_.objectDistance(n, cands.front()), std::move(cands));
-        }
+        for (auto &kv : links_.transferTargets(n, c_.params.transferCandidates * widen))
+            targets.emplace_back(links_.objectDistance(n, kv.second.front()), std::move(kv.second));
         // the components of the query's start and goal first (a link to them is what the query needs), then the
         // nearest others
         for (auto &t : targets)
             if (c_.graph.connected(t.second.front(), c_.startNode) || c_.graph.connected(t.second.front(), c_.goalNode))
                 t.first = -1.0;
         std::sort(targets.begin(), targets.end());
-        if (c_.params.transferComponents > 0 && targets.size() > c_.params.transferComponents)
-            targets.resize(c_.params.transferComponents);
+        const std::size_t comps = c_.params.transferComponents * widen;
+        if (comps > 0 && targets.size() > comps)
+            targets.resize(comps);
         bool linked = false;
         for (const auto &t : targets)
         {
@@ -243,5 +240,81 @@ namespace ompl_manip
             ++ntry;
         }
         return expanded;
+    }
+
+    bool GraphExpansion::queryEndReachable(int end)
+    {
+        const int qn = end == 0 ? c_.startNode : c_.goalNode;
+        const auto k = static_cast<std::size_t>(end);
+        if (c_.queryEndFound[k] || qn < 0)
+            return true;
+        if (!c_.graph.incident(qn).empty())
+        {
+            c_.queryEndFound[k] = true;
+            return true;
+        }
+        const ManipulationNode &q = c_.graph.node(qn);
+        while (c_.queryEndFailures[k] < c_.params.maxNtry)
+        {
+            if (c_.stop())
+                return true;  // not known
+            ManipulationNode n;
+            if (nodes_.nodeAt(q.placement, c_.ctx->sampleGrasp(*c_.rng), q.q, n))
+            {
+                c_.queryEndFound[k] = true;
+                return true;
+            }
+            ++c_.queryEndFailures[k];
+        }
+        return false;
+    }
+
+    void GraphExpansion::applyStallBudget()
+    {
+        const std::array<SubQueryBudget *, 3> budgets = c_.budgets();
+        for (std::size_t i = 0; i < budgets.size(); ++i)
+        {
+            if (c_.stallLevel == 0)
+            {
+                if (savedMinWork_[i] >= 0.0)
+                    budgets[i]->setMinWork(savedMinWork_[i]);
+                savedMinWork_[i] = -1.0;
+                continue;
+            }
+            if (savedMinWork_[i] < 0.0)
+                savedMinWork_[i] = budgets[i]->minWork();
+            const double limit = std::min(c_.transit->workLimit(), c_.transfer->workLimit());
+            budgets[i]->setMinWork(
+                std::max(savedMinWork_[i], std::min(limit, savedMinWork_[i] * std::pow(4.0, c_.stallLevel))));
+        }
+    }
+
+    void GraphExpansion::endStall()
+    {
+        c_.stallLevel = 0;
+        applyStallBudget();
+    }
+
+    bool GraphExpansion::queryEndsReachable(std::string &why)
+    {
+        for (int end = 0; end < 2; ++end)
+            if (!queryEndReachable(end))
+            {
+                why = std::string("no grasp is reachable at the ") + (end == 0 ? "start" : "goal") + "'s placement (" +
+                      std::to_string(c_.params.maxNtry) + " random grasps tried)";
+                return false;
+            }
+        return true;
+    }
+
+    bool GraphExpansion::escalate(std::string &why)
+    {
+        if (!queryEndsReachable(why))
+            return false;
+        if (c_.stallLevel < c_.params.maxStallLevel)
+            ++c_.stallLevel;
+        applyStallBudget();
+        c_.triedPairs.clear();
+        return true;
     }
 }  // namespace ompl_manip

@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Internal to the planners module: EXPAND_GRAPH and its three strategies (Figures 4-7 of the paper).
+#include <array>
+#include <string>
+
 #include "ompl_manip/planners/GraphLinks.h"
 #include "ompl_manip/planners/NodeGeneration.h"
 #include "ompl_manip/planners/PlannerCore.h"
@@ -20,6 +23,28 @@ namespace ompl_manip
 
         /** \brief EXPAND_GRAPH (Figure 4): up to max_ntry random strategies until one expands the graph. */
         bool expandGraph();
+
+        /** \brief After expandGraph() failed (max_ntry tries in a row): whether the graph can still grow towards the
+            query, with \e why set when not. It cannot when no grasp at the start's or at the goal's placement is
+            reachable (queryEndReachable()): every route begins and ends with one. Otherwise the stall moves go one
+            level up (PlannerCore::stallLevel, at most maxStallLevel), which change what the next tries do:
+            NEW_NODE draws half its placements uniformly with random IK seeds (fresh components away from the
+            existing ones), the sub-query budgets get at least minWork x 4^level collision checks (up to the
+            sub-query limit), the node pairs LINKED_OUT_OF_GnP tried in vain are tried again (with that budget), and
+            EXPAND_USING_TRANSFER takes (1 + level) x transfer_candidates candidates per component from
+            (1 + level) x transfer_components components. The moves stay on until an expansion succeeds. */
+        bool escalate(std::string &why);
+
+        /** \brief Whether a CG∩CP node at the placement of the query's start (\e end 0) or goal (1) was made, or can
+            be: random grasps (any class) tried by NodeGenerator::nodeAt() seeded by the query configuration, as the
+            query's own attachment does, until one works; false after max_ntry grasps that all failed (over the
+            run). True at once if the query node has an edge. */
+        bool queryEndReachable(int end);
+        /** \brief queryEndReachable() for the start and the goal; \e why names the one that is not. */
+        bool queryEndsReachable(std::string &why);
+        /** \brief Turns the stall moves off (stall level 0, the budgets' least work back at the parameter's value):
+            after an expansion, and when solve() returns. */
+        void endStall();
 
         /** \brief RANDOM_STRATEGY (section 3): EXPAND_IN_GnP with probability in_gnp_bias * (1 - r) +
             (1 - in_gnp_bias) * r, r = ntry / max_ntry; the rest split by regrasp_ratio between
@@ -54,5 +79,12 @@ namespace ompl_manip
         PlannerCore &c_;
         NodeGenerator &nodes_;
         GraphLinker &links_;
+        /** \brief The budgets' least work (subquery_min_checks) while the stall level raises it; negative: not
+            raised. */
+        std::array<double, 3> savedMinWork_{{-1.0, -1.0, -1.0}};
+
+        /** \brief Sets the sub-query budgets' least work for the current stall level (level 0 restores the
+            parameter's value). */
+        void applyStallBudget();
     };
 }  // namespace ompl_manip

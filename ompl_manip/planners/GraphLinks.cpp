@@ -2,11 +2,33 @@
 #include "ompl_manip/planners/GraphLinks.h"
 
 #include <algorithm>
+#include <cstddef>
+#include <map>
 
 #include "ompl_manip/planners/PlannerUtil.h"
 
 namespace ompl_manip
 {
+    bool GraphLinker::linkToNearest(const CGCPSpace &sp, const Eigen::VectorXd &xn,
+                                    std::vector<std::pair<double, int>> cands, ManipulationEdge &edge)
+    {
+        std::sort(cands.begin(), cands.end());
+        if (cands.size() > c_.params.linkCandidates)
+            cands.resize(c_.params.linkCandidates);
+        for (const auto &cand : cands)
+        {
+            if (c_.stop())
+                return false;
+            std::vector<Eigen::VectorXd> geo;
+            if (sp.connect(xn, c_.pack(c_.graph.node(cand.second)), &geo))
+            {
+                edge = c_.cgcpEdge(cand.second, std::move(geo));
+                return true;
+            }
+        }
+        return false;
+    }
+
     bool GraphLinker::linkedInGnP(const ManipulationNode &n, int comp, ManipulationEdge &edge, int nodeIndex)
     {
         if (!c_.params.expandInCGCP || n.kind != ManipulationNode::Kind::CGCP)
@@ -18,37 +40,37 @@ namespace ompl_manip
         for (int m : c_.graph.pairNodes(n.grasp.graspClass, n.placement.region))
             if (m != nodeIndex && c_.graph.component(m) == comp)
                 cands.emplace_back((c_.pack(c_.graph.node(m)) - xn).norm(), m);
-        std::sort(cands.begin(), cands.end());
-        if (cands.size() > c_.params.linkCandidates)
-            cands.resize(c_.params.linkCandidates);
-        for (const auto &cand : cands)
-        {
-            if (c_.stop())
-                return false;
-            std::vector<Eigen::VectorXd> geo;
-            if (sp->connect(xn, c_.pack(c_.graph.node(cand.second)), &geo))
-            {
-                edge = c_.cgcpEdge(cand.second, std::move(geo));
-                return true;
-            }
-        }
-        return false;
+        return linkToNearest(*sp, xn, std::move(cands), edge);
     }
 
     bool GraphLinker::linksToComponents(const ManipulationNode &n, std::vector<ManipulationEdge> &links,
                                         const std::set<int> &skip)
     {
-        for (int comp : c_.graph.components())
+        if (c_.stop())
+            return false;
+        if (!c_.params.expandInCGCP || n.kind != ManipulationNode::Kind::CGCP)
+            return true;
+        ScopedTimer timer(*c_.timeCGCP);
+        const CGCPSpace *sp = c_.pairSpace(n.grasp.graspClass, n.placement.region);
+        const Eigen::VectorXd xn = sp->pack(n.q, n.grasp, n.placement);
+        // the pair's nodes by component, in one pass (the graph may hold thousands of nodes in hundreds of
+        // components); components in ascending order of their representative
+        std::map<int, std::vector<std::pair<double, int>>> byComponent;
+        for (int m : c_.graph.pairNodes(n.grasp.graspClass, n.placement.region))
+        {
+            const int comp = c_.graph.component(m);
+            if (skip.count(comp) == 0)
+                byComponent[comp].emplace_back((c_.pack(c_.graph.node(m)) - xn).norm(), m);
+        }
+        for (auto &kv : byComponent)
         {
             if (c_.stop())
                 return false;
-            if (skip.count(comp) > 0)
-                continue;
             ManipulationEdge e;
-            if (linkedInGnP(n, comp, e))
+            if (linkToNearest(*sp, xn, std::move(kv.second), e))
                 links.push_back(std::move(e));
         }
-        return true;
+        return !c_.stop();
     }
 
     bool GraphLinker::explorationTransit(const Eigen::VectorXd &a, const Eigen::VectorXd &b, const Placement &p,
@@ -141,20 +163,28 @@ namespace ompl_manip
             .norm();
     }
 
-    std::vector<int> GraphLinker::transferCandidatesOf(int n, int comp) const
+    std::map<int, std::vector<int>> GraphLinker::transferTargets(int n, std::size_t k) const
     {
-        std::vector<std::pair<double, int>> cands;
+        const int own = c_.graph.component(n);
+        std::map<int, std::vector<std::pair<double, int>>> byComponent;
         for (std::size_t m = 0; m < c_.graph.numNodes(); ++m)
         {
             const int mi = static_cast<int>(m);
-            if (c_.graph.component(mi) == comp && c_.graph.node(mi).kind == ManipulationNode::Kind::CGCP &&
+            const int comp = c_.graph.component(mi);
+            if (comp != own && c_.graph.node(mi).kind == ManipulationNode::Kind::CGCP &&
                 c_.triedPairs.count(std::minmax(n, mi)) == 0)
-                cands.emplace_back(objectDistance(n, mi), mi);
+                byComponent[comp].emplace_back(objectDistance(n, mi), mi);
         }
-        std::sort(cands.begin(), cands.end());
-        std::vector<int> out;
-        for (std::size_t i = 0; i < cands.size() && i < c_.params.transferCandidates; ++i)
-            out.push_back(cands[i].second);
+        std::map<int, std::vector<int>> out;
+        for (auto &kv : byComponent)
+        {
+            std::vector<std::pair<double, int>> &cands = kv.second;
+            const std::size_t keep = std::min(k, cands.size());
+            std::partial_sort(cands.begin(), cands.begin() + static_cast<std::ptrdiff_t>(keep), cands.end());
+            std::vector<int> &ids = out[kv.first];
+            for (std::size_t i = 0; i < keep; ++i)
+                ids.push_back(cands[i].second);
+        }
         return out;
     }
 

@@ -1,6 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Internal to the planners module: the links of ManipulationPlanner's graph, inside and outside CG∩CP.
+#include <map>
+#include <utility>
+#include <vector>
+
 #include "ompl_manip/planners/NodeGeneration.h"
 #include "ompl_manip/planners/PlannerCore.h"
 
@@ -35,9 +39,10 @@ namespace ompl_manip
             planned yet (-1: none). */
         bool linkedOutOfGnPPair(const ManipulationNode &n, const ManipulationNode &m, std::vector<PathSegment> &segs,
                                 int &lazySegment);
-        /** \brief Candidates of LINKED_OUT_OF_GnP from node \e n into component \e comp: its CG∩CP nodes not yet tried
-            with \e n, nearest object position first, at most transfer_candidates. */
-        std::vector<int> transferCandidatesOf(int n, int comp) const;
+        /** \brief Candidates of LINKED_OUT_OF_GnP from node \e n into every other component (by representative, for
+            those that have any): its CG∩CP nodes not yet tried with \e n, nearest object position first, at most \e k
+            per component. One pass over the graph's nodes. */
+        std::map<int, std::vector<int>> transferTargets(int n, std::size_t k) const;
         /** \brief Distance between the object's positions at the placements of nodes \e a and \e b (m). */
         double objectDistance(int a, int b) const;
 
@@ -52,6 +57,11 @@ namespace ompl_manip
         bool planLazySegment(ManipulationEdge &E);
 
     private:
+        /** \brief Tries the CG∩CP paths from \e xn (the packed state of a node of pair \e sp) to the candidates
+            \e cands (distance, node), nearest first, at most link_candidates; on success returns the edge. */
+        bool linkToNearest(const CGCPSpace &sp, const Eigen::VectorXd &xn, std::vector<std::pair<double, int>> cands,
+                           ManipulationEdge &edge);
+
         PlannerCore &c_;
         NodeGenerator &nodes_;
     };

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "ompl_manip/planners/ManipulationPlannerImpl.h"
 #include "ompl_manip/planners/PlannerParams.h"
@@ -49,9 +50,11 @@ namespace ompl_manip
         declarePlannerParam<unsigned int>(
             params(), "max_ntry", [P](unsigned int v) { P->maxNtry = std::max(1u, v); }, [P] { return P->maxNtry; },
             "1:10000");
+        // max_nodes: an opt-in cap on the graph's nodes; 0 (the default) is none
+        constexpr unsigned int kNoCap = std::numeric_limits<unsigned int>::max();
         declarePlannerParam<unsigned int>(
-            params(), "max_nodes", [P](unsigned int v) { P->maxNodes = std::max(3u, v); }, [P] { return P->maxNodes; },
-            "3:100000");
+            params(), "max_nodes", [P](unsigned int v) { P->maxNodes = v == 0 ? kNoCap : std::max(3u, v); },
+            [P] { return P->maxNodes == kNoCap ? 0u : P->maxNodes; }, "0:100000");
         // probabilities in [0, 1]: the strategy bias, the choices of SAME_PLACEMENT_NODES and the sample biases
         auto declareRatio = [this](const std::string &name, double *value)
         {
@@ -254,11 +257,13 @@ namespace ompl_manip
         struct Reset
         {
             PlannerCore &c;
+            GraphExpansion &expansion;
             ~Reset()
             {
                 c.ptc = nullptr;
+                expansion.endStall();
             }
-        } reset{c};
+        } reset{c, impl_->expansion};
         // explore at the coarse resolution; the context is back at the fine one (that of the SpaceInformation's
         // motion validator, which users' PathGeometric::check() runs) when solve() returns
         const ResolutionScope explore(*context_, std::max(c.params.exploreResolution, c.params.finalResolution));
@@ -273,10 +278,19 @@ namespace ompl_manip
             c.resetRng();
         addQueryNodes(query);
 
-        ob::PlannerStatus status = ob::PlannerStatus::TIMEOUT;
         ManipulationPath path;
         bool solved = false;
-        while (!ptc())
+        ExplorationEnd end = ExplorationEnd::TimeLimit;
+        std::string why;
+        // every route begins and ends with a grasp at the start's and the goal's placements: where none is reachable
+        // the graph cannot grow to the query, however long it is explored
+        if (!impl_->expansion.queryEndsReachable(why) && !ptc())
+        {
+            OMPL_INFORM("%s: %s (max_ntry = %u): %s", getName().c_str(),
+                        explorationEndString(ExplorationEnd::NoExpansion), c.params.maxNtry, why.c_str());
+            end = ExplorationEnd::NoExpansion;
+        }
+        while (end == ExplorationEnd::TimeLimit && !ptc())
         {
             if (impl_->query.tryQuery(path))
             {
@@ -285,18 +299,42 @@ namespace ompl_manip
             }
             if (ptc())
                 break;
-            if (!impl_->expansion.expandGraph())
+            if (impl_->expansion.expandGraph())
             {
-                if (!ptc())
-                {
-                    OMPL_INFORM("%s: %u expansion tries failed in a row: the graph is exhausted", getName().c_str(),
-                                c.params.maxNtry);
-                    status = ob::PlannerStatus::ABORT;
-                }
+                if (c.stallLevel > 0)
+                    impl_->expansion.endStall();
+                continue;
+            }
+            if (ptc())
+                break;
+            // max_ntry tries failed in a row: at the node cap the run ends; else the exploration changes what it
+            // tries (GraphExpansion::escalate()) and ends only when the graph cannot grow to the query
+            if (c.graph.numNodes() >= c.params.maxNodes)
+            {
+                OMPL_INFORM("%s: %s (max_nodes = %u) and %u expansion tries failed in a row", getName().c_str(),
+                            explorationEndString(ExplorationEnd::NodeCap), c.params.maxNodes, c.params.maxNtry);
+                end = ExplorationEnd::NodeCap;
+                break;
+            }
+            if (!impl_->expansion.escalate(why))
+            {
+                OMPL_INFORM("%s: %s (max_ntry = %u): %s", getName().c_str(),
+                            explorationEndString(ExplorationEnd::NoExpansion), c.params.maxNtry, why.c_str());
+                end = ExplorationEnd::NoExpansion;
                 break;
             }
         }
-        return finishSolve(status, solved ? &path : nullptr, t0);
+        ob::PlannerStatus status = ob::PlannerStatus::TIMEOUT;
+        std::map<std::string, std::string> info;
+        if (!solved)
+        {
+            if (end != ExplorationEnd::TimeLimit)
+                status = ob::PlannerStatus::ABORT;
+            else
+                OMPL_INFORM("%s: %s", getName().c_str(), explorationEndString(end));
+            info["exploration end"] = explorationEndString(end);
+        }
+        return finishSolve(status, solved ? &path : nullptr, t0, info);
     }
 
     void ManipulationPlanner::getPlannerData(ob::PlannerData &data) const

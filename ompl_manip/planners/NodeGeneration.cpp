@@ -39,10 +39,13 @@ namespace ompl_manip
             bool seeded = attempt == 0 && seed != nullptr;
             if (seeded)
                 s = *seed;
+            // while the exploration is stalled, half the draws are uniform (no sample near a component, no IK seed
+            // from a node): fresh components away from those that stopped growing
+            const bool uniform = c_.stallLevel > 0 && c_.rng->uniform01() < 0.5;
             Placement p;
             if (fixedPlacement != nullptr)
                 p = *fixedPlacement;
-            else if (!seeded && placementNearComponent(p, s))
+            else if (!seeded && !uniform && placementNearComponent(p, s))
                 seeded = true;
             else
                 p = c_.ctx->samplePlacement(*c_.rng);
@@ -50,7 +53,7 @@ namespace ompl_manip
             const CGCPSpace *sp = c_.pairSpace(g.graspClass, p.region);
             if (sp == nullptr)
                 continue;
-            if (!seeded && !nearestPairSeed(*sp, g, p, s))
+            if (!seeded && (uniform || !nearestPairSeed(*sp, g, p, s)))
                 s = c_.ctx->sampleConfiguration(*c_.rng);
             if (solveNode(*sp, p, g, s, out))
                 return true;

@@ -18,7 +18,9 @@ namespace ompl_manip
 
         /** \brief NEW_NODE (Figure 5): random region and placement (unless \e fixedPlacement), random class and grasp
             parameters, IK seeded by \e seed then random configurations, then a CG∩CP projection with the grasp and
-            placement fixed; the node must be valid in CG∩CP (bounds, object at rest, no collision). */
+            placement fixed; the node must be valid in CG∩CP (bounds, object at rest, no collision). While the
+            exploration is stalled (PlannerCore::stallLevel > 0), half the draws skip the near-component placement
+            and the nearest-node IK seed. */
         bool newNode(ManipulationNode &out, const Placement *fixedPlacement = nullptr,
                      const Eigen::VectorXd *seed = nullptr);
 

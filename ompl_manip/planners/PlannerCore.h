@@ -6,6 +6,7 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include <array>
+#include <limits>
 #include <memory>
 #include <set>
 #include <utility>
@@ -25,7 +26,9 @@ namespace ompl_manip
     struct ManipulationPlannerParams
     {
         unsigned int maxNtry{500};
-        unsigned int maxNodes{300};
+        /** \brief The opt-in node cap ("max_nodes"; 0 there = none, stored as the largest unsigned value, so that a
+            comparison with the graph's size never stops anything). */
+        unsigned int maxNodes{std::numeric_limits<unsigned int>::max()};
         double inGnPBias{0.5};
         double regraspRatio{0.8};
         double existingNodeRatio{0.5};
@@ -52,7 +55,22 @@ namespace ompl_manip
         bool keepFrontierRegrasps{true};
         bool adaptiveStrategy{true};
         unsigned int threads{1};
+        /** \brief Stall rounds after which the stall moves stop escalating (GraphExpansion::escalate()). */
+        unsigned int maxStallLevel{3};
     };
+
+    /** \brief Why the exploration of a solve() ended without a solution (ManipulationPlanner::solveHere()). */
+    enum class ExplorationEnd
+    {
+        None = 0,     ///< not ended (solved, or still running)
+        NodeCap,      ///< the opt-in max_nodes cap is reached and no expansion is left (status ABORT)
+        NoExpansion,  ///< the graph provably cannot grow to the query (status ABORT)
+        TimeLimit     ///< the termination condition (status TIMEOUT)
+    };
+
+    /** \brief The text of \e end for messages and the CLI's status line: "node cap reached", "no expansion in
+        MAX_NTRY tries", "time limit" ("" for None). */
+    const char *explorationEndString(ExplorationEnd end);
 
     /** \brief The expansion strategies of EXPAND_GRAPH (Figure 4 of the paper). */
     enum class Strategy
@@ -109,6 +127,13 @@ namespace ompl_manip
         /** \brief Per strategy on this graph: successes, and cost (one per try plus one per sub-query that needed a
             planner), for adaptive_strategy. */
         std::array<unsigned int, kNumStrategies> strategySuccesses{{0, 0, 0}}, strategyCost{{0, 0, 0}};
+        /** \brief Rounds of max_ntry failed tries in a row since the last expansion (0: not stalled); while > 0 the
+            stall moves are on (GraphExpansion::escalate()). */
+        unsigned int stallLevel{0};
+        /** \brief Per query node (0: start, 1: goal): whether a CG∩CP node at its placement was ever made, and the
+            grasps tried there in vain so far (GraphExpansion::queryEndReachable()). */
+        std::array<bool, 2> queryEndFound{{false, false}};
+        std::array<unsigned int, 2> queryEndFailures{{0, 0}};
         /** \brief The termination condition of the solve() in progress (null outside solve()). */
         const ompl::base::PlannerTerminationCondition *ptc{nullptr};
         /** \brief Progress counters and time columns (the planner's). */
@@ -149,6 +174,12 @@ namespace ompl_manip
         /** \brief Transfer path from \e a to \e b with the object held at \e g (a sub-query). */
         bool transferPath(const Eigen::VectorXd &a, const Eigen::VectorXd &b, const Grasp &g,
                           std::vector<Eigen::VectorXd> &path);
+        /** \brief A sub-query of \e solver from \e a to \e b with \e object: ends outside the planner's sampling
+            bounds on a continuous joint are shifted by whole turns for the planner (and the path shifted back), and
+            where no shift brings them in, only the straight motion is tried (an OMPL planner would reject the start
+            with an error message). */
+        bool subQuery(SubQuerySolver &solver, const Eigen::VectorXd &a, const Eigen::VectorXd &b,
+                      const ObjectState &object, std::vector<Eigen::VectorXd> &path);
         /** \brief The straight joint-space transfer from \e a to \e b holding \e g, if collision-free. */
         bool straightTransfer(const Eigen::VectorXd &a, const Eigen::VectorXd &b, const Grasp &g,
                               std::vector<Eigen::VectorXd> &path);
