@@ -242,6 +242,11 @@ namespace ompl_manip
         return expanded;
     }
 
+    unsigned int GraphExpansion::queryEndTries() const
+    {
+        return std::max(c_.params.maxNtry, kMinQueryEndTries);
+    }
+
     bool GraphExpansion::queryEndReachable(int end)
     {
         const int qn = end == 0 ? c_.startNode : c_.goalNode;
@@ -254,7 +259,7 @@ namespace ompl_manip
             return true;
         }
         const ManipulationNode &q = c_.graph.node(qn);
-        while (c_.queryEndFailures[k] < c_.params.maxNtry)
+        while (c_.queryEndFailures[k] < queryEndTries())
         {
             if (c_.stop())
                 return true;  // not known
@@ -301,7 +306,7 @@ namespace ompl_manip
             if (!queryEndReachable(end))
             {
                 why = std::string("no grasp is reachable at the ") + (end == 0 ? "start" : "goal") + "'s placement (" +
-                      std::to_string(c_.params.maxNtry) + " random grasps tried)";
+                      std::to_string(queryEndTries()) + " random grasps tried)";
                 return false;
             }
         return true;

@@ -37,9 +37,13 @@ namespace ompl_manip
 
         /** \brief Whether a CG∩CP node at the placement of the query's start (\e end 0) or goal (1) was made, or can
             be: random grasps (any class) tried by NodeGenerator::nodeAt() seeded by the query configuration, as the
-            query's own attachment does, until one works; false after max_ntry grasps that all failed (over the
-            run). True at once if the query node has an edge. */
+            query's own attachment does, until one works; false after queryEndTries() grasps that all failed (over
+            the run). True at once if the query node has an edge. */
         bool queryEndReachable(int end);
+        /** \brief The grasps queryEndReachable() tries before it gives up: max_ntry, at least kMinQueryEndTries (a
+            small max_ntry, which makes the stall moves start early, must not end a feasible run). */
+        unsigned int queryEndTries() const;
+        static constexpr unsigned int kMinQueryEndTries = 200;
         /** \brief queryEndReachable() for the start and the goal; \e why names the one that is not. */
         bool queryEndsReachable(std::string &why);
         /** \brief Turns the stall moves off (stall level 0, the budgets' least work back at the parameter's value):

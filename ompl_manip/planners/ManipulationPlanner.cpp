@@ -323,6 +323,8 @@ namespace ompl_manip
                 end = ExplorationEnd::NoExpansion;
                 break;
             }
+            OMPL_DEBUG("%s: %u expansion tries failed in a row: stall moves at level %u", getName().c_str(),
+                       c.params.maxNtry, c.stallLevel);
         }
         ob::PlannerStatus status = ob::PlannerStatus::TIMEOUT;
         std::map<std::string, std::string> info;

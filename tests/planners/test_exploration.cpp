@@ -1,0 +1,182 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// How ManipulationPlanner's exploration ends: an infeasible problem with "no expansion in MAX_NTRY tries", an opt-in
+// node cap with "node cap reached", and a stall (max_ntry tries failed in a row) that the stall moves get past to a
+// solution the independent validator accepts. Fixed seeds; no timed assertion.
+#include <gtest/gtest.h>
+#include <ompl/util/Console.h>
+
+#include <algorithm>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "ompl_manip/path/PathValidator.h"
+#include "ompl_manip/planners/ManipulationPlanner.h"
+#include "test_util.h"
+
+namespace ob = ompl::base;
+using namespace ompl_manip;
+
+namespace
+{
+    ManipulationProblem::Ptr load(const std::string &name)
+    {
+        return loadProblem(ompl_manip_test::resource("problems/" + name + ".yaml"));
+    }
+
+    /** Records OMPL's messages (every level) while it exists. */
+    class MessageLog : public ompl::msg::OutputHandler
+    {
+    public:
+        MessageLog() : level_(ompl::msg::getLogLevel())
+        {
+            ompl::msg::useOutputHandler(this);
+            ompl::msg::setLogLevel(ompl::msg::LOG_DEBUG);
+        }
+        ~MessageLog() override
+        {
+            ompl::msg::restorePreviousOutputHandler();
+            ompl::msg::setLogLevel(level_);
+        }
+        MessageLog(const MessageLog &) = delete;
+        MessageLog &operator=(const MessageLog &) = delete;
+
+        void log(const std::string &text, ompl::msg::LogLevel level, const char * /*filename*/, int /*line*/) override
+        {
+            lines.emplace_back(level, text);
+        }
+        /** Messages at \e level containing \e part. */
+        std::size_t count(ompl::msg::LogLevel level, const std::string &part) const
+        {
+            return static_cast<std::size_t>(std::count_if(
+                lines.begin(), lines.end(),
+                [&](const auto &l) { return l.first == level && l.second.find(part) != std::string::npos; }));
+        }
+        std::string all() const
+        {
+            std::string out;
+            for (const auto &l : lines)
+                out += l.second + "\n";
+            return out;
+        }
+
+        std::vector<std::pair<ompl::msg::LogLevel, std::string>> lines;
+
+    private:
+        ompl::msg::LogLevel level_;
+    };
+
+    /** A fresh run of \e problem with \e params and OMPL seeded by \e seed, at most \e seconds (never reached by the
+        runs below: each ends by itself first). */
+    ob::PlannerStatus run(ManipulationSetup &setup, const std::map<std::string, std::string> &params,
+                          std::uint_fast32_t seed, double seconds = 120.0)
+    {
+        ompl_manip_test::seedOmpl(seed);
+        setup.applyParameters(params);
+        setup.planner()->clear();
+        return setup.solve(seconds);
+    }
+
+    std::string exploreEnd(const ManipulationSetup &setup)
+    {
+        const auto &info = setup.manipulationPath().info;
+        const auto it = info.find("exploration end");
+        return it == info.end() ? std::string() : it->second;
+    }
+
+    void expectValid(const ManipulationSetup &setup)
+    {
+        const PathValidationReport report = validatePath(*setup.problem(), setup.manipulationPath());
+        std::string errors;
+        for (const std::string &e : report.errors)
+            errors += e + "\n";
+        EXPECT_TRUE(report.valid) << errors;
+    }
+}  // namespace
+
+TEST(Exploration, InfeasibleEndsWithNoExpansion)
+{
+    // infeasible.yaml: the goal table is out of the arm's reach (closed-form bound in the file), so no grasp exists
+    // at the goal's placement and the graph cannot grow to the goal however long it runs
+    for (std::uint_fast32_t seed : {1u, 2u})
+    {
+        ManipulationSetup setup(load("infeasible"));
+        MessageLog log;
+        const ob::PlannerStatus st = run(setup, {}, seed);
+        EXPECT_EQ(st, ob::PlannerStatus::ABORT) << "seed " << seed << ": " << st.asString();
+        EXPECT_EQ(exploreEnd(setup), "no expansion in MAX_NTRY tries") << "seed " << seed;
+        EXPECT_EQ(log.count(ompl::msg::LOG_INFO,
+                            "no expansion in MAX_NTRY tries (max_ntry = 500): no grasp is "
+                            "reachable at the goal's placement"),
+                  1u)
+            << log.all();
+        EXPECT_EQ(log.count(ompl::msg::LOG_ERROR, ""), 0u) << log.all();
+        EXPECT_TRUE(setup.manipulationPath().segments.empty());
+    }
+}
+
+TEST(Exploration, InfeasibleStartEndsWithNoExpansion)
+{
+    // the same problem with start and goal swapped: now the start's placement is the one without a grasp
+    auto problem = load("infeasible");
+    std::swap(problem->start, problem->goal);
+    ManipulationSetup setup(problem);
+    MessageLog log;
+    EXPECT_EQ(run(setup, {}, 3), ob::PlannerStatus::ABORT);
+    EXPECT_EQ(exploreEnd(setup), "no expansion in MAX_NTRY tries");
+    EXPECT_EQ(log.count(ompl::msg::LOG_INFO, "no grasp is reachable at the start's placement"), 1u) << log.all();
+}
+
+TEST(Exploration, NodeCapEndsWithItsOwnMessage)
+{
+    // regrasp.yaml needs a regrasp; with at most 3 nodes (start, goal and one grasping node) the query cannot even
+    // attach a node, and once the transfers of that node have all failed, the cap is what ends the run
+    ManipulationSetup setup(load("regrasp"));
+    MessageLog log;
+    const ob::PlannerStatus st = run(setup, {{"max_nodes", "3"}, {"max_ntry", "20"}}, 1);
+    EXPECT_EQ(st, ob::PlannerStatus::ABORT) << st.asString();
+    EXPECT_EQ(exploreEnd(setup), "node cap reached");
+    EXPECT_EQ(log.count(ompl::msg::LOG_INFO, "node cap reached (max_nodes = 3)"), 1u) << log.all();
+    EXPECT_EQ(log.count(ompl::msg::LOG_INFO, "no expansion in MAX_NTRY tries"), 0u) << log.all();
+    EXPECT_LE(setup.planner()->statistics().nodes, 3u);
+}
+
+TEST(Exploration, NoCapByDefault)
+{
+    ManipulationSetup setup(load("regrasp"));
+    EXPECT_EQ(setup.planner()->params().getParam("max_nodes")->getValue(), "0");
+    setup.applyParameters({{"max_nodes", "40"}});
+    EXPECT_EQ(setup.planner()->params().getParam("max_nodes")->getValue(), "40");
+    setup.applyParameters({{"max_nodes", "0"}});
+    EXPECT_EQ(setup.planner()->params().getParam("max_nodes")->getValue(), "0");
+}
+
+TEST(Exploration, StallMovesGetPastAStall)
+{
+    // max_ntry = 2: the exploration stalls again and again (two failed tries in a row are common on regrasp.yaml,
+    // where most transfers cannot cross the wall). Each stall (expandGraph() false) used to end the run ("graph
+    // exhausted"); now the stall moves go on and the run solves. The same seed twice gives the same path.
+    std::vector<std::vector<Eigen::VectorXd>> paths;
+    for (int k = 0; k < 2; ++k)
+    {
+        ManipulationSetup setup(load("regrasp"));
+        MessageLog log;
+        const ob::PlannerStatus st = run(setup, {{"max_ntry", "2"}}, 1);
+        ASSERT_EQ(st, ob::PlannerStatus::EXACT_SOLUTION) << st.asString() << "\n" << log.all();
+        EXPECT_GE(log.count(ompl::msg::LOG_DEBUG, "2 expansion tries failed in a row: stall moves at level"), 1u)
+            << log.all();
+        EXPECT_EQ(log.count(ompl::msg::LOG_ERROR, ""), 0u) << log.all();
+        EXPECT_TRUE(exploreEnd(setup).empty());
+        expectValid(setup);
+        std::vector<Eigen::VectorXd> w;
+        for (const PathSegment &s : setup.manipulationPath().segments)
+            w.insert(w.end(), s.waypoints.begin(), s.waypoints.end());
+        paths.push_back(std::move(w));
+        // the stall moves are off again once solve() returns: the budgets' parameter reads as it was set
+        EXPECT_EQ(setup.planner()->params().getParam("subquery_min_checks")->getValue(),
+                  ManipulationSetup(load("regrasp")).planner()->params().getParam("subquery_min_checks")->getValue());
+    }
+    ASSERT_EQ(paths[0].size(), paths[1].size());
+    for (std::size_t i = 0; i < paths[0].size(); ++i)
+        EXPECT_EQ(paths[0][i], paths[1][i]) << "waypoint " << i;
+}
