@@ -192,11 +192,12 @@ namespace ompl_manip
         const bool regraspPossible = c_.graph.numNodes() + 1 < P.maxNodes;
         std::array<double, kNumStrategies> w{{pIn, regraspPossible ? P.regraspRatio * (1.0 - pIn) : 0.0,
                                               (regraspPossible ? 1.0 - P.regraspRatio : 1.0) * (1.0 - pIn)}};
-        if (P.adaptiveStrategy)
+        if (P.adaptiveStrategy && c_.stallLevel == 0)
             // each strategy weighted by its successes per unit of cost on this graph so far (Laplace's rule of
             // succession; cost = tries + sub-queries that needed a planner), so that a strategy that keeps failing
             // expensively (e.g. transfers across an obstacle the object cannot pass, each a full sub-query) is tried
-            // less, but never ruled out
+            // less, but never ruled out; not while stalled (the paper's weights: the transfers across are what may
+            // get past, now with larger budgets)
             for (std::size_t k = 0; k < kNumStrategies; ++k)
                 w[k] *= (c_.strategySuccesses[k] + 1.0) / (c_.strategyCost[k] + 2.0);
         const double total = w[0] + w[1] + w[2];

@@ -24,15 +24,17 @@ namespace ompl_manip
         /** \brief EXPAND_GRAPH (Figure 4): up to max_ntry random strategies until one expands the graph. */
         bool expandGraph();
 
-        /** \brief After expandGraph() failed (max_ntry tries in a row): whether the graph can still grow towards the
-            query, with \e why set when not. It cannot when no grasp at the start's or at the goal's placement is
+        /** \brief After a stall (expandGraph() failed: max_ntry tries in a row; or max_ntry expansions without the
+            number of components going below its least so far): whether the graph can still grow towards the query,
+            with \e why set when not. It cannot when no grasp at the start's or at the goal's placement is
             reachable (queryEndReachable()): every route begins and ends with one. Otherwise the stall moves go one
             level up (PlannerCore::stallLevel, at most maxStallLevel), which change what the next tries do:
             NEW_NODE draws half its placements uniformly with random IK seeds (fresh components away from the
             existing ones), the sub-query budgets get at least minWork x 4^level collision checks (up to the
             sub-query limit), the node pairs LINKED_OUT_OF_GnP tried in vain are tried again (with that budget), and
             EXPAND_USING_TRANSFER takes (1 + level) x transfer_candidates candidates per component from
-            (1 + level) x transfer_components components. The moves stay on until an expansion succeeds. */
+            (1 + level) x transfer_components components, and the adaptive strategy weights are off. The moves stay
+            on until the number of components goes below its least so far (endStall()). */
         bool escalate(std::string &why);
 
         /** \brief Whether a CG∩CP node at the placement of the query's start (\e end 0) or goal (1) was made, or can
@@ -47,14 +49,14 @@ namespace ompl_manip
         /** \brief queryEndReachable() for the start and the goal; \e why names the one that is not. */
         bool queryEndsReachable(std::string &why);
         /** \brief Turns the stall moves off (stall level 0, the budgets' least work back at the parameter's value):
-            after an expansion, and when solve() returns. */
+            after progress, and when solve() returns. */
         void endStall();
 
         /** \brief RANDOM_STRATEGY (section 3): EXPAND_IN_GnP with probability in_gnp_bias * (1 - r) +
             (1 - in_gnp_bias) * r, r = ntry / max_ntry; the rest split by regrasp_ratio between
-            EXPAND_USING_REGRASPING and EXPAND_USING_TRANSFER; with adaptive_strategy each weight is multiplied by
-            (successes + 1) / (cost + 2) of its strategy on this graph. Only EXPAND_IN_GnP while the graph has fewer
-            than 2 CG∩CP nodes; never it once max_nodes is reached. */
+            EXPAND_USING_REGRASPING and EXPAND_USING_TRANSFER; with adaptive_strategy, unless stalled, each weight is
+            multiplied by (successes + 1) / (cost + 2) of its strategy on this graph. Only EXPAND_IN_GnP while the graph
+           has fewer than 2 CG∩CP nodes; never it once max_nodes is reached. */
         Strategy randomStrategy(unsigned int ntry);
 
         /** \brief EXPAND_IN_GnP (Figure 5): NEW_NODE, LINKED_IN_GnP to every component, visibility rule: keep N if

@@ -299,16 +299,30 @@ namespace ompl_manip
             }
             if (ptc())
                 break;
+            const char *stalled = "expansion tries failed";
             if (impl_->expansion.expandGraph())
             {
-                if (c.stallLevel > 0)
-                    impl_->expansion.endStall();
-                continue;
+                // progress: the components fewer than ever (towards one holding the start and the goal); a graph
+                // that keeps growing without it for max_ntry expansions is stalled too (e.g. two components on
+                // either side of a narrow passage, each growing on its own)
+                if (c.graph.numComponents() < c.fewestComponents)
+                {
+                    c.fewestComponents = c.graph.numComponents();
+                    c.expansionsWithoutJoin = 0;
+                    if (c.stallLevel > 0)
+                        impl_->expansion.endStall();
+                    continue;
+                }
+                if (++c.expansionsWithoutJoin < c.params.maxNtry)
+                    continue;
+                stalled = "expansions without fewer components";
             }
+            c.expansionsWithoutJoin = 0;
             if (ptc())
                 break;
-            // max_ntry tries failed in a row: at the node cap the run ends; else the exploration changes what it
-            // tries (GraphExpansion::escalate()) and ends only when the graph cannot grow to the query
+            // max_ntry tries failed in a row (or expansions without progress): at the node cap the run ends; else
+            // the exploration changes what it tries (GraphExpansion::escalate()) and ends only when the graph
+            // cannot grow to the query
             if (c.graph.numNodes() >= c.params.maxNodes)
             {
                 OMPL_INFORM("%s: %s (max_nodes = %u) and %u expansion tries failed in a row", getName().c_str(),
@@ -323,8 +337,8 @@ namespace ompl_manip
                 end = ExplorationEnd::NoExpansion;
                 break;
             }
-            OMPL_DEBUG("%s: %u expansion tries failed in a row: stall moves at level %u", getName().c_str(),
-                       c.params.maxNtry, c.stallLevel);
+            OMPL_DEBUG("%s: %u %s in a row: stall moves at level %u", getName().c_str(), c.params.maxNtry, stalled,
+                       c.stallLevel);
         }
         ob::PlannerStatus status = ob::PlannerStatus::TIMEOUT;
         std::map<std::string, std::string> info;

@@ -111,6 +111,8 @@ namespace ompl_manip
         startNode = goalNode = -1;
         triedPairs.clear();
         stallLevel = 0;
+        fewestComponents = std::numeric_limits<std::size_t>::max();
+        expansionsWithoutJoin = 0;
         queryEndFound = {{false, false}};
         queryEndFailures = {{0, 0}};
         strategySuccesses = {{0, 0, 0}};

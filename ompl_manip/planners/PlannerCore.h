@@ -130,6 +130,10 @@ namespace ompl_manip
         /** \brief Rounds of max_ntry failed tries in a row since the last expansion (0: not stalled); while > 0 the
             stall moves are on (GraphExpansion::escalate()). */
         unsigned int stallLevel{0};
+        /** \brief The fewest components the graph has had (progress towards one holding the start and the goal), and
+            the expansions since that number last went down. */
+        std::size_t fewestComponents{std::numeric_limits<std::size_t>::max()};
+        unsigned int expansionsWithoutJoin{0};
         /** \brief Per query node (0: start, 1: goal): whether a CG∩CP node at its placement was ever made, and the
             grasps tried there in vain so far (GraphExpansion::queryEndReachable()). */
         std::array<bool, 2> queryEndFound{{false, false}};
