@@ -180,3 +180,23 @@ TEST(Exploration, StallMovesGetPastAStall)
     for (std::size_t i = 0; i < paths[0].size(); ++i)
         EXPECT_EQ(paths[0][i], paths[1][i]) << "waypoint " << i;
 }
+
+TEST(Exploration, ContinuousJointsBeyondPiWithoutPlannerErrors)
+{
+    // sub-queries whose ends lie beyond pi on a continuous joint are shifted by whole turns into the sub-query
+    // planner's bounds (or only their straight motion tried): no "start tree could not be initialized" line
+    unsigned int solved = 0;
+    for (std::uint_fast32_t seed : {1u, 2u, 3u})
+    {
+        ManipulationSetup setup(load("pick_place_continuous"));
+        MessageLog log;
+        const ob::PlannerStatus st = run(setup, {}, seed, 30.0);
+        EXPECT_EQ(log.count(ompl::msg::LOG_ERROR, ""), 0u) << "seed " << seed << "\n" << log.all();
+        if (st == ob::PlannerStatus::EXACT_SOLUTION)
+        {
+            ++solved;
+            expectValid(setup);
+        }
+    }
+    EXPECT_GE(solved, 1u);
+}
