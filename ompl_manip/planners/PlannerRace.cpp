@@ -83,6 +83,10 @@ namespace ompl_manip
         c.triedPairs = w.triedPairs;
         c.strategySuccesses = w.strategySuccesses;
         c.strategyCost = w.strategyCost;
+        c.fewestComponents = w.fewestComponents;
+        c.expansionsWithoutJoin = w.expansionsWithoutJoin;
+        c.queryEndFound = w.queryEndFound;
+        c.queryEndFailures = w.queryEndFailures;
         c.updateProgress();
         ManipulationPath path = winner.manipulationPath();
         const ManipulationStatistics st = winner.statistics();
@@ -184,7 +188,7 @@ namespace ompl_manip
             adoptRacer(*racers[static_cast<std::size_t>(w - 1)]->planner(), t0);
             return ob::PlannerStatus::EXACT_SOLUTION;
         }
-        // nobody solved it: aborted only if every racer exhausted its graph
+        // nobody solved it: aborted only if every racer ended early (no expansion possible, or the node cap)
         for (const ob::PlannerStatus &st : status)
             if (st != ob::PlannerStatus::ABORT)
                 return st == ob::PlannerStatus::UNKNOWN ? ob::PlannerStatus(ob::PlannerStatus::TIMEOUT) : st;
