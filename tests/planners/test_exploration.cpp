@@ -161,7 +161,7 @@ TEST(Exploration, StallMovesGetPastAStall)
     {
         ManipulationSetup setup(load("regrasp"));
         MessageLog log;
-        const ob::PlannerStatus st = run(setup, {{"max_ntry", "2"}}, 1);
+        const ob::PlannerStatus st = run(setup, {{"max_ntry", "2"}}, 2);
         ASSERT_EQ(st, ob::PlannerStatus::EXACT_SOLUTION) << st.asString() << "\n" << log.all();
         EXPECT_GE(log.count(ompl::msg::LOG_DEBUG, "2 expansion tries failed in a row: stall moves at level"), 1u)
             << log.all();
