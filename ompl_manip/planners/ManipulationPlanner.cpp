@@ -291,18 +291,6 @@ namespace ompl_manip
             }
             if (ptc())
                 break;
-            // every route begins and ends with a grasp at the start's and the goal's placements: where none is
-            // reachable the graph cannot grow to the query, however long it is explored (a query node that the query
-            // attached is not probed: no work, no random draw)
-            if (!impl_->expansion.queryEndsReachable(why))
-            {
-                if (ptc())
-                    break;
-                OMPL_INFORM("%s: %s (max_ntry = %u): %s", getName().c_str(),
-                            explorationEndString(ExplorationEnd::NoExpansion), c.params.maxNtry, why.c_str());
-                end = ExplorationEnd::NoExpansion;
-                break;
-            }
             const char *stalled = "expansion tries failed";
             if (impl_->expansion.expandGraph())
             {
