@@ -364,7 +364,16 @@ namespace
         const bool stopped = interrupted.load() && !solved;
         const ManipulationStatistics st = run.setup().planner()->statistics();
 
-        std::cout << "status: " << (stopped ? std::string("interrupted") : ompl_manip::statusString(status)) << "\n";
+        std::string statusLine = stopped ? std::string("interrupted") : ompl_manip::statusString(status);
+        if (!stopped && !solved)
+        {
+            // how the exploration ended: "node cap reached", "no expansion in MAX_NTRY tries", "time limit"
+            const auto &info = run.setup().manipulationPath().info;
+            const auto end = info.find("exploration end");
+            if (end != info.end())
+                statusLine += " (" + end->second + ")";
+        }
+        std::cout << "status: " << statusLine << "\n";
         if (solved)
             printPathSummary(std::cout, run.setup().manipulationPath());
         std::cout << "time: total " << fmt(st.timeTotal, 4) << " s (CG∩CP " << fmt(st.timeCGCP, 4) << " s, transit "

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <utility>
 #include <vector>
 
@@ -109,7 +110,11 @@ namespace ompl_manip
     {
         ManipulationPlannerParams *P = &impl_->core.params;
         declareValueParam(params(), "max_ntry", &P->maxNtry, "1:1000000000");
-        declareValueParam(params(), "max_nodes", &P->maxNodes, "3:1000000000");
+        // max_nodes: an opt-in cap on the graph's nodes; 0 (the default) is none
+        constexpr unsigned int kNoCap = std::numeric_limits<unsigned int>::max();
+        declarePlannerParam<unsigned int>(
+            params(), "max_nodes", [P](unsigned int v) { P->maxNodes = v == 0 ? kNoCap : v; },
+            [P] { return P->maxNodes == kNoCap ? 0u : P->maxNodes; }, "0:1000000000");
         // probabilities in [0, 1]: the strategy bias, the choices of SAME_PLACEMENT_NODES and the sample biases
         for (const auto &ratio :
              std::vector<std::pair<const char *, double *>>{{"in_gnp_bias", &P->inGnPBias},
@@ -273,11 +278,13 @@ namespace ompl_manip
         struct Reset
         {
             PlannerCore &c;
+            GraphExpansion &expansion;
             ~Reset()
             {
                 c.ptc = nullptr;
+                expansion.endStall();
             }
-        } reset{c};
+        } reset{c, impl_->expansion};
         // explore at the coarse resolution; the context is back at the fine one (that of the SpaceInformation's
         // motion validator, which users' PathGeometric::check() runs) when solve() returns
         const ResolutionScope explore(*context_, std::max(c.params.exploreResolution, c.params.finalResolution));
@@ -292,9 +299,10 @@ namespace ompl_manip
             c.resetRng();
         addQueryNodes(query);
 
-        ob::PlannerStatus status = ob::PlannerStatus::TIMEOUT;
         ManipulationPath path;
         bool solved = false;
+        ExplorationEnd end = ExplorationEnd::TimeLimit;
+        std::string why;
         while (!ptc())
         {
             if (impl_->query.tryQuery(path))
@@ -306,18 +314,58 @@ namespace ompl_manip
             }
             if (ptc())
                 break;
-            if (!impl_->expansion.expandGraph())
+            const char *stalled = "expansion tries failed";
+            if (impl_->expansion.expandGraph())
             {
-                if (!ptc())
+                // progress: the components fewer than ever (towards one holding the start and the goal); a graph
+                // that keeps growing without it for max_ntry expansions is stalled too (e.g. two components on
+                // either side of a narrow passage, each growing on its own)
+                if (c.graph.numComponents() < c.fewestComponents)
                 {
-                    OMPL_INFORM("%s: %u expansion tries failed in a row: the graph is exhausted", getName().c_str(),
-                                c.params.maxNtry);
-                    status = ob::PlannerStatus::ABORT;
+                    c.fewestComponents = c.graph.numComponents();
+                    c.expansionsWithoutJoin = 0;
+                    if (c.stallLevel > 0)
+                        impl_->expansion.endStall();
+                    continue;
                 }
+                if (++c.expansionsWithoutJoin < c.params.maxNtry)
+                    continue;
+                stalled = "expansions without fewer components";
+            }
+            c.expansionsWithoutJoin = 0;
+            if (ptc())
+                break;
+            // max_ntry tries failed in a row (or expansions without progress): at the node cap the run ends; else
+            // the exploration changes what it tries (GraphExpansion::escalate()) and ends only when the graph
+            // cannot grow to the query
+            if (c.graph.numNodes() >= c.params.maxNodes)
+            {
+                OMPL_INFORM("%s: %s (max_nodes = %u) and %u expansion tries failed in a row", getName().c_str(),
+                            explorationEndString(ExplorationEnd::NodeCap), c.params.maxNodes, c.params.maxNtry);
+                end = ExplorationEnd::NodeCap;
                 break;
             }
+            if (!impl_->expansion.escalate(why))
+            {
+                OMPL_INFORM("%s: %s (max_ntry = %u): %s", getName().c_str(),
+                            explorationEndString(ExplorationEnd::NoExpansion), c.params.maxNtry, why.c_str());
+                end = ExplorationEnd::NoExpansion;
+                break;
+            }
+            OMPL_DEBUG("%s: %u %s in a row: stall moves at level %u", getName().c_str(), c.params.maxNtry, stalled,
+                       c.stallLevel);
         }
-        return finishSolve(status, solved ? &path : nullptr, t0);
+        ob::PlannerStatus status = ob::PlannerStatus::TIMEOUT;
+        std::map<std::string, std::string> info;
+        if (!solved)
+        {
+            if (end != ExplorationEnd::TimeLimit)
+                status = ob::PlannerStatus::ABORT;
+            else
+                OMPL_INFORM("%s: %s", getName().c_str(), explorationEndString(end));
+            info["exploration end"] = explorationEndString(end);
+        }
+        return finishSolve(status, solved ? &path : nullptr, t0, info);
     }
 
     void ManipulationPlanner::getPlannerData(ob::PlannerData &data) const

@@ -96,15 +96,17 @@ TEST(PlannerParameters, IntegersAreParsedStrictly)
     ob::ParamSet &ps = setup.planner()->params();
     ErrorLog log;
     // OMPL's own lexical cast would store "-3" as 4294967293, "2.5" and "1e30" as 2 and 1, "10abc" as 10
-    for (const char *bad : {"-3", "2.5", "1e30", "10abc", "", " 5", "99999999999999999999", "2"})
+    for (const char *bad : {"-3", "2.5", "1e30", "10abc", "", " 5", "99999999999999999999"})
     {
         EXPECT_FALSE(ps.setParam("max_nodes", bad)) << bad;
-        EXPECT_EQ(ps.getParam("max_nodes")->getValue(), "300") << bad;
+        EXPECT_EQ(ps.getParam("max_nodes")->getValue(), "0") << bad;  // 0: no node cap
     }
     EXPECT_TRUE(
         log.contains("max_nodes: '-3' is not a non-negative integer (expected a non-negative integer in "
-                     "[3, 1000000000])"));
-    EXPECT_TRUE(log.contains("max_nodes: 2 is out of range: expected an integer in [3, 1000000000]"));
+                     "[0, 1000000000])"));
+    EXPECT_FALSE(ps.setParam("max_ntry", "0"));
+    EXPECT_EQ(ps.getParam("max_ntry")->getValue(), "500");
+    EXPECT_TRUE(log.contains("max_ntry: 0 is out of range: expected an integer in [1, 1000000000]"));
     EXPECT_TRUE(ps.setParam("max_nodes", "+400"));
     EXPECT_EQ(ps.getParam("max_nodes")->getValue(), "400");
     EXPECT_FALSE(ps.setParam("use_visibility", "2"));
