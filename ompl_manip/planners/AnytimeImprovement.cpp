@@ -15,6 +15,9 @@ namespace ompl_manip
 {
     namespace
     {
+        /** Rounds of the improvement (regrasp removal with new draws) once the graph cannot grow. */
+        constexpr unsigned int kRoundsWithoutGrowth = 20;
+
         /** Fewer regrasps first, then shorter. */
         bool better(const ManipulationPath &a, const ManipulationPath &b)
         {
@@ -51,10 +54,24 @@ namespace ompl_manip
             impl_->bestLength = p.length();
         };
         record(best);
+        unsigned int roundsWithoutGrowth = 0;
         while (!ptc())
         {
             if (best.numRegrasps() == 0 && objective && objective->isSatisfied(ob::Cost(best.length())))
                 break;
+            // the removal again on the best solution: its sampled pass draws new grasps each time
+            ManipulationPath removed = best;
+            if (impl_->query.removeMoreRegrasps(removed))
+            {
+                OMPL_INFORM("%s: improved solution by regrasp removal: %u regrasps, length %.3f (was %u, %.3f)",
+                            getName().c_str(), removed.numRegrasps(), removed.length(), best.numRegrasps(),
+                            best.length());
+                removed.info = best.info;
+                best = std::move(removed);
+                record(best);
+                ++impl_->improvements;
+                continue;
+            }
             // grow the graph by a tenth (at least one node) between two queries: a query rebuilds a route, and
             // with too few new nodes the cheapest route is the last one
             const std::size_t target = c.graph.numNodes() + std::max<std::size_t>(1, c.graph.numNodes() / 10);
@@ -70,7 +87,8 @@ namespace ompl_manip
                 record(best);
                 ++impl_->improvements;
             }
-            if (!grows)
+            // a graph that cannot grow leaves the removal's draws: a few more rounds of those, then stop
+            if (!grows && ++roundsWithoutGrowth >= kRoundsWithoutGrowth)
                 break;
         }
     }

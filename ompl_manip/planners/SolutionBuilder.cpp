@@ -187,6 +187,18 @@ namespace ompl_manip
         // the refinement's pieces were checked at the fine step only, the regrasp removal's at the exploration step:
         // re-check every motion on both grids, repairing those that fail, then shortcut each segment inside its own
         // mode (a shortcut that fails its re-check keeps the original waypoints)
+        if (!finishSegments(segs))
+            return false;
+        // hook (issue 19, ApproachMotions.h): the approach, retreat, lift and set-down motions the problem asks for
+        // (a no-op when it asks for none); when they cannot be added, badEdge is set like a failed refinement's
+        if (!addRouteApproachMotions(c_, edges, segs, badEdge))
+            return false;
+        path.segments = std::move(segs);
+        return true;
+    }
+
+    bool SolutionBuilder::finishSegments(std::vector<PathSegment> &segs)
+    {
         for (std::size_t k = 0; k < segs.size(); ++k)
         {
             PathSegment &s = segs[k];
@@ -201,11 +213,26 @@ namespace ompl_manip
             shortcutSegment(*c_.ctx, *c_.transit, *c_.transfer, c_.common->shortcutSteps, *c_.rng,
                             std::max(c_.params.exploreResolution, c_.params.finalResolution), c_.ctx->resolution(), s);
         }
-        // hook (issue 19, ApproachMotions.h): the approach, retreat, lift and set-down motions the problem asks for
-        // (a no-op when it asks for none); when they cannot be added, badEdge is set like a failed refinement's
-        if (!addRouteApproachMotions(c_, edges, segs, badEdge))
+        return true;
+    }
+
+    bool SolutionBuilder::removeMoreRegrasps(ManipulationPath &path)
+    {
+        if (!c_.params.removeRegrasps || c_.ctx->problem().asksForApproachMotions() || path.numRegrasps() == 0)
             return false;
-        path.segments = std::move(segs);
+        ManipulationPath candidate;
+        candidate.segments = path.segments;
+        {
+            const ResolutionScope explore(*c_.ctx, std::max(c_.params.exploreResolution, c_.params.finalResolution));
+            const NoFullDrawsScope noFullDraws(*c_.transit, *c_.transfer);
+            remover_.removeRegrasps(candidate.segments);
+        }
+        if (c_.stop() || candidate.numRegrasps() >= path.numRegrasps())
+            return false;
+        const ResolutionScope fine(*c_.ctx, c_.params.finalResolution);
+        if (!finishSegments(candidate.segments) || c_.stop())
+            return false;
+        path.segments = std::move(candidate.segments);
         return true;
     }
 

@@ -32,6 +32,11 @@ namespace ompl_manip
         /** \brief tryQuery() for the anytime improvement: false at once when the cheapest route is the one the last
             solution was built on (its path would be the same). */
         bool tryNewRoute(ManipulationPath &path);
+        /** \brief For the anytime improvement: the regrasp removal again on the finished solution \e path (its sampled
+            pass draws new grasps each time), the result re-checked and shortcut as in buildSolution(); \e path is
+            replaced and true returned only when that removed a regrasp. Not for problems with approach motions
+            (their segments do not alternate transit and transfer). */
+        bool removeMoreRegrasps(ManipulationPath &path);
 
     private:
         /** \brief Links the query node \e qn (start or goal) by a transit path to a new node at its own placement
@@ -57,6 +62,9 @@ namespace ompl_manip
             so a grazing contact may have been stepped over). False if a waypoint is out of bounds or in collision,
             or a repair fails. */
         bool verifyAndRepair(PathSegment &s);
+        /** \brief The end of buildSolution(): each segment re-checked on both grids (repaired where it fails) and
+            shortcut inside its mode; false when a segment cannot be repaired. */
+        bool finishSegments(std::vector<PathSegment> &segs);
 
         /** \brief The route of the last solution built (edge indices). */
         std::vector<int> lastRoute_;
