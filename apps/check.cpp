@@ -16,9 +16,9 @@
 #include <vector>
 
 #include "ompl_manip/kinematics/Kinematics.h"
-#include "ompl_manip/model/Format.h"
 #include "ompl_manip/problem/Diagnostics.h"
 #include "ompl_manip/util/Exception.h"
+#include "ompl_manip/util/Format.h"
 
 namespace
 {

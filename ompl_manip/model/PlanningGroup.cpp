@@ -5,8 +5,8 @@
 #include <cmath>
 #include <sstream>
 
-#include "ompl_manip/model/Format.h"
 #include "ompl_manip/util/Exception.h"
+#include "ompl_manip/util/Format.h"
 
 namespace
 {

@@ -11,9 +11,9 @@
 #include <map>
 #include <sstream>
 
-#include "ompl_manip/model/Format.h"
 #include "ompl_manip/model/UrdfReader.h"
 #include "ompl_manip/util/Exception.h"
+#include "ompl_manip/util/Format.h"
 
 namespace fs = std::filesystem;
 

@@ -6,7 +6,7 @@
 #include <map>
 
 #include "ompl_manip/kinematics/IKSolver.h"
-#include "ompl_manip/model/Format.h"
+#include "ompl_manip/util/Format.h"
 
 namespace ompl_manip
 {

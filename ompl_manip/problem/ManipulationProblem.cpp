@@ -6,8 +6,8 @@
 #include <cmath>
 #include <sstream>
 
-#include "ompl_manip/model/Format.h"
 #include "ompl_manip/util/Exception.h"
+#include "ompl_manip/util/Format.h"
 
 namespace ompl_manip
 {
@@ -33,7 +33,7 @@ namespace ompl_manip
 
         std::string num(double v)
         {
-            return formatNumber(v);
+            return formatNumber(v, 10);
         }
 
         std::string interval(double lo, double hi)

@@ -12,11 +12,11 @@
 #include <tuple>
 
 #include "ompl_manip/model/BodyLoader.h"
-#include "ompl_manip/model/Format.h"
 #include "ompl_manip/model/MeshLoader.h"
 #include "ompl_manip/model/ResourceResolver.h"
 #include "ompl_manip/problem/ManipulationProblem.h"
 #include "ompl_manip/util/Exception.h"
+#include "ompl_manip/util/Format.h"
 
 #ifndef OMPL_MANIP_DEFAULT_SHARED_DATA
 #define OMPL_MANIP_DEFAULT_SHARED_DATA ""
@@ -32,7 +32,7 @@ namespace ompl_manip
 
         std::string num(double v)
         {
-            return formatNumber(v);
+            return formatNumber(v, 10);
         }
 
         /** Reads one problem file; every error names the file, the key path and the 1-based line. */
