@@ -17,7 +17,9 @@ namespace ompl_manip
         pieces; each segment shortcut inside its mode). The graph is kept between solve() calls until clear().
         Statuses: INVALID_START / INVALID_GOAL (not a valid CS state at rest at a placement),
         UNRECOGNIZED_GOAL_TYPE (goal is not an ompl::base::GoalState), TIMEOUT (ptc became true),
-        ABORT (MAX_NTRY expansion tries failed in a row: the graph is exhausted), EXACT_SOLUTION, CRASH (an
+        ABORT (the start or the goal has no reachable grasp, found at a stall of the exploration: "no expansion in
+        MAX_NTRY tries"; or the opt-in max_nodes cap: "node cap reached"; the path info's "exploration end" says
+        which), EXACT_SOLUTION, CRASH (an
         exception inside solve(), see ManipulationPlannerBase::guardedSolve()).
         Parameters (params(); `ompl_manip params PROBLEM.yaml` lists them with their values and the ranges they
         accept, setParam() returns false outside them): those of
@@ -58,8 +60,8 @@ namespace ompl_manip
         /** \brief Typed setters and getters of the main parameters (those of ManipulationPlannerBase too). Each
             setter checks its value as setParam() does, but throws Exception naming the parameter, the value and its
             range where setParam() returns false. */
-        /** \brief "max_ntry": MAX_NTRY, the expansion tries that may fail in a row before solve() returns ABORT,
-            in [1, 1e9]. */
+        /** \brief "max_ntry": MAX_NTRY, the expansion tries that may fail in a row (or pass without fewer
+            components) before the exploration counts as stalled and changes what it tries, in [1, 1e9]. */
         void setMaxNtry(unsigned int tries);
         unsigned int getMaxNtry() const;
         /** \brief "max_nodes": the most nodes of the manipulation graph, in [3, 1e9]. */
