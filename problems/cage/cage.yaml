@@ -70,4 +70,3 @@ goal:
 planner:
   time_limit: 300
   seed: 1
-  params: {max_nodes: 2000}            # many CG∩CP nodes are needed to cover the slide out of the cage
