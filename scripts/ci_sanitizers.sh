@@ -3,6 +3,8 @@
 # CI stage after the main tests (.ci/run): the project's code and tests under sanitizers (cmake/ompl_manipSanitizers.cmake),
 # each configuration in its own build directory holding only the library and what it runs:
 #   build-asan  AddressSanitizer + UndefinedBehaviorSanitizer + LeakSanitizer: every unit test and the CLI tests
+#               (not cli.same_seed_same_path_under_load: a determinism test of 24 runs beside busy loops, run by
+#               the main stage; under ASan it costs minutes and tests no memory access the other runs do not)
 #   build-tsan  ThreadSanitizer: the tests that run several threads (names with Thread, Race or Concurrent)
 # Any report fails the stage. Suppressions, each with its reason: .ci/lsan.supp, .ci/tsan.supp.
 # Usage: scripts/ci_sanitizers.sh [asan|tsan|all]   (default all)
@@ -54,7 +56,7 @@ if [[ $stage == asan || $stage == all ]]; then
   ASAN_OPTIONS="detect_leaks=1:detect_stack_use_after_return=1:check_initialization_order=1:strict_init_order=1" \
   LSAN_OPTIONS="suppressions=$root/.ci/lsan.supp:print_suppressions=0" \
   UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" \
-    ctest --test-dir build-asan -j"$jobs" --output-on-failure --timeout 1800 -E '^(format|install|viewer)' \
+    ctest --test-dir build-asan -j"$jobs" --output-on-failure --timeout 1800 -E '^(format|install|viewer)|under_load' \
           --output-log build-asan/ctest.log || true
   check build-asan build-asan/ctest.log
 fi
