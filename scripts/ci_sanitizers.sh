@@ -19,10 +19,13 @@ common=(-DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -DNDEBUG" -DOM
 # Tests that run threads > 1, found by name; ctest selects them with the same expression.
 threaded='Thread|Race|Concurrent'
 
-# The planner tests (tests/planners) assert outcomes of runs limited by the wall-clock time of solve(seconds); 2-3
-# times slower under a sanitizer, on a loaded machine, some miss them. Their failures are listed; only a sanitizer
-# report in their output fails the stage.
-mapfile -t wallClockSuites < <(grep -hoE "^TEST(_F)?\([A-Za-z_]+" tests/planners/*.cpp | sed 's/.*(//' | sort -u)
+# The planner tests (tests/planners) give solve() a wall-clock limit; a run ends by its work counts first, the same
+# for a seed on any build, but a sanitizer build does that work 10-35 times slower (-O1, instrumented Eigen). Every
+# such limit is scaled by OMPL_MANIP_TEST_TIME_SCALE (tests/test_util.h, timeLimit) so those runs still end by
+# themselves. Should one still reach its limit on a loaded machine, its failure is listed; only a sanitizer report
+# in its output fails the stage.
+timeScale="${OMPL_MANIP_TEST_TIME_SCALE:-40}"
+mapfile -t wallClockSuites < <(grep -hoE "^TEST(_F|_P)?\([A-Za-z_]+" tests/planners/*.cpp | sed 's/.*(//' | sort -u)
 
 # check DIR LOG: fails on a sanitizer report in LOG, or on a failed test of DIR outside wallClockSuites.
 check() {
@@ -33,7 +36,9 @@ check() {
   local failed="$dir/Testing/Temporary/LastTestsFailed.log"
   if [[ -s $failed ]]; then
     while IFS=: read -r _ name; do
-      if printf '%s\n' "${wallClockSuites[@]}" | grep -qx "${name%%.*}"; then
+      local suite="${name%%.*}"
+      suite="${suite##*/}" # a parameterised test: Instantiation/Suite.Test/Param
+      if printf '%s\n' "${wallClockSuites[@]}" | grep -qx "$suite"; then
         echo "[ci_sanitizers] failed, wall-clock-limited planner test (no sanitizer report): $name"
       else
         echo "[ci_sanitizers] FAILED: $name"; bad=1
@@ -55,7 +60,7 @@ if [[ $stage == asan || $stage == all ]]; then
   echo "[ci_sanitizers] ASan + UBSan: unit and CLI tests"
   ASAN_OPTIONS="detect_leaks=1:detect_stack_use_after_return=1:check_initialization_order=1:strict_init_order=1" \
   LSAN_OPTIONS="suppressions=$root/.ci/lsan.supp:print_suppressions=0" \
-  UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" \
+  UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" OMPL_MANIP_TEST_TIME_SCALE="$timeScale" \
     ctest --test-dir build-asan -j"$jobs" --output-on-failure --timeout 1800 -E '^(format|install|viewer)|under_load' \
           --output-log build-asan/ctest.log || true
   check build-asan build-asan/ctest.log
@@ -72,6 +77,7 @@ if [[ $stage == tsan || $stage == all ]]; then
   build build-tsan "${threadedTests[@]}"
   echo "[ci_sanitizers] TSan: tests matching /$threaded/"
   TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$root/.ci/tsan.supp" \
+  OMPL_MANIP_TEST_TIME_SCALE="$timeScale" \
     ctest --test-dir build-tsan -j"$jobs" --output-on-failure --timeout 1800 -R "$threaded" \
           --output-log build-tsan/ctest.log || true
   check build-tsan build-tsan/ctest.log

@@ -7,6 +7,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <stdexcept>
 #include <string>
 
 namespace ompl_manip_test
@@ -25,6 +26,23 @@ namespace ompl_manip_test
     inline bool haveSharedData()
     {
         return std::filesystem::is_directory(sharedData() + "/robots");
+    }
+    /** \brief The time limit a test gives solve() for \e seconds on a release build: \e seconds times
+        $OMPL_MANIP_TEST_TIME_SCALE (default 1). A run ends at its first solution, by its work counts, the same for
+        a seed however slow the build; only the caller's limit is wall clock. A sanitizer build runs the same work 10
+        to 30 times slower, so the sanitizer stage (scripts/ci_sanitizers.sh) scales every limit instead of letting
+        runs that would succeed end at it. A malformed or non-positive value is an error, never a silent 1. */
+    inline double timeLimit(double seconds)
+    {
+        const char *env = std::getenv("OMPL_MANIP_TEST_TIME_SCALE");
+        if (env == nullptr || *env == '\0')
+            return seconds;
+        char *end = nullptr;
+        const double scale = std::strtod(env, &end);
+        if (end == env || *end != '\0' || !(scale > 0.0) || scale > 1000.0)
+            throw std::invalid_argument(
+                std::string("OMPL_MANIP_TEST_TIME_SCALE: expected a number in (0, 1000], got '") + env + "'");
+        return seconds * scale;
     }
     /** \brief Seeds OMPL's RNG for the next run in this process: every RNG a planner uses is made at its first
         solve() after construction or clear(), so seeding, then clear() (or a new planner), then solve() repeats a run.

@@ -87,7 +87,8 @@ namespace
     {
         ompl_manip_test::seedOmpl(seed);
         ManipulationSetup setup(load(name));
-        EXPECT_EQ(setup.solve(seconds), ompl::base::PlannerStatus::EXACT_SOLUTION) << name << " seed " << seed;
+        EXPECT_EQ(setup.solve(ompl_manip_test::timeLimit(seconds)), ompl::base::PlannerStatus::EXACT_SOLUTION)
+            << name << " seed " << seed;
         return setup.manipulationPath();
     }
 
@@ -120,7 +121,9 @@ TEST(CartesianLine, FollowsTheStraightLineWithContinuousJoints)
         EXPECT_LT((x.translation() - (start.translation() + 0.005 * static_cast<double>(i) * u)).norm(), 1e-7);
         EXPECT_LT(logSO3(start.linear().transpose() * x.linear()).norm(), 1e-7);
         if (i > 0)
+        {
             EXPECT_LE((w[i] - w[i - 1]).cwiseAbs().maxCoeff(), options.maxJointStep);
+        }
     }
     // into the table: the line stops at the last collision-free waypoint, 0.042 m down (the fingers' tips are 0.01 m
     // below the gripper frame, which is 0.057 m over the table: they touch it after 0.047 m)
@@ -199,7 +202,7 @@ TEST(AddApproachMotions, NoOpWhenTheProblemAsksForNone)
     ASSERT_FALSE(problem->asksForApproachMotions());
     ompl_manip_test::seedOmpl(1);
     ManipulationSetup setup(problem);
-    ASSERT_EQ(setup.solve(10.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
+    ASSERT_EQ(setup.solve(ompl_manip_test::timeLimit(10.0)), ompl::base::PlannerStatus::EXACT_SOLUTION);
     EXPECT_EQ(setup.manipulationPath().numApproachMotions(), 0u);
     std::vector<PathSegment> segs = setup.manipulationPath().segments;
     SubQuerySolver transit(setup.context()), transfer(setup.context());
@@ -227,7 +230,9 @@ TEST_P(PlannedApproach, SolutionsHaveTheirMotionsAndValidate)
         // 0.25 rad): the grasp that takes the box there
         const std::size_t first = indexOfRole(path, PathSegment::Role::Lift);
         if (name == "approach_walls" && first < path.segments.size())
+        {
             EXPECT_LE(std::abs(path.segments[first].grasp.params[0]), 0.26) << "seed " << seed;
+        }
     }
 }
 
@@ -241,7 +246,7 @@ TEST(PlannedApproach, FinitePlannerToo)
     auto planner = std::make_shared<FiniteManipulationPlanner>(setup.spaceInformation(), setup.problem());
     ASSERT_TRUE(planner->params().setParam("k", "4"));
     setup.simpleSetup().setPlanner(planner);
-    ASSERT_EQ(setup.simpleSetup().solve(30.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
+    ASSERT_EQ(setup.simpleSetup().solve(ompl_manip_test::timeLimit(30.0)), ompl::base::PlannerStatus::EXACT_SOLUTION);
     const ManipulationPath &path = planner->manipulationPath();
     const PathValidationReport report = validatePath(*setup.problem(), path);
     EXPECT_TRUE(report.valid) << joined(report);

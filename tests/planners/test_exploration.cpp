@@ -74,7 +74,7 @@ namespace
         ompl_manip_test::seedOmpl(seed);
         setup.applyParameters(params);
         setup.planner()->clear();
-        return setup.solve(seconds);
+        return setup.solve(ompl_manip_test::timeLimit(seconds));
     }
 
     std::string exploreEnd(const ManipulationSetup &setup)

@@ -50,7 +50,7 @@ namespace
         ob::PlannerStatus solve(double seconds, double *elapsed = nullptr)
         {
             const auto t0 = std::chrono::steady_clock::now();
-            const ob::PlannerStatus st = setup->simpleSetup().solve(seconds);
+            const ob::PlannerStatus st = setup->simpleSetup().solve(ompl_manip_test::timeLimit(seconds));
             if (elapsed != nullptr)
                 *elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
             return st;
@@ -113,7 +113,7 @@ protected:
 TEST_F(FinitePlannerTest, PickPlaceSolvedAndValid)
 {
     FiniteSetup fs("pick_place", 4);
-    ASSERT_EQ(fs.solve(10.0), ob::PlannerStatus::EXACT_SOLUTION);
+    ASSERT_EQ(fs.solve(ompl_manip_test::timeLimit(10.0)), ob::PlannerStatus::EXACT_SOLUTION);
     expectValidSolution(fs);
     // K = 4 grasps of the one class; K = 4 placements of the one region + start + goal
     EXPECT_EQ(fs.planner->numSampledGrasps(), 4u);
@@ -166,7 +166,7 @@ TEST_F(FinitePlannerTest, SameSeedSamePath)
     for (int r = 0; r < 2; ++r)
     {
         FiniteSetup fs("pick_place", 4);
-        ASSERT_EQ(fs.solve(10.0), ob::PlannerStatus::EXACT_SOLUTION);
+        ASSERT_EQ(fs.solve(ompl_manip_test::timeLimit(10.0)), ob::PlannerStatus::EXACT_SOLUTION);
         runs.push_back(allWaypoints(fs.planner->manipulationPath()));
     }
     ASSERT_EQ(runs[0].size(), runs[1].size());
@@ -180,7 +180,7 @@ TEST_F(FinitePlannerTest, InfeasibleNotSolved)
     double elapsed = 0.0;
     const ob::PlannerStatus st = fs.solve(2.0, &elapsed);
     EXPECT_TRUE(st == ob::PlannerStatus::TIMEOUT || st == ob::PlannerStatus::ABORT) << st.asString();
-    EXPECT_LT(elapsed, 2.0 + 1.0);
+    EXPECT_LT(elapsed, ompl_manip_test::timeLimit(2.0) + 1.0);
     EXPECT_TRUE(fs.planner->manipulationPath().segments.empty());
     EXPECT_FALSE(fs.setup->simpleSetup().haveSolutionPath());
     // the goal placement is out of reach: no grasping node there, so the goal stays alone
@@ -256,12 +256,12 @@ TEST_F(FinitePlannerTest, SolveTwiceContinuesAndClearForgets)
 {
     FiniteSetup fs("pick_place", 4);
     auto &ss = fs.setup->simpleSetup();
-    ASSERT_EQ(fs.solve(10.0), ob::PlannerStatus::EXACT_SOLUTION);
+    ASSERT_EQ(fs.solve(ompl_manip_test::timeLimit(10.0)), ob::PlannerStatus::EXACT_SOLUTION);
     const ManipulationStatistics first = fs.planner->statistics();
     const std::vector<Eigen::VectorXd> w1 = allWaypoints(fs.planner->manipulationPath());
     // the second solve reuses the nodes and the cached edges: same graph, same route, no new sub-query
     ss.getProblemDefinition()->clearSolutionPaths();
-    ASSERT_EQ(fs.solve(10.0), ob::PlannerStatus::EXACT_SOLUTION);
+    ASSERT_EQ(fs.solve(ompl_manip_test::timeLimit(10.0)), ob::PlannerStatus::EXACT_SOLUTION);
     const ManipulationStatistics second = fs.planner->statistics();
     EXPECT_EQ(second.nodes, first.nodes);
     EXPECT_EQ(second.manipulationPaths, first.manipulationPaths);
@@ -273,7 +273,7 @@ TEST_F(FinitePlannerTest, SolveTwiceContinuesAndClearForgets)
     EXPECT_EQ(fs.planner->numSampledGrasps(), 0u);
     EXPECT_TRUE(fs.planner->manipulationPath().segments.empty());
     EXPECT_EQ(fs.planner->getPlannerProgressProperties().at("nodes INTEGER")(), "0");
-    ASSERT_EQ(fs.solve(10.0), ob::PlannerStatus::EXACT_SOLUTION);
+    ASSERT_EQ(fs.solve(ompl_manip_test::timeLimit(10.0)), ob::PlannerStatus::EXACT_SOLUTION);
     EXPECT_TRUE(ss.getSolutionPath().check());
 }
 
@@ -296,7 +296,7 @@ TEST_F(FinitePlannerTest, InterruptedSolveContinues)
             << "n = " << n << ": " << first.asString();
         EXPECT_EQ(fs.planner->numSampledGrasps(), 16u) << "n = " << n;
         ss.getProblemDefinition()->clearSolutionPaths();
-        ASSERT_EQ(fs.solve(15.0), ob::PlannerStatus::EXACT_SOLUTION) << "n = " << n;
+        ASSERT_EQ(fs.solve(ompl_manip_test::timeLimit(15.0)), ob::PlannerStatus::EXACT_SOLUTION) << "n = " << n;
         expectValidSolution(fs);
     }
 }

@@ -44,7 +44,7 @@ namespace
         ompl_manip_test::seedOmpl(static_cast<std::uint_fast32_t>(std::max<unsigned long>(1, setup.problem()->seed)));
         setup.planner()->clear();
         const auto t0 = std::chrono::steady_clock::now();
-        const ob::PlannerStatus st = setup.solve(seconds);
+        const ob::PlannerStatus st = setup.solve(ompl_manip_test::timeLimit(seconds));
         return {st, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()};
     }
 
@@ -160,7 +160,7 @@ TEST_F(PlannerTest, InfeasibleNotSolvedWithinLimit)
     const RunResult r = solve(setup, 2.0);
     EXPECT_NE(r.status, ob::PlannerStatus::EXACT_SOLUTION);
     EXPECT_TRUE(r.status == ob::PlannerStatus::TIMEOUT || r.status == ob::PlannerStatus::ABORT) << r.status.asString();
-    EXPECT_LT(r.seconds, 2.0 + 1.0);
+    EXPECT_LT(r.seconds, ompl_manip_test::timeLimit(2.0) + 1.0);
     EXPECT_TRUE(setup.manipulationPath().segments.empty());
 }
 
@@ -196,17 +196,17 @@ TEST_F(PlannerTest, SolveClearSolveAndContinue)
     ManipulationSetup setup(load("pick_place"));
     auto planner = setup.planner();
     auto &ss = setup.simpleSetup();
-    ASSERT_EQ(ss.solve(5.0), ob::PlannerStatus::EXACT_SOLUTION);
+    ASSERT_EQ(ss.solve(ompl_manip_test::timeLimit(5.0)), ob::PlannerStatus::EXACT_SOLUTION);
     const std::size_t nodes1 = planner->graph().numNodes();
     EXPECT_GT(nodes1, 2u);
     // solving again continues with the same graph
     ss.getProblemDefinition()->clearSolutionPaths();
-    ASSERT_EQ(ss.solve(5.0), ob::PlannerStatus::EXACT_SOLUTION);
+    ASSERT_EQ(ss.solve(ompl_manip_test::timeLimit(5.0)), ob::PlannerStatus::EXACT_SOLUTION);
     EXPECT_GE(planner->graph().numNodes(), nodes1);
     // clear, then solve from scratch
     ss.clear();
     EXPECT_EQ(planner->graph().numNodes(), 0u);
-    ASSERT_EQ(ss.solve(5.0), ob::PlannerStatus::EXACT_SOLUTION);
+    ASSERT_EQ(ss.solve(ompl_manip_test::timeLimit(5.0)), ob::PlannerStatus::EXACT_SOLUTION);
     EXPECT_TRUE(ss.getSolutionPath().check());
 }
 
@@ -235,14 +235,14 @@ TEST_F(PlannerTest, StartInCollisionIsInvalidStart)
     space->setAtRest(goal.get(), pb.goal.robot, pb.goal.object);
     ASSERT_FALSE(setup.spaceInformation()->isValid(start.get()));
     ss.setStartAndGoalStates(start, goal);
-    EXPECT_EQ(ss.solve(1.0), ob::PlannerStatus::INVALID_START);
+    EXPECT_EQ(ss.solve(ompl_manip_test::timeLimit(1.0)), ob::PlannerStatus::INVALID_START);
     // and a goal in collision
     space->setAtRest(start.get(), pb.start.robot, pb.start.object);
     Eigen::VectorXd qg = pb.goal.robot;
     qg[2] = 0.30;
     space->setAtRest(goal.get(), qg, pb.goal.object);
     ss.setStartAndGoalStates(start, goal);
-    EXPECT_EQ(ss.solve(1.0), ob::PlannerStatus::INVALID_GOAL);
+    EXPECT_EQ(ss.solve(ompl_manip_test::timeLimit(1.0)), ob::PlannerStatus::INVALID_GOAL);
 }
 
 TEST_F(PlannerTest, UnknownParameterIsInputError)
@@ -297,7 +297,7 @@ TEST_F(PlannerTest, RunsUnderBenchmarkWithRunProperties)
 TEST_F(PlannerTest, PlannerDataTagsComponentsAndEdgeKinds)
 {
     ManipulationSetup setup(load("pick_place"));
-    ASSERT_EQ(setup.solve(5.0), ob::PlannerStatus::EXACT_SOLUTION);
+    ASSERT_EQ(setup.solve(ompl_manip_test::timeLimit(5.0)), ob::PlannerStatus::EXACT_SOLUTION);
     ob::PlannerData data(setup.spaceInformation());
     setup.planner()->getPlannerData(data);
     const ManipulationGraph &g = setup.planner()->graph();
@@ -549,12 +549,12 @@ TEST_F(PlannerTest, RacingThreadsGiveAValidPathAndTheWinnersGraph)
     space->setAtRest(goal.get(), pb.goal.robot, pb.goal.object);
     ASSERT_FALSE(setup.spaceInformation()->isValid(start.get()));
     setup.simpleSetup().setStartAndGoalStates(start, goal);
-    EXPECT_EQ(setup.simpleSetup().solve(5.0), ob::PlannerStatus::INVALID_START);
+    EXPECT_EQ(setup.simpleSetup().solve(ompl_manip_test::timeLimit(5.0)), ob::PlannerStatus::INVALID_START);
 
     ManipulationSetup infeasible(load("infeasible"));
     infeasible.applyParameters({{"threads", "2"}});
     const RunResult r = solve(infeasible, 2.0);
     EXPECT_TRUE(r.status == ob::PlannerStatus::TIMEOUT || r.status == ob::PlannerStatus::ABORT) << r.status.asString();
-    EXPECT_LT(r.seconds, 2.0 + 1.0);
+    EXPECT_LT(r.seconds, ompl_manip_test::timeLimit(2.0) + 1.0);
     EXPECT_TRUE(infeasible.manipulationPath().segments.empty());
 }

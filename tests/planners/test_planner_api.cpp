@@ -226,7 +226,7 @@ TEST(PlannerSolve, ThrowingSubPlannerIsACrashAndThePlannerStaysUsable)
         {
             ErrorLog log;
             ThrowingPlanner::calls = 0;
-            EXPECT_NO_THROW(st = setup.solve(60.0));
+            EXPECT_NO_THROW(st = setup.solve(ompl_manip_test::timeLimit(60.0)));
             EXPECT_EQ(ThrowingPlanner::calls.load(), 1) << planner->getName();
             EXPECT_EQ(st, ob::PlannerStatus::CRASH) << planner->getName();
             EXPECT_TRUE(
@@ -235,7 +235,7 @@ TEST(PlannerSolve, ThrowingSubPlannerIsACrashAndThePlannerStaysUsable)
         planner->setTransitPlanner("RRTConnect");
         planner->setTransferPlanner("RRTConnect");
         planner->clear();
-        st = setup.solve(60.0);
+        st = setup.solve(ompl_manip_test::timeLimit(60.0));
         EXPECT_EQ(st, ob::PlannerStatus::EXACT_SOLUTION) << planner->getName();
         expectValid(*setup.problem(), setup.manipulationPath());
         EXPECT_EQ(setup.manipulationPath().info.at("planner"), planner->getName());
@@ -260,7 +260,7 @@ TEST(PlannerSolve, NanStartIsInvalidStartNotAnException)
     {
         ss.setPlanner(planner);
         ob::PlannerStatus st;
-        EXPECT_NO_THROW(st = ss.solve(5.0)) << planner->getName();
+        EXPECT_NO_THROW(st = ss.solve(ompl_manip_test::timeLimit(5.0))) << planner->getName();
         EXPECT_EQ(st, ob::PlannerStatus::INVALID_START) << planner->getName();
     }
     // the same planner then solves the valid query
@@ -269,7 +269,7 @@ TEST(PlannerSolve, NanStartIsInvalidStartNotAnException)
     ss.setPlanner(setup.planner());
     ompl_manip_test::seedOmpl(1);
     setup.planner()->clear();
-    EXPECT_EQ(ss.solve(20.0), ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_EQ(ss.solve(ompl_manip_test::timeLimit(20.0)), ob::PlannerStatus::EXACT_SOLUTION);
     expectValid(pb, setup.manipulationPath());
 }
 
@@ -277,7 +277,7 @@ TEST(PlannerData, EarlierExportStaysReadable)
 {
     ompl_manip_test::seedOmpl(1);
     auto setup = std::make_unique<ManipulationSetup>(load("pick_place"));
-    ASSERT_EQ(setup->solve(20.0), ob::PlannerStatus::EXACT_SOLUTION);
+    ASSERT_EQ(setup->solve(ompl_manip_test::timeLimit(20.0)), ob::PlannerStatus::EXACT_SOLUTION);
     const ob::SpaceInformationPtr si = setup->spaceInformation();
     const auto *space = si->getStateSpace()->as<ManipulationStateSpace>();
     ob::PlannerData first(si);
@@ -289,7 +289,7 @@ TEST(PlannerData, EarlierExportStaysReadable)
 
     // a second export (of a larger graph, after another solve) and the planner gone leave the first one intact
     setup->planner()->clear();
-    ASSERT_EQ(setup->solve(20.0), ob::PlannerStatus::EXACT_SOLUTION);
+    ASSERT_EQ(setup->solve(ompl_manip_test::timeLimit(20.0)), ob::PlannerStatus::EXACT_SOLUTION);
     ob::PlannerData second(si);
     setup->planner()->getPlannerData(second);
     ASSERT_GT(second.numVertices(), 2u);
@@ -319,12 +319,12 @@ TEST(PlannerAllocation, FromTheSpaceInformationAlone)
     // the setup's path is its current planner's
     ompl_manip_test::seedOmpl(1);
     setup.simpleSetup().setPlanner(finite(si));
-    ASSERT_EQ(setup.solve(20.0), ob::PlannerStatus::EXACT_SOLUTION);
+    ASSERT_EQ(setup.solve(ompl_manip_test::timeLimit(20.0)), ob::PlannerStatus::EXACT_SOLUTION);
     EXPECT_EQ(setup.manipulationPath().info.at("planner"), "FiniteManipulationPlanner");
     expectValid(*setup.problem(), setup.manipulationPath());
     EXPECT_TRUE(setup.planner()->manipulationPath().segments.empty());
     setup.simpleSetup().setPlanner(p);
-    ASSERT_EQ(setup.solve(20.0), ob::PlannerStatus::EXACT_SOLUTION);
+    ASSERT_EQ(setup.solve(ompl_manip_test::timeLimit(20.0)), ob::PlannerStatus::EXACT_SOLUTION);
     EXPECT_EQ(setup.manipulationPath().info.at("planner"), "ManipulationPlanner");
 
     // a Benchmark of both through addPlannerAllocator, one run each
@@ -363,7 +363,8 @@ TEST(PlannerAllocation, SeveralPlannersOnOneSpaceInformation)
         {
             planner->clear();
             setup.simpleSetup().setPlanner(planner);
-            ASSERT_EQ(setup.solve(60.0), ob::PlannerStatus::EXACT_SOLUTION) << planner->getName() << " " << round;
+            ASSERT_EQ(setup.solve(ompl_manip_test::timeLimit(60.0)), ob::PlannerStatus::EXACT_SOLUTION)
+                << planner->getName() << " " << round;
             expectValid(*setup.problem(), setup.manipulationPath());
             EXPECT_EQ(setup.manipulationPath().info.at("planner"), planner->getName());
             // the SpaceInformation's motion validator (users' PathGeometric::check()) is back at the fine step

@@ -218,7 +218,8 @@ TEST(AnytimeImprovement, NeverReturnsWorseThanTheFirstSolutionAndReportsTheBest)
         ManipulationSetup setup(problem);
         setup.applyParameters({{"optimize", optimize ? "1" : "0"}});
         // the first solution takes about 0.2 s; with optimize the run lasts the whole limit
-        ASSERT_EQ(setup.solve(optimize ? 3.0 : 30.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
+        ASSERT_EQ(setup.solve(ompl_manip_test::timeLimit(optimize ? 3.0 : 30.0)),
+                  ompl::base::PlannerStatus::EXACT_SOLUTION);
         const ManipulationPath &path = setup.manipulationPath();
         const PathValidationReport rep = validatePath(*problem, path);
         ASSERT_TRUE(rep.valid) << rep.errors.front();

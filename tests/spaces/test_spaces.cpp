@@ -506,7 +506,7 @@ namespace
             p.setup = std::make_unique<ManipulationSetup>(
                 loadProblem(ompl_manip_test::resource("problems/" + name + ".yaml")));
             p.setup->applyParameters();
-            if (p.setup->solve(10.0) == ob::PlannerStatus::EXACT_SOLUTION)
+            if (p.setup->solve(ompl_manip_test::timeLimit(10.0)) == ob::PlannerStatus::EXACT_SOLUTION)
                 p.path = std::make_unique<og::PathGeometric>(p.setup->simpleSetup().getSolutionPath());
         }
         return p;
