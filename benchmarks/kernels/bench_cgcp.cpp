@@ -41,7 +41,6 @@ namespace
         ManipulationSetup setup(problem);
         setup.applyParameters();
         f->context = setup.context();
-        f->context->setResolution(0.01);
         const Placement p0 = problem->start.object;
         f->space = std::make_unique<CGCPSpace>(f->context, 0, p0.region);
         f->space->setDelta(0.05);

@@ -75,11 +75,10 @@ namespace ompl_manip
             B): a joined by a straight motion to the first inner waypoint it reaches, the last inner waypoint that
             reaches b joined to b. False when \e original has no inner waypoint or no such pair exists. */
         bool splice(const ManipulationContext &ctx, const PathSegment &original, const Eigen::VectorXd &a,
-                    const Eigen::VectorXd &b, std::vector<Eigen::VectorXd> &out)
+                    const Eigen::VectorXd &b, double res, std::vector<Eigen::VectorXd> &out)
         {
             const std::vector<Eigen::VectorXd> &W = original.waypoints;
             const ObjectState object = segmentObject(ctx, original);
-            const double res = ctx.resolution();
             for (std::size_t j = 1; j + 1 < W.size(); ++j)
             {
                 if (!solutionMotionValid(ctx, a, W[j], object, res))
@@ -106,10 +105,10 @@ namespace ompl_manip
             out = original;
             out.role = PathSegment::Role::Free;
             out.waypoints.clear();
-            if (!splice(ctx, original, a, b, out.waypoints) &&
+            if (!splice(ctx, original, a, b, solver.resolution(), out.waypoints) &&
                 !solver.solve(a, b, segmentObject(ctx, original), out.waypoints, ptc))
                 return false;
-            return verifySegment(ctx, out, ctx.resolution());
+            return verifySegment(ctx, out, solver.resolution());
         }
 
         /** The segments replacing the transit \e s of \e segs: retreat, free transit, approach (the ones it needs). */
@@ -118,7 +117,7 @@ namespace ompl_manip
                             const ompl::base::PlannerTerminationCondition *ptc, std::vector<PathSegment> &out)
         {
             const PathSegment &t = segs[s];
-            const double res = ctx.resolution();
+            const double res = transit.resolution();
             const bool afterRelease = s > 0 && segs[s - 1].kind == PathSegment::Kind::Transfer &&
                                       classOf(ctx, segs[s - 1].grasp).retreatMotion().has_value();
             const bool beforeGrasp = s + 1 < segs.size() && segs[s + 1].kind == PathSegment::Kind::Transfer &&
@@ -162,7 +161,7 @@ namespace ompl_manip
         {
             const ManipulationProblem &pb = ctx.problem();
             const PathSegment &t = segs[s];
-            const double res = ctx.resolution();
+            const double res = transfer.resolution();
             Placement from, to;
             const bool lift = placementBefore(pb, segs, s, from) && regionOf(ctx, from).hasLift();
             const bool setDown = placementAfter(pb, segs, s, to) && regionOf(ctx, to).hasLift();
@@ -309,10 +308,9 @@ namespace ompl_manip
     }
 
     bool approachMotionsFeasible(const ManipulationContext &ctx, const Eigen::VectorXd &q, const Grasp &g,
-                                 const Placement &p)
+                                 const Placement &p, double res)
     {
         const GraspClass &gc = classOf(ctx, g);
-        const double res = ctx.resolution();
         std::vector<Eigen::VectorXd> w;
         if (gc.approach && !approachFeasible(ctx, q, g, p, res, w))
             return false;

@@ -65,11 +65,10 @@ namespace ompl_manip
 
     /** \brief Whether the CG∩CP node (\e q holding \e g, object at rest at \e p) has every motion the problem asks
         for there: the approach and the retreat of \e g's class (when it has them; the retreat is checked apart only
-        when it is not the approach reversed) and the lift of \e p's region (which is also its set-down), at the
-        context's current resolution. True when the problem asks for none
-        (ManipulationProblem::asksForApproachMotions()). */
+        when it is not the approach reversed) and the lift of \e p's region (which is also its set-down), checked at
+        \e resolution. True when the problem asks for none (ManipulationProblem::asksForApproachMotions()). */
     bool approachMotionsFeasible(const ManipulationContext &ctx, const Eigen::VectorXd &q, const Grasp &g,
-                                 const Placement &p);
+                                 const Placement &p, double resolution);
 
     /** \brief Adds the motions the problem asks for to a finished solution (after its refinement, regrasp removal
         and shortcuts), \e segments alternating transits and transfers: each transit that ends at a grasp of a
@@ -78,7 +77,7 @@ namespace ompl_manip
         segment and is re-planned from its end; each transfer that leaves a region with a lift starts with the lift
         and is re-planned (a sub-query of \e transfer) from the lifted configuration, and each transfer that reaches
         such a region ends with the set-down (the placement of the first transfer is the start's, that of the last
-        one the goal's). Lines and re-planned segments are checked at the context's current resolution and on the
+        one the goal's). Lines and re-planned segments are checked at the solvers' resolution() and on the
         validator's grid (verifySegment()). The sub-queries are bounded by the solvers' work budgets and \e ptc (if
         not null). Returns true (and \e segments unchanged) when the problem asks for none of these motions. On
         failure returns false, leaves \e segments unchanged and sets \e failed (if not null) to the index of the

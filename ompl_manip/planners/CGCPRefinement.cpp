@@ -57,7 +57,7 @@ namespace ompl_manip
     {
         const std::size_t j = i + W.size() - 1, last = X.size() - 1;
         // candidates are compared at the exploration step (cheap); the chosen one is carried again at the current one
-        const double coarse = std::max(c_.params.exploreResolution, c_.ctx->resolution());
+        const double coarse = std::max(c_.params.exploreResolution, c_.resolution());
         std::vector<std::size_t> releases{j};
         if (j >= i + 2)
             releases.push_back(i + (j - i) / 2);
@@ -120,7 +120,7 @@ namespace ompl_manip
             return true;
         // the graph's node at the end: reached holding the same grasp if the motion is free, else by a regrasp
         if (sameGrasp(g, sl.g) &&
-            c_.ctx->collision().motionValid(c_.ctx->data(), W.back(), sl.q, c_.ctx->attached(g), c_.ctx->resolution()))
+            c_.ctx->collision().motionValid(c_.ctx->data(), W.back(), sl.q, c_.ctx->attached(g), c_.resolution()))
         {
             out.back().waypoints.push_back(sl.q);
             return true;
@@ -148,7 +148,7 @@ namespace ompl_manip
             std::vector<Eigen::VectorXd> transit;
             const bool ok = k == j ? c_.transitPath(W[k - i], sk.q, sk.p, transit)
                                    : c_.ctx->collision().motionValid(c_.ctx->data(), W[k - i], sk.q,
-                                                                     c_.ctx->atRest(sk.p), c_.ctx->resolution());
+                                                                     c_.ctx->atRest(sk.p), c_.resolution());
             if (!ok)
                 continue;
             if (transit.empty())
@@ -165,7 +165,7 @@ namespace ompl_manip
     {
         const ManipulationContext &ctx = *c_.ctx;
         const CollisionWorld &cw = ctx.collision();
-        const double res = ctx.resolution();
+        const double res = c_.resolution();
         const Sample si = at(sp, X, i), sn = at(sp, X, i + 1);
         Eigen::VectorXd qv;
         if (fixJoints(sp, sn.q, sn.g, si.p, qv) && ctx.validAtRest(qv, si.p) &&
@@ -189,7 +189,7 @@ namespace ompl_manip
 
     bool CGCPRefiner::refine(const CGCPSpace &sp, std::vector<Eigen::VectorXd> X, std::vector<PathSegment> &out)
     {
-        const double res = c_.ctx->resolution();
+        const double res = c_.resolution();
         unsigned int insertions = 0;
         std::size_t i = 0;
         Sample cur = at(sp, X, 0);  // the grasp held and the joints at X[i]'s placement

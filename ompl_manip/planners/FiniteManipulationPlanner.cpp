@@ -224,8 +224,8 @@ namespace ompl_manip
                 q = x.head(nq);
                 if (!ctx->validAtRest(q, p) || !ctx->validAttached(q, g))
                     continue;
-                // hook (issue 19, ApproachMotions.h): the node's approach, retreat and lift, when the problem asks
-                if (!approachMotionsFeasible(*ctx, q, g, p))
+                // the node's approach, retreat and lift, when the problem asks for them (ApproachMotions.h)
+                if (!approachMotionsFeasible(*ctx, q, g, p, transit->resolution()))
                     continue;
                 out.placement = pi;
                 out.grasp = gi;
@@ -443,7 +443,7 @@ namespace ompl_manip
             for (std::size_t i = 0; i < segs.size(); ++i)
             {
                 PathSegment &s = segs[i];
-                if (!verifySegment(*ctx, s, ctx->resolution()))
+                if (!verifySegment(*ctx, s, transit->resolution()))
                 {
                     OMPL_WARN("%s: segment %zu of the route fails its re-check; its edges are invalidated",
                               owner->getName().c_str(), i);
@@ -456,9 +456,9 @@ namespace ompl_manip
                 ScopedTimer timer(s.kind == PathSegment::Kind::Transit ? owner->counters_.timeTransit
                                                                        : owner->counters_.timeTransfer);
                 shortcutSegment(*ctx, *transit, *transfer, common->shortcutSteps, *rng, kExploreResolution,
-                                ctx->resolution(), s);
+                                transit->resolution(), s);
             }
-            // hook (issue 19, ApproachMotions.h): the approach motions the problem asks for; when a segment's cannot
+            // the approach motions the problem asks for (ApproachMotions.h); when a segment's cannot
             // be added (a re-planned motion failed), its edges are invalidated
             std::size_t failed = 0;
             if (!addApproachMotions(*ctx, *transit, *transfer, segs, ptc, &failed))

@@ -34,9 +34,9 @@ namespace ompl_manip
         one fails (a failure marks the edge invalid, a success replaces its cost by the path's length) and the
         search is repeated. When the search returns a route whose edges are all known valid, the solution is built:
         consecutive edges of the same mode (same placement / same grasp) are merged into one PathSegment, each
-        segment is re-checked at the context's resolution and shortcut in its own mode (SubQuerySolver::simplify,
-        re-checked again; a failing shortcut keeps the original waypoints, a failing original rejects the route and
-        invalidates its edges).
+        segment is re-checked at the planner's resolution (0.001) and shortcut in its own mode
+       (SubQuerySolver::simplify, re-checked again; a failing shortcut keeps the original waypoints, a failing original
+       rejects the route and invalidates its edges).
 
         Statuses: INVALID_START / INVALID_GOAL (not a valid CS state at rest at a placement), UNRECOGNIZED_GOAL_TYPE
         (goal not an ompl::base::GoalState), TIMEOUT (ptc became true), ABORT (every node generated and no route of

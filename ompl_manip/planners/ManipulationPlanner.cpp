@@ -151,15 +151,7 @@ namespace ompl_manip
     void ManipulationPlanner::declareRoutingParams()
     {
         ManipulationPlannerParams *P = &impl_->core.params;
-        const ManipulationContext *ctx = context_.get();
-        declarePlannerParam<double>(
-            params(), "resolution",
-            [P, ctx](double v)
-            {
-                ctx->setResolution(v);
-                P->finalResolution = v;
-            },
-            [P] { return P->finalResolution; }, "0.001:0.001:1.");
+        declareValueParam(params(), "resolution", &P->finalResolution, "0.001:0.001:1.");
         declareValueParam(params(), "explore_resolution", &P->exploreResolution, "0.001:0.001:1.");
         declareValueParam(params(), "remove_regrasps", &P->removeRegrasps, "0,1");
         // counts: 0 allowed for removal_queries and transfer_components (none / every component)
@@ -285,9 +277,9 @@ namespace ompl_manip
                 expansion.endStall();
             }
         } reset{c, impl_->expansion};
-        // explore at the coarse resolution; the context is back at the fine one (that of the SpaceInformation's
-        // motion validator, which users' PathGeometric::check() runs) when solve() returns
-        const ResolutionScope explore(*context_, std::max(c.params.exploreResolution, c.params.finalResolution));
+        // explore at the coarse resolution (the planner's own solvers: the context's resolution, that of the
+        // SpaceInformation's motion validator, is never changed by a planner)
+        const ResolutionScope explore(c, std::max(c.params.exploreResolution, c.params.finalResolution));
 
         Query query;
         const ob::PlannerStatus invalid = decodeQuery(query);

@@ -6,6 +6,7 @@
 #include <ompl/util/Console.h>
 
 #include "ompl_manip/planners/PlannerParams.h"
+#include "ompl_manip/planners/PlannerUtil.h"
 #include "ompl_manip/spaces/ManipulationStateSpace.h"
 #include "ompl_manip/util/Exception.h"
 
@@ -46,9 +47,9 @@ namespace ompl_manip
             throw Exception(name + ": the problem differs from the one of the SpaceInformation");
         transit_ = std::make_unique<SubQuerySolver>(context_);
         transfer_ = std::make_unique<SubQuerySolver>(context_);
-        // a fifth of the independent validator's default step (PathValidatorOptions::resolution = 0.005), so that
-        // the validator's samples, which fall between ours, rarely find grazing contacts we stepped over
-        context_->setResolution(0.001);
+        // the planner's own step, never the shared context's (several planners may use one SpaceInformation)
+        transit_->setResolution(kFinalResolution);
+        transfer_->setResolution(kFinalResolution);
 
         specs_.recognizedGoal = ob::GOAL_STATE;
         specs_.approximateSolutions = false;

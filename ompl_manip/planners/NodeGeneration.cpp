@@ -19,9 +19,9 @@ namespace ompl_manip
         Eigen::VectorXd x = sp.pack(q, g, p);
         if (!sp.constraint()->projectJoints(x) || !sp.isValid(x))
             return false;
-        // hook (issue 19, ApproachMotions.h): a node without its approach, retreat or lift is not kept (a no-op when
+        // (ApproachMotions.h) a node without its approach, retreat or lift is not kept (a no-op when
         // the problem asks for none of them)
-        if (!approachMotionsFeasible(*c_.ctx, x.head(c_.ctx->dimension()), g, p))
+        if (!approachMotionsFeasible(*c_.ctx, x.head(c_.ctx->dimension()), g, p, c_.resolution()))
             return false;
         out.kind = ManipulationNode::Kind::CGCP;
         out.q = x.head(c_.ctx->dimension());

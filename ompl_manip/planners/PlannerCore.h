@@ -47,7 +47,7 @@ namespace ompl_manip
             the solution (its edges, the refinement, the regrasp removal's result and the shortcuts) re-checked and
             repaired at the fine one. */
         double exploreResolution{kExploreResolution};
-        double finalResolution{0.001};
+        double finalResolution{kFinalResolution};
         double ikSeedRatio{0.5};
         double nearSampleRatio{0.3};
         double nearSampleStd{0.05};
@@ -82,26 +82,6 @@ namespace ompl_manip
     };
     constexpr std::size_t kNumStrategies = 3;
 
-    /** \brief Sets a context's collision-checking resolution for the scope of the object. */
-    class ResolutionScope
-    {
-    public:
-        ResolutionScope(const ManipulationContext &c, double r) : c_(c), saved_(c.resolution())
-        {
-            c_.setResolution(r);
-        }
-        ~ResolutionScope()
-        {
-            c_.setResolution(saved_);
-        }
-        ResolutionScope(const ResolutionScope &) = delete;
-        ResolutionScope &operator=(const ResolutionScope &) = delete;
-
-    private:
-        const ManipulationContext &c_;
-        double saved_;
-    };
-
     /** \brief The state the steps of ManipulationPlanner share: the problem and its context, the parameters, the
         planner's RNG, the manipulation graph and its query nodes, the CG∩CP space of every (class, region) pair,
         the transit and transfer sub-query solvers (owned by the planner) and the counters. */
@@ -119,6 +99,11 @@ namespace ompl_manip
         /** \brief [class][region]; null where the pair has no CG∩CP freedom. */
         std::vector<std::vector<CGCPSpace::Ptr>> pairSpaces;
         SubQuerySolver *transit{nullptr}, *transfer{nullptr};
+        /** \brief The planner's current collision-checking step (rad/m): its solvers' (ResolutionScope). */
+        double resolution() const
+        {
+            return transit->resolution();
+        }
         /** \brief One budget per kind (transits, e.g. a mobile base driving around, may need far more time than
             transfers), pooled while one kind has too few successes. */
         std::shared_ptr<SubQueryBudget> pooledBudget{std::make_shared<SubQueryBudget>()},
@@ -193,5 +178,33 @@ namespace ompl_manip
         /** \brief A CG∩CP edge to node \e b along the ambient states \e geo (from the edge's a, set when it is added,
             to b); its length is the joint-space length of the states. */
         ManipulationEdge cgcpEdge(int b, std::vector<Eigen::VectorXd> geo) const;
+    };
+
+    /** \brief Sets the collision-checking step of a planner's transit and transfer solvers (the planner's own, never
+        the context's: SubQuerySolver::setResolution()) for the scope of the object, and restores the previous one. */
+    class ResolutionScope
+    {
+    public:
+        ResolutionScope(SubQuerySolver &transit, SubQuerySolver &transfer, double r)
+            : transit_(transit), transfer_(transfer), saved_(transit.resolution())
+        {
+            transit_.setResolution(r);
+            transfer_.setResolution(r);
+        }
+        ResolutionScope(PlannerCore &c, double r) : ResolutionScope(*c.transit, *c.transfer, r)
+        {
+        }
+        ~ResolutionScope()
+        {
+            transit_.setResolution(saved_);
+            transfer_.setResolution(saved_);
+        }
+        ResolutionScope(const ResolutionScope &) = delete;
+        ResolutionScope &operator=(const ResolutionScope &) = delete;
+
+    private:
+        SubQuerySolver &transit_;
+        SubQuerySolver &transfer_;
+        double saved_;
     };
 }  // namespace ompl_manip

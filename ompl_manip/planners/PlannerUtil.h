@@ -24,6 +24,10 @@ namespace ompl_manip
         explore_resolution, and the step at which both planners test shortcut candidates before confirming an accepted
         one at the solution's step. */
     constexpr double kExploreResolution = 0.02;
+    /** \brief The planners' default step for the solution's checks (rad/m, "resolution"): a fifth of the independent
+        validator's default step (PathValidatorOptions::resolution = 0.005), so that the validator's samples, which
+        fall between ours, rarely find grazing contacts we stepped over. */
+    constexpr double kFinalResolution = 0.001;
 
     /** \brief Same region and x, y, theta within kSameSampleTolerance. */
     inline bool samePlacement(const Placement &a, const Placement &b)

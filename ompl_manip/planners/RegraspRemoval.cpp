@@ -39,7 +39,7 @@ namespace ompl_manip
         // gripper of g = object * gripperInObject(g), object = gripper of s.grasp * gripperInObject(s.grasp)^-1
         const Pose change = pb.gripperInObject(s.grasp).inverse() * pb.gripperInObject(g);
         const ObjectState held = ctx.attached(g);
-        const double res = ctx.resolution();
+        const double res = c_.resolution();
         const CartesianLineOptions options;
         std::vector<Eigen::VectorXd> source = s.waypoints;
         if (backward)
@@ -70,7 +70,7 @@ namespace ompl_manip
     {
         const ManipulationContext &ctx = *c_.ctx;
         const ObjectState held = ctx.attached(g);
-        const double res = ctx.resolution();
+        const double res = c_.resolution();
         std::vector<Eigen::VectorXd> out;
         if (W.empty())
             return out;
@@ -93,7 +93,8 @@ namespace ompl_manip
 
     bool RegraspRemover::keepsApproachMotions(const Eigen::VectorXd &q, const Grasp &g, const Placement &p) const
     {
-        return !c_.ctx->problem().asksForApproachMotions() || approachMotionsFeasible(*c_.ctx, q, g, p);
+        return !c_.ctx->problem().asksForApproachMotions() ||
+               approachMotionsFeasible(*c_.ctx, q, g, p, c_.resolution());
     }
 
     bool RegraspRemover::extendForward(std::vector<PathSegment> &segs, std::size_t a)

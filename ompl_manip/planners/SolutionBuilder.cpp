@@ -66,7 +66,7 @@ namespace ompl_manip
         const ManipulationContext &ctx = *c_.ctx;
         const bool transitMode = s.kind == PathSegment::Kind::Transit;
         const ObjectState obj = segmentObject(ctx, s);
-        const double res = ctx.resolution();
+        const double res = c_.resolution();
         std::vector<Eigen::VectorXd> out{s.waypoints.front()};
         if (!ctx.withinBounds(out.front()))
             return false;
@@ -98,7 +98,7 @@ namespace ompl_manip
         ManipulationEdge &E = c_.graph.edge(e);
         if (E.kind != ManipulationEdgeKind::CGCP || E.refined)
             return true;
-        const ResolutionScope fine(*c_.ctx, c_.params.finalResolution);
+        const ResolutionScope fine(c_, c_.params.finalResolution);
         const ManipulationNode &na = c_.graph.node(E.a);
         std::vector<PathSegment> pieces;
         if (!refiner_.refine(*c_.pairSpace(na.grasp.graspClass, na.placement.region), E.cgcp, pieces))
@@ -162,7 +162,7 @@ namespace ompl_manip
 
     bool SolutionBuilder::buildSolution(int from, const std::vector<int> &edges, ManipulationPath &path, int &badEdge)
     {
-        const ResolutionScope fine(*c_.ctx, c_.params.finalResolution);
+        const ResolutionScope fine(c_, c_.params.finalResolution);
         std::vector<PathSegment> segs;
         int cur = from;
         // each CG∩CP edge by its own refinement (the one its route cost counted); the regrasp removal below carries
@@ -180,7 +180,7 @@ namespace ompl_manip
             // its sub-queries search at the exploration step like every other one (most of them fail, and a failing
             // one burns its budget at either step); the loop below re-checks its result on both grids; and without
             // full-budget draws: a removal that fails costs a regrasp, not the solution
-            const ResolutionScope explore(*c_.ctx, std::max(c_.params.exploreResolution, c_.params.finalResolution));
+            const ResolutionScope explore(c_, std::max(c_.params.exploreResolution, c_.params.finalResolution));
             const NoFullDrawsScope noFullDraws(*c_.transit, *c_.transfer);
             remover_.removeRegrasps(segs);
         }
@@ -189,7 +189,7 @@ namespace ompl_manip
         // mode (a shortcut that fails its re-check keeps the original waypoints)
         if (!finishSegments(segs))
             return false;
-        // hook (issue 19, ApproachMotions.h): the approach, retreat, lift and set-down motions the problem asks for
+        // (ApproachMotions.h) the approach, retreat, lift and set-down motions the problem asks for
         // (a no-op when it asks for none); when they cannot be added, badEdge is set like a failed refinement's
         if (!addRouteApproachMotions(c_, edges, segs, badEdge))
             return false;
@@ -211,7 +211,7 @@ namespace ompl_manip
             if (c_.stop())
                 continue;
             shortcutSegment(*c_.ctx, *c_.transit, *c_.transfer, c_.common->shortcutSteps, *c_.rng,
-                            std::max(c_.params.exploreResolution, c_.params.finalResolution), c_.ctx->resolution(), s);
+                            std::max(c_.params.exploreResolution, c_.params.finalResolution), c_.resolution(), s);
         }
         return true;
     }
@@ -223,13 +223,13 @@ namespace ompl_manip
         ManipulationPath candidate;
         candidate.segments = path.segments;
         {
-            const ResolutionScope explore(*c_.ctx, std::max(c_.params.exploreResolution, c_.params.finalResolution));
+            const ResolutionScope explore(c_, std::max(c_.params.exploreResolution, c_.params.finalResolution));
             const NoFullDrawsScope noFullDraws(*c_.transit, *c_.transfer);
             remover_.removeRegrasps(candidate.segments);
         }
         if (c_.stop() || candidate.numRegrasps() >= path.numRegrasps())
             return false;
-        const ResolutionScope fine(*c_.ctx, c_.params.finalResolution);
+        const ResolutionScope fine(c_, c_.params.finalResolution);
         if (!finishSegments(candidate.segments) || c_.stop())
             return false;
         path.segments = std::move(candidate.segments);

@@ -143,16 +143,18 @@ namespace ompl_manip
 
     namespace
     {
-        /** Straight joint-space motions checked by CollisionWorld::motionValid at the context's resolution. */
+        /** Straight joint-space motions checked by CollisionWorld::motionValid at the solver's resolution. */
         class JointMotionValidator : public ob::MotionValidator
         {
         public:
             JointMotionValidator(const ob::SpaceInformationPtr &si, ManipulationContext::ConstPtr context,
-                                 std::shared_ptr<ObjectState> object, std::shared_ptr<std::atomic<std::uint64_t>> work)
+                                 std::shared_ptr<ObjectState> object, std::shared_ptr<std::atomic<std::uint64_t>> work,
+                                 std::shared_ptr<const std::atomic<double>> resolution)
                 : ob::MotionValidator(si)
                 , context_(std::move(context))
                 , object_(std::move(object))
                 , work_(std::move(work))
+                , resolution_(std::move(resolution))
             {
             }
             bool checkMotion(const ob::State *s1, const ob::State *s2) const override
@@ -163,7 +165,7 @@ namespace ompl_manip
                 CollisionData &data = context_->data();  // this thread's: counts the checks of this motion exactly
                 const std::uint64_t before = data.checks;
                 const bool ok = context_->withinBounds(b) &&
-                                context_->collision().motionValid(data, a, b, *object_, context_->resolution());
+                                context_->collision().motionValid(data, a, b, *object_, resolution_->load());
                 *work_ += data.checks - before;
                 ok ? valid_++ : invalid_++;
                 return ok;
@@ -174,7 +176,7 @@ namespace ompl_manip
                 const unsigned int n = si_->getStateDimension();
                 Eigen::Map<const Eigen::VectorXd> a(s1->as<ob::RealVectorStateSpace::StateType>()->values, n);
                 Eigen::Map<const Eigen::VectorXd> b(s2->as<ob::RealVectorStateSpace::StateType>()->values, n);
-                const int steps = std::max(1, static_cast<int>(std::ceil((b - a).norm() / context_->resolution())));
+                const int steps = std::max(1, static_cast<int>(std::ceil((b - a).norm() / resolution_->load())));
                 Eigen::VectorXd q(n);
                 for (int i = 1; i <= steps; ++i)
                 {
@@ -198,6 +200,7 @@ namespace ompl_manip
             ManipulationContext::ConstPtr context_;
             std::shared_ptr<ObjectState> object_;
             std::shared_ptr<std::atomic<std::uint64_t>> work_;
+            std::shared_ptr<const std::atomic<double>> resolution_;
         };
 
         /** A uniform sampler whose RNG has a given seed (OMPL's own samplers draw theirs from the global seed sequence,
@@ -216,6 +219,7 @@ namespace ompl_manip
         : context_(std::move(context))
         , object_(std::make_shared<ObjectState>())
         , work_(std::make_shared<std::atomic<std::uint64_t>>(0))
+        , resolution_(std::make_shared<std::atomic<double>>(context_->resolution()))
     {
         const unsigned int n = static_cast<unsigned int>(context_->dimension());
         auto space = std::make_shared<ob::RealVectorStateSpace>(n);
@@ -240,7 +244,7 @@ namespace ompl_manip
                 ++*work;
                 return ctx->withinBounds(q) && !ctx->collision().inCollision(ctx->data(), q, *object);
             });
-        si_->setMotionValidator(std::make_shared<JointMotionValidator>(si_, context_, object_, work_));
+        si_->setMotionValidator(std::make_shared<JointMotionValidator>(si_, context_, object_, work_, resolution_));
         si_->setup();
         setPlannerName(plannerName);
     }
@@ -406,6 +410,14 @@ namespace ompl_manip
         workLimit_ = checks;
     }
 
+    void SubQuerySolver::setResolution(double step)
+    {
+        if (!(step > 0.0) || !std::isfinite(step))
+            throw Exception("SubQuerySolver: resolution must be a finite step > 0 (rad/m), got " +
+                            std::to_string(step));
+        resolution_->store(step);
+    }
+
     std::uint64_t SubQuerySolver::work() const
     {
         return work_->load();
@@ -508,7 +520,7 @@ namespace ompl_manip
         CollisionData &data = c.data();
         const std::uint64_t before = data.checks;
         const bool ok =
-            c.withinBounds(a) && c.withinBounds(b) && c.collision().motionValid(data, a, b, object, c.resolution());
+            c.withinBounds(a) && c.withinBounds(b) && c.collision().motionValid(data, a, b, object, resolution());
         *work_ += data.checks - before;
         if (!ok)
             return false;
@@ -520,7 +532,7 @@ namespace ompl_manip
                                   ompl::RNG &rng, double resolution, const MotionCheck &confirm)
     {
         const ManipulationContext &c = *context_;
-        const double res = resolution > 0.0 ? resolution : c.resolution();
+        const double res = resolution > 0.0 ? resolution : this->resolution();
         for (unsigned int step = 0; step < steps && path.size() > 2; ++step)
         {
             // cumulative lengths along the path

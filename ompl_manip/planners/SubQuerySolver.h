@@ -154,6 +154,15 @@ namespace ompl_manip
         void declarePlannerParameter(ompl::base::Planner &owner, const std::string &name);
         /** \brief The prototype of the selected planner (whose params() are copied onto each query's planner). */
         const ompl::base::PlannerPtr &prototype() const;
+        /** \brief The joint-space step (rad/m) at which this solver checks motions: its sub-planners' motion
+            validator, straightLine() and shortcut() without an explicit one. The solver's own (a planner sets it on
+            its solvers, ResolutionScope), so that planners on one SpaceInformation never change each other's; a new
+            solver starts at the context's resolution(). Throws Exception unless \e step is finite and > 0. */
+        void setResolution(double step);
+        double resolution() const
+        {
+            return resolution_->load();
+        }
         /** \brief Maximum work of one planner query (collision checks, >= 1). */
         void setWorkLimit(double checks);
         double workLimit() const
@@ -192,12 +201,12 @@ namespace ompl_manip
         }
 
         /** \brief Joint-space path from \e a to \e b (both included) collision-free with \e object, checked at the
-            context's resolution. The planner stops after workLimit() collision checks (or the budget's share of
+            solver's resolution(). The planner stops after workLimit() collision checks (or the budget's share of
             them) or when \e outer (if not null) becomes true. */
         bool solve(const Eigen::VectorXd &a, const Eigen::VectorXd &b, const ObjectState &object,
                    std::vector<Eigen::VectorXd> &path, const ompl::base::PlannerTerminationCondition *outer = nullptr);
         /** \brief The straight joint-space motion from \e a to \e b (both within bounds, every state collision-free
-            with \e object at the context's resolution): \e path = {a, b}. No planner, no budget record; solve() tries
+            with \e object at resolution()): \e path = {a, b}. No planner, no budget record; solve() tries
             it first. */
         bool straightLine(const Eigen::VectorXd &a, const Eigen::VectorXd &b, const ObjectState &object,
                           std::vector<Eigen::VectorXd> &path) const;
@@ -205,7 +214,7 @@ namespace ompl_manip
         using MotionCheck = std::function<bool(const Eigen::VectorXd &, const Eigen::VectorXd &)>;
         /** \brief Shortcuts \e path (endpoints kept) with \e object: \e steps times, two points drawn uniformly
             along the path's length (with \e rng) are joined by a straight motion if it is shorter than the path
-            between them, collision-free at \e resolution (0: the context's) and, if given, passes \e confirm (e.g. a
+            between them, collision-free at \e resolution (0: resolution()) and, if given, passes \e confirm (e.g. a
             finer check: candidates are cheap, only accepted ones pay for it). As OMPL's
             PathSimplifier::shortcutPath, but with the given RNG and a count instead of a time. The path never gets
             longer. */
@@ -240,6 +249,8 @@ namespace ompl_manip
         ompl::base::SpaceInformationPtr si_;
         std::shared_ptr<ObjectState> object_;
         std::shared_ptr<std::atomic<std::uint64_t>> work_;
+        /** \brief Shared with the motion validator of si_. */
+        std::shared_ptr<std::atomic<double>> resolution_;
         std::string plannerName_;
         std::map<std::string, ompl::base::PlannerPtr> prototypes_;
         std::shared_ptr<SubQueryBudget> budget_;

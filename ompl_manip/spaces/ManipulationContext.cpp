@@ -58,7 +58,7 @@ namespace ompl_manip
         }
     }
 
-    void ManipulationContext::setResolution(double r) const
+    void ManipulationContext::setResolution(double r)
     {
         if (!(r > 0.0) || !std::isfinite(r))
             throw Exception("ManipulationContext: resolution must be a positive number (rad/m), got " +

@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 #include <Eigen/Core>
-#include <atomic>
 #include <memory>
 
 #include "ompl_manip/collision/CollisionWorld.h"
@@ -27,8 +26,9 @@ namespace ompl_manip
     };
 
     /** \brief What every mode-aware component needs: the finalized problem, its collision world, one CollisionData
-        per thread, the IK solver and the joint-space collision-checking resolution. Immutable after construction
-        except for the resolution (set before planning). Thread-safe. */
+        per thread, the IK solver and the joint-space collision-checking resolution of the SpaceInformation's motion
+        validator. Immutable once shared (setResolution() is for its owner, before the SpaceInformation is used): the
+        planners check at their own steps (SubQuerySolver::setResolution()) and never change it. Thread-safe. */
     class ManipulationContext
     {
     public:
@@ -67,13 +67,16 @@ namespace ompl_manip
         {
             return data_.get();
         }
-        /** \brief Maximum joint-space step (Euclidean, rad/m) between collision-checked states of a motion. */
+        /** \brief Maximum joint-space step (Euclidean, rad/m) between collision-checked states of a motion of the
+            SpaceInformation's motion validator (ManipulationMotionValidator: OMPL's checkMotion(),
+           PathGeometric::check(), PathSimplifier); default 0.001, the planners' default "resolution", a fifth of the
+           independent validator's step. */
         double resolution() const
         {
-            return resolution_.load();
+            return resolution_;
         }
-        /** \brief Sets resolution() (atomic, so it may be changed through planner parameters). */
-        void setResolution(double r) const;
+        /** \brief Sets resolution(); throws Exception unless \e r is finite and > 0. */
+        void setResolution(double r);
         const ModeTolerances &tolerances() const
         {
             return tol_;
@@ -129,7 +132,7 @@ namespace ompl_manip
         ManipulationProblem::ConstPtr problem_;
         std::shared_ptr<const IKSolver> ik_;
         PerThread<CollisionData> data_;
-        mutable std::atomic<double> resolution_{0.005};
+        double resolution_{0.001};
         ModeTolerances tol_;
         Eigen::VectorXd lower_, upper_;
     };

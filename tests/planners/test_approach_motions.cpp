@@ -145,7 +145,7 @@ TEST(ApproachFeasible, BetweenWallsOnlyFromAbove)
     // the pregrasp is straight above the grasp, at the largest distance (max): nothing is in the way
     const Pose pre = ctx.gripperPose(w.front()), at = ctx.gripperPose(w.back());
     EXPECT_LT((pre.translation() - at.translation() - Eigen::Vector3d(0, 0, approach.maxDistance)).norm(), 1e-6);
-    EXPECT_TRUE(approachMotionsFeasible(ctx, q, grasp(0.0), p));
+    EXPECT_TRUE(approachMotionsFeasible(ctx, q, grasp(0.0), p, ctx.resolution()));
     // tilted towards a wall: beyond a small tilt the grasp itself is still collision-free, but its approach runs
     // into the wall before its min (measured: feasible up to 0.25 rad, blocked from 0.26 rad, the grasp collides
     // beyond 0.29 rad)
@@ -162,7 +162,7 @@ TEST(ApproachFeasible, BetweenWallsOnlyFromAbove)
         smallestBlocked = std::min(smallestBlocked, tilt);
         EXPECT_LT(ctx.gripperPose(w.back()).translation().z() - ctx.gripperPose(q).translation().z(),
                   approach.minDistance);
-        EXPECT_FALSE(approachMotionsFeasible(ctx, q, grasp(tilt), p));
+        EXPECT_FALSE(approachMotionsFeasible(ctx, q, grasp(tilt), p, ctx.resolution()));
     }
     EXPECT_GE(largestFeasible, 0.2);
     EXPECT_LT(smallestBlocked, 0.35) << "no tilted grasp is collision-free with its approach blocked";
@@ -193,7 +193,7 @@ TEST(LiftFeasible, ShortLiftInTheShelf)
     longer->finalize();
     ManipulationContext ctx(longer);
     EXPECT_FALSE(liftFeasible(ctx, q, grasp(0.2), p, ctx.resolution(), w));
-    EXPECT_FALSE(approachMotionsFeasible(ctx, q, grasp(0.2), p));
+    EXPECT_FALSE(approachMotionsFeasible(ctx, q, grasp(0.2), p, ctx.resolution()));
 }
 
 TEST(AddApproachMotions, NoOpWhenTheProblemAsksForNone)

@@ -407,8 +407,8 @@ TEST_F(PlannerTest, RoutingParametersAreCheckedAndDeclared)
     EXPECT_EQ(ps.getParam("removal_queries")->getValue(), "0");
     const RunResult r = solve(setup, 20.0);
     ASSERT_EQ(r.status, ob::PlannerStatus::EXACT_SOLUTION);
-    // explored at 0.03, but the context is back at the fine resolution the solution was re-checked and repaired at
-    // (that of the SpaceInformation's motion validator used by PathGeometric::check())
+    // explored at 0.03 by the planner's own solvers: the context's resolution (that of the SpaceInformation's motion
+    // validator used by PathGeometric::check()) is never changed by a planner
     EXPECT_DOUBLE_EQ(setup.context()->resolution(), 0.001);
     expectValidSolution(setup);
 }

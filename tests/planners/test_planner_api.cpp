@@ -357,6 +357,12 @@ TEST(PlannerAllocation, SeveralPlannersOnOneSpaceInformation)
     coarse->setExploreResolution(0.03);
     auto finite = std::make_shared<FiniteManipulationPlanner>(si);
     finite->setK(16);
+    // each planner's steps are its own: set after the others exist, they change neither the others' nor the
+    // SpaceInformation's motion validator's
+    coarse->setResolution(0.004);
+    EXPECT_EQ(coarse->getResolution(), 0.004);
+    EXPECT_EQ(setup.planner()->getResolution(), 0.001);
+    EXPECT_EQ(setup.context()->resolution(), fine);
     const std::vector<std::shared_ptr<ManipulationPlannerBase>> planners{setup.planner(), coarse, finite};
     for (int round = 0; round < 2; ++round)
         for (const auto &planner : planners)
@@ -367,7 +373,7 @@ TEST(PlannerAllocation, SeveralPlannersOnOneSpaceInformation)
                 << planner->getName() << " " << round;
             expectValid(*setup.problem(), setup.manipulationPath());
             EXPECT_EQ(setup.manipulationPath().info.at("planner"), planner->getName());
-            // the SpaceInformation's motion validator (users' PathGeometric::check()) is back at the fine step
+            // the SpaceInformation's motion validator (users' PathGeometric::check()) is never changed by a planner
             EXPECT_EQ(setup.context()->resolution(), fine) << planner->getName();
             EXPECT_TRUE(setup.simpleSetup().getSolutionPath().check()) << planner->getName();
         }

@@ -80,9 +80,10 @@ protected:
         ompl_manip_test::seedOmpl(7);
         problem_ = loadProblem(ompl_manip_test::resource("problems/pick_place.yaml"));
         ctx_ = std::make_shared<ManipulationContext>(problem_);
-        ctx_->setResolution(core_.params.finalResolution);
         transit_ = std::make_unique<SubQuerySolver>(ctx_);
         transfer_ = std::make_unique<SubQuerySolver>(ctx_);
+        transit_->setResolution(core_.params.finalResolution);
+        transfer_->setResolution(core_.params.finalResolution);
         core_.problem = problem_;
         core_.ctx = ctx_;
         core_.transit = transit_.get();
