@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Soak benchmark (benchmarks/soak/README.md): N planning runs in one process over the problems of problems/,
-// problems/suite/ (when present) and tests/resources/problems, one after the other with seeds 1..N, each through
+// problems/suite/NAME/ (when present) and tests/resources/problems, one after the other with seeds 1..N, each through
 // PlanRun (the run of `ompl_manip plan`). Every solution is re-checked by the independent validator
 // (validatePath), before and after a JSON round trip; the resident memory is sampled after every run. The report
 // gives, per problem and in total, the statuses, the invalid paths, the exceptions, and the memory growth (RSS
@@ -39,28 +39,20 @@ namespace
         return static_cast<double>(resident) * static_cast<double>(sysconf(_SC_PAGESIZE)) / (1024.0 * 1024.0);
     }
 
-    /** The problem files of the soak, sorted: the YAML files one level below problems/ (problems/suite/ included)
-        and those of tests/resources/problems. */
+    /** The problem files of the soak, sorted: every YAML file below problems/ (its folders, problems/suite/NAME/
+        included) and those of tests/resources/problems. */
     std::vector<std::string> problemFiles(const fs::path &source)
     {
         std::vector<std::string> files;
-        const auto add = [&](const fs::path &dir, bool subdirs)
-        {
-            std::error_code ec;
-            if (!fs::is_directory(dir, ec))
-                return;
-            for (const auto &e : fs::directory_iterator(dir))
-            {
-                if (subdirs && e.is_directory())
-                    for (const auto &f : fs::directory_iterator(e.path()))
-                        if (f.path().extension() == ".yaml")
-                            files.push_back(f.path().string());
-                if (!subdirs && e.path().extension() == ".yaml")
+        std::error_code ec;
+        if (fs::is_directory(source / "problems", ec))
+            for (const auto &e : fs::recursive_directory_iterator(source / "problems"))
+                if (e.is_regular_file() && e.path().extension() == ".yaml")
                     files.push_back(e.path().string());
-            }
-        };
-        add(source / "problems", true);  // includes problems/suite/*.yaml
-        add(source / "tests/resources/problems", false);
+        if (fs::is_directory(source / "tests/resources/problems", ec))
+            for (const auto &e : fs::directory_iterator(source / "tests/resources/problems"))
+                if (e.is_regular_file() && e.path().extension() == ".yaml")
+                    files.push_back(e.path().string());
         std::sort(files.begin(), files.end());
         return files;
     }
