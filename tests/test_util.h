@@ -5,10 +5,13 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace ompl_manip_test
 {
@@ -54,6 +57,48 @@ namespace ompl_manip_test
         ompl::RNG::setSeed(seed);
         ompl::msg::setLogLevel(level);
     }
+
+    /** Records OMPL's messages (every level) while it exists. */
+    class MessageLog : public ompl::msg::OutputHandler
+    {
+    public:
+        MessageLog() : level_(ompl::msg::getLogLevel())
+        {
+            ompl::msg::useOutputHandler(this);
+            ompl::msg::setLogLevel(ompl::msg::LOG_DEBUG);
+        }
+        ~MessageLog() override
+        {
+            ompl::msg::restorePreviousOutputHandler();
+            ompl::msg::setLogLevel(level_);
+        }
+        MessageLog(const MessageLog &) = delete;
+        MessageLog &operator=(const MessageLog &) = delete;
+
+        void log(const std::string &text, ompl::msg::LogLevel level, const char * /*filename*/, int /*line*/) override
+        {
+            lines.emplace_back(level, text);
+        }
+        /** Messages at \e level containing \e part. */
+        std::size_t count(ompl::msg::LogLevel level, const std::string &part) const
+        {
+            return static_cast<std::size_t>(std::count_if(
+                lines.begin(), lines.end(),
+                [&](const auto &l) { return l.first == level && l.second.find(part) != std::string::npos; }));
+        }
+        std::string all() const
+        {
+            std::string out;
+            for (const auto &l : lines)
+                out += l.second + "\n";
+            return out;
+        }
+
+        std::vector<std::pair<ompl::msg::LogLevel, std::string>> lines;
+
+    private:
+        ompl::msg::LogLevel level_;
+    };
 }  // namespace ompl_manip_test
 
 /** \brief Skips the current test, with a message, when ../shared/data is absent. */

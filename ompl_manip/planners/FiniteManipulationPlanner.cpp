@@ -370,12 +370,12 @@ namespace ompl_manip
             if (isTransit(a, b))
             {
                 ScopedTimer timer(owner->counters_.timeTransit);
-                ok = transit->solve(nodes[a].q, nodes[b].q, edgeObject(a, b), path, ptc);
+                ok = solveSubQuery(*ctx, *transit, nodes[a].q, nodes[b].q, edgeObject(a, b), path, ptc);
             }
             else
             {
                 ScopedTimer timer(owner->counters_.timeTransfer);
-                ok = transfer->solve(nodes[a].q, nodes[b].q, edgeObject(a, b), path, ptc);
+                ok = solveSubQuery(*ctx, *transfer, nodes[a].q, nodes[b].q, edgeObject(a, b), path, ptc);
             }
             if (!ok && stop())
             {

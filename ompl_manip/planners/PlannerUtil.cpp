@@ -3,10 +3,52 @@
 
 #include <ompl/util/Console.h>
 
+#include <cmath>
+
 #include "ompl_manip/path/PathValidator.h"
 
 namespace ompl_manip
 {
+    namespace
+    {
+        /** \brief The offset (multiples of 2 pi on continuous revolute variables, 0 elsewhere) that brings both \e a
+            and \e b inside the sub-query planner's sampling bounds (those of \e ctx: a continuous joint is sampled in
+            [-pi, pi], while its value on a path may be anywhere); false if there is none (an unbounded variable of
+            another kind out of its range, or ends more than a turn apart). The planner's start and goal must lie in
+            its bounds: OMPL planners reject them otherwise ("Motion planning start tree could not be initialized!"),
+            although a continuous joint's value is valid at any angle. */
+        bool subQueryOffset(const ManipulationContext &ctx, const Eigen::VectorXd &a, const Eigen::VectorXd &b,
+                            Eigen::VectorXd &offset)
+        {
+            const double turn = 2.0 * M_PI;
+            offset = Eigen::VectorXd::Zero(a.size());
+            const auto inside = [&ctx](Eigen::Index i, double v) { return v >= ctx.lower()[i] && v <= ctx.upper()[i]; };
+            for (Eigen::Index i = 0; i < a.size(); ++i)
+            {
+                if (inside(i, a[i]) && inside(i, b[i]))
+                    continue;
+                const bool revolute = !ctx.group().bounded(static_cast<std::size_t>(i)) &&
+                                      std::abs(ctx.upper()[i] - ctx.lower()[i] - turn) < 1e-9;
+                if (!revolute || !std::isfinite(a[i]) || !std::isfinite(b[i]))
+                    return false;
+                bool found = false;
+                for (const double v : {a[i], b[i]})
+                {
+                    const double o = turn * std::round((v - 0.5 * (ctx.lower()[i] + ctx.upper()[i])) / turn);
+                    if (inside(i, a[i] - o) && inside(i, b[i] - o))
+                    {
+                        offset[i] = o;
+                        found = true;
+                        break;
+                    }
+                }
+                if (!found)
+                    return false;
+            }
+            return true;
+        }
+    }  // namespace
+
     bool solutionMotionValid(const ManipulationContext &ctx, const Eigen::VectorXd &a, const Eigen::VectorXd &b,
                              const ObjectState &object, double resolution)
     {
@@ -45,5 +87,24 @@ namespace ompl_manip
             OMPL_DEBUG("the shortcut of a segment fails its re-check; the original is kept");
             s.waypoints = std::move(original);
         }
+    }
+
+    bool solveSubQuery(const ManipulationContext &ctx, SubQuerySolver &solver, const Eigen::VectorXd &a,
+                       const Eigen::VectorXd &b, const ObjectState &object, std::vector<Eigen::VectorXd> &path,
+                       const ompl::base::PlannerTerminationCondition *ptc)
+    {
+        Eigen::VectorXd offset;
+        if (!subQueryOffset(ctx, a, b, offset))
+            // no planner can start there: the straight motion is all that can be tried
+            return solver.straightLine(a, b, object, path);
+        if (offset.isZero())
+            return solver.solve(a, b, object, path, ptc);
+        if (!solver.solve(a - offset, b - offset, object, path, ptc))
+            return false;
+        for (Eigen::VectorXd &q : path)
+            q += offset;
+        path.front() = a;
+        path.back() = b;
+        return true;
     }
 }  // namespace ompl_manip

@@ -98,6 +98,15 @@ namespace ompl_manip
     /** \brief Every waypoint of \e s within bounds and every motion valid (solutionMotionValid()) in its mode. */
     bool verifySegment(const ManipulationContext &ctx, const PathSegment &s, double resolution);
 
+    /** \brief A transit or transfer sub-query of \e solver from \e a to \e b with \e object, as both planners run it:
+        continuous revolute joints shifted by whole turns so that both ends lie in the planner's sampling bounds
+        ([-pi, pi]; OMPL planners reject a start or goal outside them) and the path shifted back, its ends exactly
+        \e a and \e b; only the straight motion when no such shift exists. Bounded by the solver's work budget and
+        \e ptc (if not null). */
+    bool solveSubQuery(const ManipulationContext &ctx, SubQuerySolver &solver, const Eigen::VectorXd &a,
+                       const Eigen::VectorXd &b, const ObjectState &object, std::vector<Eigen::VectorXd> &path,
+                       const ompl::base::PlannerTerminationCondition *ptc);
+
     /** \brief Shortcuts \e s inside its own mode (SubQuerySolver::shortcut() of \e transit or \e transfer,
         \e steps attempts drawn with \e rng; 0: nothing): candidates checked at \e coarse, accepted ones confirmed by
         solutionMotionValid() at \e resolution; the result is kept only if the whole segment passes verifySegment()

@@ -24,48 +24,6 @@ namespace
         return loadProblem(ompl_manip_test::resource("problems/" + name + ".yaml"));
     }
 
-    /** Records OMPL's messages (every level) while it exists. */
-    class MessageLog : public ompl::msg::OutputHandler
-    {
-    public:
-        MessageLog() : level_(ompl::msg::getLogLevel())
-        {
-            ompl::msg::useOutputHandler(this);
-            ompl::msg::setLogLevel(ompl::msg::LOG_DEBUG);
-        }
-        ~MessageLog() override
-        {
-            ompl::msg::restorePreviousOutputHandler();
-            ompl::msg::setLogLevel(level_);
-        }
-        MessageLog(const MessageLog &) = delete;
-        MessageLog &operator=(const MessageLog &) = delete;
-
-        void log(const std::string &text, ompl::msg::LogLevel level, const char * /*filename*/, int /*line*/) override
-        {
-            lines.emplace_back(level, text);
-        }
-        /** Messages at \e level containing \e part. */
-        std::size_t count(ompl::msg::LogLevel level, const std::string &part) const
-        {
-            return static_cast<std::size_t>(std::count_if(
-                lines.begin(), lines.end(),
-                [&](const auto &l) { return l.first == level && l.second.find(part) != std::string::npos; }));
-        }
-        std::string all() const
-        {
-            std::string out;
-            for (const auto &l : lines)
-                out += l.second + "\n";
-            return out;
-        }
-
-        std::vector<std::pair<ompl::msg::LogLevel, std::string>> lines;
-
-    private:
-        ompl::msg::LogLevel level_;
-    };
-
     /** A fresh run of \e problem with \e params and OMPL seeded by \e seed, at most \e seconds (never reached by the
         runs below: each ends by itself first). */
     ob::PlannerStatus run(ManipulationSetup &setup, const std::map<std::string, std::string> &params,
@@ -101,7 +59,7 @@ TEST(Exploration, InfeasibleEndsWithNoExpansion)
     for (std::uint_fast32_t seed : {1u, 2u})
     {
         ManipulationSetup setup(load("infeasible"));
-        MessageLog log;
+        ompl_manip_test::MessageLog log;
         const ob::PlannerStatus st = run(setup, {}, seed);
         EXPECT_EQ(st, ob::PlannerStatus::ABORT) << "seed " << seed << ": " << st.asString();
         EXPECT_EQ(exploreEnd(setup), "no expansion in MAX_NTRY tries") << "seed " << seed;
@@ -121,7 +79,7 @@ TEST(Exploration, InfeasibleStartEndsWithNoExpansion)
     auto problem = load("infeasible");
     std::swap(problem->start, problem->goal);
     ManipulationSetup setup(problem);
-    MessageLog log;
+    ompl_manip_test::MessageLog log;
     EXPECT_EQ(run(setup, {}, 3), ob::PlannerStatus::ABORT);
     EXPECT_EQ(exploreEnd(setup), "no expansion in MAX_NTRY tries");
     EXPECT_EQ(log.count(ompl::msg::LOG_INFO, "no grasp is reachable at the start's placement"), 1u) << log.all();
@@ -132,7 +90,7 @@ TEST(Exploration, NodeCapEndsWithItsOwnMessage)
     // regrasp.yaml needs a regrasp; with at most 3 nodes (start, goal and one grasping node) the query cannot even
     // attach a node, and once the transfers of that node have all failed, the cap is what ends the run
     ManipulationSetup setup(load("regrasp"));
-    MessageLog log;
+    ompl_manip_test::MessageLog log;
     const ob::PlannerStatus st = run(setup, {{"max_nodes", "3"}, {"max_ntry", "20"}}, 1);
     EXPECT_EQ(st, ob::PlannerStatus::ABORT) << st.asString();
     EXPECT_EQ(exploreEnd(setup), "node cap reached");
@@ -160,7 +118,7 @@ TEST(Exploration, StallMovesGetPastAStall)
     for (int k = 0; k < 2; ++k)
     {
         ManipulationSetup setup(load("regrasp"));
-        MessageLog log;
+        ompl_manip_test::MessageLog log;
         const ob::PlannerStatus st = run(setup, {{"max_ntry", "2"}}, 2);
         ASSERT_EQ(st, ob::PlannerStatus::EXACT_SOLUTION) << st.asString() << "\n" << log.all();
         EXPECT_GE(log.count(ompl::msg::LOG_DEBUG, "2 expansion tries failed in a row: stall moves at level"), 1u)
@@ -189,7 +147,7 @@ TEST(Exploration, ContinuousJointsBeyondPiWithoutPlannerErrors)
     for (std::uint_fast32_t seed : {1u, 2u, 3u})
     {
         ManipulationSetup setup(load("pick_place_continuous"));
-        MessageLog log;
+        ompl_manip_test::MessageLog log;
         const ob::PlannerStatus st = run(setup, {}, seed, 30.0);
         EXPECT_EQ(log.count(ompl::msg::LOG_ERROR, ""), 0u) << "seed " << seed << "\n" << log.all();
         if (st == ob::PlannerStatus::EXACT_SOLUTION)

@@ -190,6 +190,37 @@ TEST_F(FinitePlannerTest, InfeasibleNotSolved)
     }
 }
 
+TEST_F(FinitePlannerTest, ContinuousJointsBeyondPiWithoutPlannerErrors)
+{
+    // the start turns the continuous wrist a whole turn further (2 + 2 pi rad). The sub-queries run as
+    // ManipulationPlanner's (solveSubQuery): ends shifted by whole turns into the sub-query planner's bounds, or only
+    // the straight motion tried where no shift puts both ends there (here every edge of the start: the finite nodes
+    // come from IK, inside [-pi, pi]), never a planner started outside its bounds (OMPL's "start tree could not be
+    // initialized" error)
+    ManipulationProblem::Ptr problem = load("pick_place_continuous");
+    problem->start.robot[3] += 2.0 * M_PI;
+    ompl_manip_test::seedOmpl(1);
+    ManipulationSetup setup(problem);
+    auto planner = std::make_shared<FiniteManipulationPlanner>(setup.spaceInformation(), setup.problem());
+    ASSERT_TRUE(planner->params().setParam("k", "8"));
+    setup.simpleSetup().setPlanner(planner);
+    ompl_manip_test::MessageLog log;
+    const ob::PlannerStatus st = setup.simpleSetup().solve(ompl_manip_test::timeLimit(30.0));
+    EXPECT_EQ(log.count(ompl::msg::LOG_ERROR, ""), 0u) << log.all();
+    if (st == ob::PlannerStatus::EXACT_SOLUTION)
+    {
+        const ManipulationPath &mp = planner->manipulationPath();
+        ASSERT_FALSE(mp.segments.empty());
+        EXPECT_NEAR(mp.segments.front().waypoints.front()[3], 2.0 + 2.0 * M_PI, 1e-12);
+        const PathValidationReport report = validatePath(*setup.problem(), mp);
+        EXPECT_TRUE(report.valid) << (report.errors.empty() ? std::string() : report.errors.front());
+    }
+    else
+    {
+        EXPECT_EQ(st, ob::PlannerStatus::ABORT) << st.asString();
+    }
+}
+
 TEST_F(FinitePlannerTest, RegraspSolvedWithRegrasp)
 {
     // no grasp works at both the start and the goal placement (see regrasp.yaml): an intermediate placement of the
