@@ -119,7 +119,9 @@ int main(int argc, char **argv)
                 std::cerr << "[benchmark] " << p->getName() << " solved=" << run["solved BOOLEAN"]
                           << " time=" << run["time REAL"] << " s" << std::endl;
             });
-        ompl::tools::Benchmark::Request req(timeLimit, 8192.0, runs, 0.5, true, false, false);
+        // OMPL's default simplify = true: the solution's simplification time and length are recorded as by any
+        // Benchmark (the planner's manipulation figures above are of its own path, before that)
+        ompl::tools::Benchmark::Request req(timeLimit, 8192.0, runs, 0.5, true, false);
         b.benchmark(req);
         ompl_manip::saveBenchmarkLog(b, logFile);
         std::cout << "wrote " << logFile << std::endl;
