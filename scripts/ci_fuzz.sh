@@ -13,8 +13,10 @@ targets=("$@")
 ((${#targets[@]})) || targets=(fuzz_problem fuzz_urdf fuzz_mesh fuzz_path)
 dir=build-fuzz
 
+# static libraries: clang puts the sanitizer runtimes into executables only, and the shared libraries are linked
+# with --no-undefined (CMakeLists.txt)
 cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=clang++ -DOMPL_MANIP_SANITIZE=fuzzer \
-  -DOMPL_MANIP_BUILD_FUZZ=ON -DOMPL_MANIP_BUILD_TESTS=OFF -DOMPL_MANIP_BUILD_BENCHMARKS=OFF \
+  -DBUILD_SHARED_LIBS=OFF -DOMPL_MANIP_BUILD_FUZZ=ON -DOMPL_MANIP_BUILD_TESTS=OFF -DOMPL_MANIP_BUILD_BENCHMARKS=OFF \
   -DOMPL_MANIP_BUILD_DEMOS=OFF >/dev/null
 cmake --build "$dir" -j"$(nproc)" --target "${targets[@]}"
 
