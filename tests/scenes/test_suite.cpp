@@ -10,6 +10,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <string>
 #include <vector>
 
@@ -479,4 +480,64 @@ TEST(SuiteUr3OutOfReach, TheGoalIsBeyondTheArmsReach)
     Eigen::VectorXd q;
     Grasp g;
     EXPECT_TRUE(probe.someGraspAt(pb->start.object, 10, q, g));
+}
+
+// The approach variants (problems/suite/README.md, "Approach motions"): each NAME_approach.yaml is NAME.yaml with
+// approach motions on every grasp class and, where its header says so, a lift on every region; nothing else differs
+// (the same grasps, regions, start and goal), so their measurements compare the same problem with and without them.
+TEST(ApproachVariants, DifferFromTheirProblemOnlyByTheirApproachMotions)
+{
+    struct Variant
+    {
+        std::string folder, name;
+        bool lift, sharedData;
+    };
+    const std::string root = std::string(OMPL_MANIP_SOURCE_DIR) + "/problems/";
+    const std::vector<Variant> variants = {{"cage", "cage", false, false},
+                                           {"mobm", "mobm", false, false},
+                                           {"robr", "robr", false, false},
+                                           {"ur5", "ur5", true, true},
+                                           {"suite/ur3_bins", "ur3_bins", true, true},
+                                           {"suite/ur5_shelf", "ur5_shelf", true, true},
+                                           {"suite/mobile_far_tables", "mobile_far_tables", true, true},
+                                           {"suite/iiwa_turnover", "iiwa_turnover", true, true}};
+    for (const Variant &v : variants)
+    {
+        SCOPED_TRACE(v.name);
+        if (v.sharedData && !haveSharedData())
+        {
+            std::cout << "[ skipped  ] " << v.name << ": shared robot data not found at " << sharedData() << "\n";
+            continue;
+        }
+        const ManipulationProblem::Ptr base = loadProblem(root + v.folder + "/" + v.name + ".yaml");
+        const ManipulationProblem::Ptr with = loadProblem(root + v.folder + "/" + v.name + "_approach.yaml");
+        EXPECT_EQ(with->name, v.name + "_approach");
+        EXPECT_FALSE(base->asksForApproachMotions());
+        EXPECT_TRUE(with->asksForApproachMotions());
+        ASSERT_EQ(with->grasps.size(), base->grasps.size());
+        for (std::size_t i = 0; i < base->grasps.size(); ++i)
+        {
+            EXPECT_EQ(with->grasps[i].name, base->grasps[i].name);
+            EXPECT_TRUE(with->grasps[i].base.isApprox(base->grasps[i].base, 1e-12));
+            EXPECT_EQ(with->grasps[i].params.size(), base->grasps[i].params.size());
+            EXPECT_TRUE(with->grasps[i].approach.has_value()) << with->grasps[i].name;
+        }
+        ASSERT_EQ(with->placements.size(), base->placements.size());
+        for (std::size_t i = 0; i < base->placements.size(); ++i)
+        {
+            const PlacementRegion &a = base->placements[i], &b = with->placements[i];
+            EXPECT_EQ(b.name, a.name);
+            EXPECT_TRUE(b.support.isApprox(a.support, 1e-12));
+            EXPECT_EQ(b.xMin, a.xMin);
+            EXPECT_EQ(b.xMax, a.xMax);
+            EXPECT_EQ(b.thetaMin, a.thetaMin);
+            EXPECT_EQ(b.thetaMax, a.thetaMax);
+            EXPECT_EQ(b.hasLift(), v.lift) << b.name;
+        }
+        EXPECT_EQ(with->start.robot, base->start.robot);
+        EXPECT_EQ(with->goal.robot, base->goal.robot);
+        EXPECT_EQ(with->start.object.region, base->start.object.region);
+        EXPECT_EQ(with->goal.object.region, base->goal.object.region);
+        EXPECT_EQ(with->robot->numVariables(), base->robot->numVariables());
+    }
 }
