@@ -490,17 +490,21 @@ TEST(ApproachVariants, DifferFromTheirProblemOnlyByTheirApproachMotions)
     struct Variant
     {
         std::string folder, name;
-        bool lift, sharedData;
+        /** The regions without a lift (every other region has one), or "*" when none has. */
+        std::vector<std::string> unlifted;
+        bool sharedData;
     };
     const std::string root = std::string(OMPL_MANIP_SOURCE_DIR) + "/problems/";
-    const std::vector<Variant> variants = {{"cage", "cage", false, false},
-                                           {"mobm", "mobm", false, false},
-                                           {"robr", "robr", false, false},
-                                           {"ur5", "ur5", true, true},
-                                           {"suite/ur3_bins", "ur3_bins", true, true},
-                                           {"suite/ur5_shelf", "ur5_shelf", true, true},
-                                           {"suite/mobile_far_tables", "mobile_far_tables", true, true},
-                                           {"suite/iiwa_turnover", "iiwa_turnover", true, true}};
+    const std::vector<Variant> variants = {{"cage", "cage", {"*"}, false},
+                                           {"mobm", "mobm", {"*"}, false},
+                                           {"robr", "robr", {"*"}, false},
+                                           {"ur5", "ur5", {}, true},
+                                           {"suite/ur3_bins", "ur3_bins", {}, true},
+                                           {"suite/ur5_shelf", "ur5_shelf", {}, true},
+                                           {"suite/mobile_far_tables", "mobile_far_tables", {}, true},
+                                           {"suite/iiwa_turnover", "iiwa_turnover", {}, true},
+                                           {"suite/scara_offset_axis", "scara_offset_axis", {}, false},
+                                           {"suite/mobile_rack_passage", "mobile_rack_passage", {"rack"}, true}};
     for (const Variant &v : variants)
     {
         SCOPED_TRACE(v.name);
@@ -532,7 +536,9 @@ TEST(ApproachVariants, DifferFromTheirProblemOnlyByTheirApproachMotions)
             EXPECT_EQ(b.xMax, a.xMax);
             EXPECT_EQ(b.thetaMin, a.thetaMin);
             EXPECT_EQ(b.thetaMax, a.thetaMax);
-            EXPECT_EQ(b.hasLift(), v.lift) << b.name;
+            const bool unlifted = v.unlifted == std::vector<std::string>{"*"} ||
+                                  std::find(v.unlifted.begin(), v.unlifted.end(), b.name) != v.unlifted.end();
+            EXPECT_EQ(b.hasLift(), !unlifted) << b.name;
         }
         EXPECT_EQ(with->start.robot, base->start.robot);
         EXPECT_EQ(with->goal.robot, base->goal.robot);
