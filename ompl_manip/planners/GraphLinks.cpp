@@ -95,7 +95,7 @@ namespace ompl_manip
     {
         if (E.lazySegment < 0)
             return true;
-        const ResolutionScope explore(c_, std::max(c_.params.exploreResolution, c_.params.finalResolution));
+        const ResolutionScope explore(c_, c_.params.exploreStep());
         PathSegment &s = E.segments[static_cast<std::size_t>(E.lazySegment)];
         std::vector<Eigen::VectorXd> w;
         if (!c_.transitPath(s.waypoints.front(), s.waypoints.back(), s.placement, w))

@@ -279,7 +279,7 @@ namespace ompl_manip
         } reset{c, impl_->expansion};
         // explore at the coarse resolution (the planner's own solvers: the context's resolution, that of the
         // SpaceInformation's motion validator, is never changed by a planner)
-        const ResolutionScope explore(c, std::max(c.params.exploreResolution, c.params.finalResolution));
+        const ResolutionScope explore(c, c.params.exploreStep());
 
         Query query;
         const ob::PlannerStatus invalid = decodeQuery(query);

@@ -5,6 +5,7 @@
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include <algorithm>
 #include <array>
 #include <limits>
 #include <memory>
@@ -48,6 +49,11 @@ namespace ompl_manip
             repaired at the fine one. */
         double exploreResolution{kExploreResolution};
         double finalResolution{kFinalResolution};
+        /** \brief The step the exploration checks at: explore_resolution, never finer than the solution's. */
+        double exploreStep() const
+        {
+            return std::max(exploreResolution, finalResolution);
+        }
         double ikSeedRatio{0.5};
         double nearSampleRatio{0.3};
         double nearSampleStd{0.05};

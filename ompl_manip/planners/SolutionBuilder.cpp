@@ -180,7 +180,7 @@ namespace ompl_manip
             // its sub-queries search at the exploration step like every other one (most of them fail, and a failing
             // one burns its budget at either step); the loop below re-checks its result on both grids; and without
             // full-budget draws: a removal that fails costs a regrasp, not the solution
-            const ResolutionScope explore(c_, std::max(c_.params.exploreResolution, c_.params.finalResolution));
+            const ResolutionScope explore(c_, c_.params.exploreStep());
             const NoFullDrawsScope noFullDraws(*c_.transit, *c_.transfer);
             remover_.removeRegrasps(segs);
         }
@@ -211,7 +211,7 @@ namespace ompl_manip
             if (c_.stop())
                 continue;
             shortcutSegment(*c_.ctx, *c_.transit, *c_.transfer, c_.common->shortcutSteps, *c_.rng,
-                            std::max(c_.params.exploreResolution, c_.params.finalResolution), c_.resolution(), s);
+                            c_.params.exploreStep(), c_.resolution(), s);
         }
         return true;
     }
@@ -223,7 +223,7 @@ namespace ompl_manip
         ManipulationPath candidate;
         candidate.segments = path.segments;
         {
-            const ResolutionScope explore(c_, std::max(c_.params.exploreResolution, c_.params.finalResolution));
+            const ResolutionScope explore(c_, c_.params.exploreStep());
             const NoFullDrawsScope noFullDraws(*c_.transit, *c_.transfer);
             remover_.removeRegrasps(candidate.segments);
         }
