@@ -469,6 +469,16 @@ namespace ompl_manip
             return false;
         ++plannerCalls_;
         ob::PlannerPtr planner = makePlanner(a, b);
+        // clear() before the planner is dropped: some OMPL 1.5 planners (LazyPRM, LazyPRMstar) free their
+        // roadmap's states only in clear(), not in their destructor
+        const struct ClearOnExit
+        {
+            ob::Planner &planner;
+            ~ClearOnExit()
+            {
+                planner.clear();
+            }
+        } clearOnExit{*planner};
         if (rng_ == nullptr)
             throw Exception("SubQuerySolver: no RNG set (setRng) before a planner query");
         double adaptive = workLimit_;
