@@ -213,4 +213,34 @@ namespace ompl_manip
         SubQuerySolver &transfer_;
         double saved_;
     };
+    /** \brief Queries of a planner's transit and transfer solvers get the whole subquery_checks
+        (SubQuerySolver::workLimit()) for the scope of the object, outside their adaptive budgets (which learn nothing
+        from them), and the budgets are restored after. For the few queries worth more than a typical one: a
+        success of the regrasp removal's planned pass removes a regrasp, and the adaptive budget, learnt from the
+        exploration's short sub-queries, is mostly too small for its long carries. */
+    class FullBudgetScope
+    {
+    public:
+        explicit FullBudgetScope(PlannerCore &c)
+            : transit_(*c.transit)
+            , transfer_(*c.transfer)
+            , transitBudget_(transit_.budget())
+            , transferBudget_(transfer_.budget())
+        {
+            transit_.setBudget(nullptr);
+            transfer_.setBudget(nullptr);
+        }
+        ~FullBudgetScope()
+        {
+            transit_.setBudget(transitBudget_);
+            transfer_.setBudget(transferBudget_);
+        }
+        FullBudgetScope(const FullBudgetScope &) = delete;
+        FullBudgetScope &operator=(const FullBudgetScope &) = delete;
+
+    private:
+        SubQuerySolver &transit_;
+        SubQuerySolver &transfer_;
+        std::shared_ptr<SubQueryBudget> transitBudget_, transferBudget_;
+    };
 }  // namespace ompl_manip

@@ -231,6 +231,57 @@ namespace ompl_manip
         return false;
     }
 
+    bool RegraspRemover::graspAt(const Placement &p, const Grasp &g, const Eigen::VectorXd &seed,
+                                 Eigen::VectorXd &q) const
+    {
+        const ManipulationContext &ctx = *c_.ctx;
+        return ctx.ik().solve(ctx.graspTarget(p, g), seed, *c_.rng, ctx.data().kinematics, q) &&
+               ctx.validAtRest(q, p) && ctx.validAttached(q, g) && keepsApproachMotions(q, g, p);
+    }
+
+    bool RegraspRemover::bridgeForward(std::vector<PathSegment> &segs, std::size_t k)
+    {
+        const Grasp g = segs[k - 1].grasp;
+        const Placement p = segs[k + 2].placement;  // where transfer k + 1 leaves the object
+        Eigen::VectorXd q;
+        if (!graspAt(p, g, segs[k + 1].waypoints.back(), q))
+            return false;
+        // g follows transfer k + 1's object as far as it can; the sub-query carries it on from there
+        std::vector<Eigen::VectorXd> W{segs[k - 1].waypoints.back()}, carry, transit;
+        track(segs[k + 1], g, false, W);
+        if (c_.stop() || !c_.transferPath(W.back(), q, g, carry) ||
+            !c_.transitPath(q, segs[k + 2].waypoints.back(), p, transit))
+            return false;
+        std::vector<PathSegment> out(segs.begin(), segs.begin() + static_cast<long>(k) - 1);
+        out.push_back(transferSegment(g, joined(joined(segs[k - 1].waypoints, thin(W, g)), carry)));
+        out.push_back(transitSegment(p, std::move(transit)));
+        out.insert(out.end(), segs.begin() + static_cast<long>(k) + 3, segs.end());
+        segs = std::move(out);
+        return true;
+    }
+
+    bool RegraspRemover::bridgeBackward(std::vector<PathSegment> &segs, std::size_t k)
+    {
+        const Grasp g = segs[k + 1].grasp;
+        const Placement p = segs[k - 2].placement;  // where transfer k - 1 takes the object from
+        Eigen::VectorXd q;
+        if (!graspAt(p, g, segs[k - 1].waypoints.front(), q))
+            return false;
+        // g follows transfer k - 1's object backwards as far as it can; the sub-query brings it there
+        std::vector<Eigen::VectorXd> W{segs[k + 1].waypoints.front()}, carry, transit;
+        track(segs[k - 1], g, true, W);
+        if (c_.stop() || !c_.transferPath(q, W.back(), g, carry) ||
+            !c_.transitPath(segs[k - 2].waypoints.front(), q, p, transit))
+            return false;
+        std::reverse(W.begin(), W.end());
+        std::vector<PathSegment> out(segs.begin(), segs.begin() + static_cast<long>(k) - 2);
+        out.push_back(transitSegment(p, std::move(transit)));
+        out.push_back(transferSegment(g, joined(joined(std::move(carry), thin(W, g)), segs[k + 1].waypoints)));
+        out.insert(out.end(), segs.begin() + static_cast<long>(k) + 2, segs.end());
+        segs = std::move(out);
+        return true;
+    }
+
     void RegraspRemover::removeRegrasps(std::vector<PathSegment> &segs)
     {
         mergeSegments(segs);
@@ -246,6 +297,11 @@ namespace ompl_manip
         }
         for (std::size_t k = 2; k + 2 < segs.size() && !c_.stop();)
             if (!replaceAround(segs, k))
+                k += 2;
+        // planned pass: both rewrites leave a later regrasp (if any) at transit k
+        const FullBudgetScope full(c_);
+        for (std::size_t k = 2; k + 2 < segs.size() && !c_.stop();)
+            if (!bridgeForward(segs, k) && !bridgeBackward(segs, k))
                 k += 2;
         mergeSegments(segs);
     }

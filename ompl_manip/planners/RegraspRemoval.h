@@ -24,6 +24,10 @@ namespace ompl_manip
         pass cannot see). Sampled pass: at each remaining regrasp, kSampledGrasps grasps of the class are sampled (IK
         at the regrasp's placement, seeded by the release); the one whose tracking reaches furthest over the
         transfers on both sides (at least two of them) replaces them, joined by transit sub-queries at both ends.
+        Planned pass: at each regrasp still left, the earlier grasp tracks the next transfer as far as it can and a
+        transfer sub-query carries the object on to where that transfer leaves it (then a transit sub-query to the
+        next release's end), else the later grasp the same way backwards; its sub-queries get the whole
+        subquery_checks (FullBudgetScope), since a success removes a regrasp.
         At most removal_queries releases are tried per transfer and direction. When the problem
         asks for approach motions, a new grasp or release is kept only where they are feasible
         (approachMotionsFeasible()). */
@@ -62,6 +66,16 @@ namespace ompl_manip
         /** \brief Sampled pass at the regrasp transit \e k (between transfers k - 1 and k + 1); true when it removed
             a regrasp (segs rewritten). */
         bool replaceAround(std::vector<PathSegment> &segs, std::size_t k);
+        /** \brief Planned pass at the regrasp transit \e k: the grasp of transfer k - 1 carries the object on to
+            where transfer k + 1 leaves it (IK there, a transfer sub-query, a transit sub-query to the release's end);
+            true when it removed the regrasp (segs rewritten). */
+        bool bridgeForward(std::vector<PathSegment> &segs, std::size_t k);
+        /** \brief Planned pass backwards: the grasp of transfer k + 1 takes the object where transfer k - 1 takes it
+            (IK there, a transit sub-query from the earlier release's start, a transfer sub-query to transfer k + 1). */
+        bool bridgeBackward(std::vector<PathSegment> &segs, std::size_t k);
+        /** \brief A configuration \e q (IK seeded at \e seed) holding the object at rest at \e p with \e g, valid at
+            rest and held, keeping the approach motions the problem asks for. */
+        bool graspAt(const Placement &p, const Grasp &g, const Eigen::VectorXd &seed, Eigen::VectorXd &q) const;
         /** \brief The new grasp or release of \e g with joints \e q and the object at rest at \e p keeps the motions
             the problem asks for. */
         bool keepsApproachMotions(const Eigen::VectorXd &q, const Grasp &g, const Placement &p) const;

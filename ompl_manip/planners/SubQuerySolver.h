@@ -184,6 +184,10 @@ namespace ompl_manip
         {
             budget_ = std::move(budget);
         }
+        const std::shared_ptr<SubQueryBudget> &budget() const
+        {
+            return budget_;
+        }
         /** \brief The RNG that draws the budgets' full-budget draws, seeds each query's state sampler and draws the
             shortcuts of its result (must outlive its use; null: no query may run). */
         void setRng(ompl::RNG *rng)
