@@ -282,6 +282,66 @@ namespace ompl_manip
         return true;
     }
 
+    bool RegraspRemover::meetAcross(std::vector<PathSegment> &segs, std::size_t k)
+    {
+        const ManipulationContext &ctx = *c_.ctx;
+        const PathSegment &mid = segs[k + 1];
+        const Grasp g1 = segs[k - 1].grasp, g3 = segs[k + 3].grasp;
+        // the earlier grasp forwards and the later one backwards over the transfer between the two regrasps: step i
+        // of the one is step n - i of the other (track() subdivides each motion the same way in both directions)
+        std::vector<Eigen::VectorXd> W1{segs[k - 1].waypoints.back()}, W3{segs[k + 3].waypoints.front()};
+        track(mid, g1, false, W1);
+        track(mid, g3, true, W3);
+        std::vector<Eigen::VectorXd> steps{mid.waypoints.front()};
+        for (std::size_t m = 1; m < mid.waypoints.size(); ++m)
+        {
+            const Eigen::VectorXd &a = mid.waypoints[m - 1], &b = mid.waypoints[m];
+            const int n = std::max(1, static_cast<int>(std::ceil((b - a).cwiseAbs().maxCoeff() / kTrackStep)));
+            for (int t = 1; t <= n; ++t)
+                steps.push_back(a + (b - a) * (static_cast<double>(t) / n));
+        }
+        const std::size_t n = steps.size() - 1;
+        if (W1.size() + W3.size() < n + 2)
+            return false;  // the two reaches do not overlap
+        const Pose inObject2 = ctx.problem().gripperInObject(mid.grasp).inverse();
+        unsigned int tries = 0;
+        for (std::size_t j = W1.size() - 1; j + W3.size() >= n + 1 && tries < c_.params.removalQueries && !c_.stop();
+             --j)
+        {
+            Placement p;
+            if (!ctx.findPlacement(ctx.gripperPose(steps[j]) * inObject2, p))
+            {
+                if (j == 0)
+                    break;
+                continue;
+            }
+            Eigen::VectorXd q1, q3;
+            const bool ok = graspAt(p, g1, W1[j], q1) && graspAt(p, g3, W3[n - j], q3) &&
+                            (j == 0 || solutionMotionValid(ctx, W1[j - 1], q1, ctx.attached(g1), c_.resolution())) &&
+                            (j == n || solutionMotionValid(ctx, q3, W3[n - j - 1], ctx.attached(g3), c_.resolution()));
+            ++tries;
+            std::vector<Eigen::VectorXd> transit;
+            if (ok && c_.transitPath(q1, q3, p, transit))
+            {
+                std::vector<Eigen::VectorXd> carry1(W1.begin(), W1.begin() + static_cast<long>(j));
+                carry1.push_back(q1);
+                std::vector<Eigen::VectorXd> carry3(W3.begin(), W3.begin() + static_cast<long>(n - j));
+                carry3.push_back(q3);
+                std::reverse(carry3.begin(), carry3.end());
+                std::vector<PathSegment> out(segs.begin(), segs.begin() + static_cast<long>(k) - 1);
+                out.push_back(transferSegment(g1, joined(segs[k - 1].waypoints, thin(carry1, g1))));
+                out.push_back(transitSegment(p, std::move(transit)));
+                out.push_back(transferSegment(g3, joined(thin(carry3, g3), segs[k + 3].waypoints)));
+                out.insert(out.end(), segs.begin() + static_cast<long>(k) + 4, segs.end());
+                segs = std::move(out);
+                return true;
+            }
+            if (j == 0)
+                break;
+        }
+        return false;
+    }
+
     void RegraspRemover::removeRegrasps(std::vector<PathSegment> &segs)
     {
         mergeSegments(segs);
@@ -298,8 +358,12 @@ namespace ompl_manip
         for (std::size_t k = 2; k + 2 < segs.size() && !c_.stop();)
             if (!replaceAround(segs, k))
                 k += 2;
-        // planned pass: both rewrites leave a later regrasp (if any) at transit k
+        // meeting and planned passes, with the whole budget: a success removes a regrasp
         const FullBudgetScope full(c_);
+        for (std::size_t k = 2; k + 4 < segs.size() && !c_.stop();)
+            if (!meetAcross(segs, k))
+                k += 2;
+        // both rewrites leave a later regrasp (if any) at transit k
         for (std::size_t k = 2; k + 2 < segs.size() && !c_.stop();)
             if (!bridgeForward(segs, k) && !bridgeBackward(segs, k))
                 k += 2;

@@ -24,10 +24,13 @@ namespace ompl_manip
         pass cannot see). Sampled pass: at each remaining regrasp, kSampledGrasps grasps of the class are sampled (IK
         at the regrasp's placement, seeded by the release); the one whose tracking reaches furthest over the
         transfers on both sides (at least two of them) replaces them, joined by transit sub-queries at both ends.
+        Meeting pass: at two regrasps in a row, the grasp before them tracks the transfer between them forwards and
+        the grasp after them backwards; where the two reaches overlap at a placement of the object, one regrasp
+        there (a transit sub-query) replaces both.
         Planned pass: at each regrasp still left, the earlier grasp tracks the next transfer as far as it can and a
         transfer sub-query carries the object on to where that transfer leaves it (then a transit sub-query to the
         next release's end), else the later grasp the same way backwards; its sub-queries get the whole
-        subquery_checks (FullBudgetScope), since a success removes a regrasp.
+        subquery_checks (FullBudgetScope, as the meeting pass's), since a success removes a regrasp.
         At most removal_queries releases are tried per transfer and direction. When the problem
         asks for approach motions, a new grasp or release is kept only where they are feasible
         (approachMotionsFeasible()). */
@@ -73,6 +76,9 @@ namespace ompl_manip
         /** \brief Planned pass backwards: the grasp of transfer k + 1 takes the object where transfer k - 1 takes it
             (IK there, a transit sub-query from the earlier release's start, a transfer sub-query to transfer k + 1). */
         bool bridgeBackward(std::vector<PathSegment> &segs, std::size_t k);
+        /** \brief Meeting pass at the regrasps \e k and k + 2: where the earlier grasp's forward and the later grasp's
+            backward tracking of transfer k + 1 overlap at a placement, one regrasp there replaces both. */
+        bool meetAcross(std::vector<PathSegment> &segs, std::size_t k);
         /** \brief A configuration \e q (IK seeded at \e seed) holding the object at rest at \e p with \e g, valid at
             rest and held, keeping the approach motions the problem asks for. */
         bool graspAt(const Placement &p, const Grasp &g, const Eigen::VectorXd &seed, Eigen::VectorXd &q) const;
