@@ -61,7 +61,9 @@ namespace ompl_manip
             each kept waypoint, the furthest later one (found by doubling the jump) the straight motion reaches. */
         std::vector<Eigen::VectorXd> thin(const std::vector<Eigen::VectorXd> &W, const Grasp &g) const;
 
-    private:
+        // The passes on their own (removeRegrasps() runs them in this order: forward, backward, sampled, meeting,
+        // planned); each takes segments that alternate transit, transfer, ..., transit and leaves them so.
+
         /** \brief Forward pass from transfer \e a; true when it removed a regrasp (segs rewritten). */
         bool extendForward(std::vector<PathSegment> &segs, std::size_t a);
         /** \brief Backward pass from transfer \e b; returns the index of the rewritten transfer, or \e b. */
@@ -86,6 +88,7 @@ namespace ompl_manip
             the problem asks for. */
         bool keepsApproachMotions(const Eigen::VectorXd &q, const Grasp &g, const Placement &p) const;
 
+    private:
         PlannerCore &c_;
     };
 }  // namespace ompl_manip

@@ -208,6 +208,81 @@ TEST_F(RegraspRemovalTest, TrackedConfigurationsHoldTheObjectOnTheTransfersTraje
         EXPECT_TRUE(solutionMotionValid(*ctx_, thinned[k - 1], thinned[k], ctx_->attached(g1), ctx_->resolution()));
 }
 
+// The planned pass on its own, both directions, on the path of TrackingRemovesARegraspTheFirstGraspDoesNotNeed:
+// forwards the first grasp carries the object on to the goal placement (one transfer holding g1), backwards the second
+// grasp takes it at the start placement (one transfer holding g2); each result has no regrasp and is valid.
+TEST_F(RegraspRemovalTest, PlannedPassCarriesThroughARegraspInBothDirections)
+{
+    const Placement P0 = problem_->start.object, P1 = problem_->goal.object;
+    Placement Pm = P0;
+    Pm.x = 0.3;
+    Pm.y = 0.15;
+    Pm.theta = 0.0;
+    const Grasp g1 = grasp(0.0, 0.0), g2 = grasp(0.08, 0.1);
+    const Eigen::VectorXd &start = problem_->start.robot, &goal = problem_->goal.robot;
+    const Eigen::VectorXd a = holding(g1, P0, start);
+    const Eigen::VectorXd b = holding(g1, Pm, a);
+    const Eigen::VectorXd c = holding(g2, Pm, b);
+    const Eigen::VectorXd d = holding(g2, P1, c);
+    const std::vector<PathSegment> original{transit(P0, start, a), transfer(g1, a, b), transit(Pm, b, c),
+                                            transfer(g2, c, d), transit(P1, d, goal)};
+    RegraspRemover remover(core_);
+    for (const bool forward : {true, false})
+    {
+        ManipulationPath path;
+        path.segments = original;
+        ASSERT_TRUE(forward ? remover.bridgeForward(path.segments, 2) : remover.bridgeBackward(path.segments, 2))
+            << (forward ? "forward" : "backward");
+        EXPECT_EQ(path.numRegrasps(), 0u);
+        ASSERT_EQ(path.segments.size(), 3u);
+        EXPECT_TRUE(sameGrasp(path.segments[1].grasp, forward ? g1 : g2));
+        EXPECT_TRUE(samePlacement(path.segments[0].placement, P0));
+        EXPECT_TRUE(samePlacement(path.segments[2].placement, P1));
+        const PathValidationReport rep = validatePath(*problem_, path);
+        EXPECT_TRUE(rep.valid) << (forward ? "forward: " : "backward: ")
+                               << (rep.errors.empty() ? "" : rep.errors.front());
+    }
+}
+
+// The meeting pass on its own: start -> Pm1 (grasp g1) -> Pm2 (g2) -> goal (g3), two regrasps. g1 follows the middle
+// transfer forwards and g3 backwards; where they meet at a placement one regrasp from g1 to g3 replaces both: two
+// transfers, holding g1 then g3, and a valid path.
+TEST_F(RegraspRemovalTest, MeetingPassReplacesTwoRegraspsByOne)
+{
+    const Placement P0 = problem_->start.object, P1 = problem_->goal.object;
+    Placement Pm1 = P0, Pm2 = P0;
+    Pm1.x = 0.3;
+    Pm1.y = 0.15;
+    Pm1.theta = 0.0;
+    Pm2.x = 0.25;
+    Pm2.y = 0.3;
+    Pm2.theta = 0.2;
+    const Grasp g1 = grasp(0.0, 0.0), g2 = grasp(0.08, 0.1), g3 = grasp(0.04, 0.05);
+    const Eigen::VectorXd &start = problem_->start.robot, &goal = problem_->goal.robot;
+    const Eigen::VectorXd a = holding(g1, P0, start);
+    const Eigen::VectorXd b = holding(g1, Pm1, a);
+    const Eigen::VectorXd c = holding(g2, Pm1, b);
+    const Eigen::VectorXd d = holding(g2, Pm2, c);
+    const Eigen::VectorXd e = holding(g3, Pm2, d);
+    const Eigen::VectorXd f = holding(g3, P1, e);
+    ManipulationPath path;
+    path.segments = {transit(P0, start, a), transfer(g1, a, b), transit(Pm1, b, c),  transfer(g2, c, d),
+                     transit(Pm2, d, e),    transfer(g3, e, f), transit(P1, f, goal)};
+    ASSERT_EQ(path.numRegrasps(), 2u);
+    const PathValidationReport before = validatePath(*problem_, path);
+    ASSERT_TRUE(before.valid) << before.errors.front();
+
+    RegraspRemover remover(core_);
+    ASSERT_TRUE(remover.meetAcross(path.segments, 2));
+    EXPECT_EQ(path.numRegrasps(), 1u);
+    ASSERT_EQ(path.segments.size(), 5u);
+    EXPECT_TRUE(sameGrasp(path.segments[1].grasp, g1));
+    EXPECT_TRUE(sameGrasp(path.segments[3].grasp, g3));
+    EXPECT_TRUE(samePlacement(path.segments[4].placement, P1));
+    const PathValidationReport after = validatePath(*problem_, path);
+    EXPECT_TRUE(after.valid) << (after.errors.empty() ? "" : after.errors.front());
+}
+
 // optimize: the planner keeps improving after the first solution until the time limit; the solution it returns
 // regrasps no more than the first one of the same seed, is valid, and the progress properties report it.
 TEST(AnytimeImprovement, NeverReturnsWorseThanTheFirstSolutionAndReportsTheBest)
