@@ -79,6 +79,14 @@ namespace ompl_manip
         std::vector<Eigen::VectorXd> original = s.waypoints;
         SubQuerySolver &solver = s.kind == PathSegment::Kind::Transit ? transit : transfer;
         const ObjectState object = segmentObject(ctx, s);
+        // candidates at the coarse step only, then the result once at the fine step: a fine check costs as much as
+        // its motion is long, and most accepted shortcuts are cut again by later ones. Only when the result fails
+        // (a shortcut grazing an obstacle between the coarse step's points) are the shortcuts drawn again, each
+        // accepted one confirmed at the fine step
+        solver.shortcut(s.waypoints, object, steps, rng, coarse);
+        if (verifySegment(ctx, s, resolution))
+            return;
+        s.waypoints = original;
         solver.shortcut(s.waypoints, object, steps, rng, coarse,
                         [&](const Eigen::VectorXd &a, const Eigen::VectorXd &b)
                         { return solutionMotionValid(ctx, a, b, object, resolution); });

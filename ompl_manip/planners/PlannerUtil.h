@@ -108,9 +108,9 @@ namespace ompl_manip
                        const ompl::base::PlannerTerminationCondition *ptc);
 
     /** \brief Shortcuts \e s inside its own mode (SubQuerySolver::shortcut() of \e transit or \e transfer,
-        \e steps attempts drawn with \e rng; 0: nothing): candidates checked at \e coarse, accepted ones confirmed by
-        solutionMotionValid() at \e resolution; the result is kept only if the whole segment passes verifySegment()
-        at \e resolution. */
+        \e steps attempts drawn with \e rng; 0: nothing): candidates checked at \e coarse, the result kept if the
+        whole segment passes verifySegment() at \e resolution; else drawn again with each accepted candidate
+        confirmed by solutionMotionValid() at \e resolution, that result kept only if it passes verifySegment(). */
     void shortcutSegment(const ManipulationContext &ctx, SubQuerySolver &transit, SubQuerySolver &transfer,
                          unsigned int steps, ompl::RNG &rng, double coarse, double resolution, PathSegment &s);
 
