@@ -152,7 +152,7 @@ namespace ompl_manip
         }
     }
 
-    bool CGCPConstraint::project(Eigen::Ref<Eigen::VectorXd> x) const
+    bool CGCPConstraint::newtonProject(Eigen::Ref<Eigen::VectorXd> x, int freeCoordinates) const
     {
         Eigen::VectorXd f(6);
         Eigen::MatrixXd J(6, n_);
@@ -162,32 +162,23 @@ namespace ompl_manip
         while (f.squaredNorm() > tol2 && iter++ < maxIterations_)
         {
             jacobianAfterKinematics(x, J);  // function(x, f) computed the forward kinematics of x
-            const Eigen::VectorXd dx = minimumNormStep(J, f);
+            const Eigen::VectorXd dx = minimumNormStep(J.leftCols(freeCoordinates), f);
             if (!dx.allFinite())
                 return false;
-            x -= dx;
+            x.head(freeCoordinates) -= dx;
             function(x, f);
         }
         return f.squaredNorm() <= tol2;
     }
 
+    bool CGCPConstraint::project(Eigen::Ref<Eigen::VectorXd> x) const
+    {
+        return newtonProject(x, static_cast<int>(n_));
+    }
+
     bool CGCPConstraint::projectJoints(Eigen::Ref<Eigen::VectorXd> x) const
     {
-        Eigen::VectorXd f(6);
-        Eigen::MatrixXd J(6, n_);
-        const double tol2 = tolerance_ * tolerance_;
-        function(x, f);
-        unsigned int iter = 0;
-        while (f.squaredNorm() > tol2 && iter++ < maxIterations_)
-        {
-            jacobianAfterKinematics(x, J);  // function(x, f) computed the forward kinematics of x
-            const Eigen::VectorXd dq = minimumNormStep(J.leftCols(nq_), f);
-            if (!dq.allFinite())
-                return false;
-            x.head(nq_) -= dq;
-            function(x, f);
-        }
-        return f.squaredNorm() <= tol2;
+        return newtonProject(x, nq_);
     }
 
     // ---------------------------------------------------------------------------------------------------------

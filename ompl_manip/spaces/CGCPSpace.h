@@ -52,6 +52,11 @@ namespace ompl_manip
         /** \brief jacobian() when the context's kinematics data already holds the forward kinematics of x's joints
             (as function() leaves it): the Newton loops evaluate F and J at each iterate with one FK. */
         void jacobianAfterKinematics(const Eigen::Ref<const Eigen::VectorXd> &x, Eigen::Ref<Eigen::MatrixXd> out) const;
+        /** \brief The Newton projection of project() and projectJoints(): steps J^+ F (minimumNormStep()) on the first
+            \e freeCoordinates coordinates of \e x only (n_: all; nq_: the joints, grasp and placement fixed), until
+            ||F|| <= tolerance or the iteration budget is spent; false at a non-finite step. One loop for both, so
+            that the two projections differ only in which coordinates move. */
+        bool newtonProject(Eigen::Ref<Eigen::VectorXd> x, int freeCoordinates) const;
 
         ManipulationContext::ConstPtr context_;
         int cls_, region_;
