@@ -137,6 +137,19 @@ namespace ompl_manip
             return -1;
         }
 
+        /** \brief The key "LIST[i]" of entry \e i of the problem's list \e v (grasps, placements), after checking
+            that no earlier entry has its name (InputError at "LIST[i].name": "duplicate WHAT name 'NAME'"): what
+            checkGraspClass() and checkPlacementRegion() start with. */
+        template <typename T>
+        std::string uniquelyNamedKey(const std::string &file, const std::vector<T> &v, std::size_t i,
+                                     const std::string &list, const std::string &what)
+        {
+            const std::string key = list + "[" + std::to_string(i) + "]";
+            if (earlierNamed(v, i) >= 0)
+                throw InputError(file, key + ".name", "duplicate " + what + " name '" + v[i].name + "'");
+            return key;
+        }
+
         /** \brief A direction (approach, retreat, lift) at \e key: finite, of magnitude at most kMaxMagnitude and
             not zero; normalised in place. */
         void checkDirection(const std::string &file, const std::string &key, Eigen::Vector3d &d)
@@ -177,9 +190,7 @@ namespace ompl_manip
         {
             const std::string &file = pb.sourceFile;
             GraspClass &g = pb.grasps[i];
-            const std::string key = "grasps[" + std::to_string(i) + "]";
-            if (earlierNamed(pb.grasps, i) >= 0)
-                throw InputError(file, key + ".name", "duplicate grasp class name '" + g.name + "'");
+            const std::string key = uniquelyNamedKey(file, pb.grasps, i, "grasps", "grasp class");
             checkPose(file, key + ".base", g.base);
             for (std::size_t k = 0; k < g.params.size(); ++k)
             {
@@ -199,9 +210,7 @@ namespace ompl_manip
         {
             const std::string &file = pb.sourceFile;
             PlacementRegion &r = pb.placements[i];
-            const std::string key = "placements[" + std::to_string(i) + "]";
-            if (earlierNamed(pb.placements, i) >= 0)
-                throw InputError(file, key + ".name", "duplicate placement region name '" + r.name + "'");
+            const std::string key = uniquelyNamedKey(file, pb.placements, i, "placements", "placement region");
             checkPose(file, key + ".support", r.support);
             checkPose(file, key + ".stable", r.stable);
             checkInterval(file, key + ".x", r.xMin, r.xMax);
@@ -482,5 +491,12 @@ namespace ompl_manip
         }
         for (std::size_t i = 0; i < placements.size(); ++i)
             checkSupport(*this, i);
+    }
+
+    const ManipulationProblem &requireProblem(const ManipulationProblem::ConstPtr &problem, const std::string &who)
+    {
+        if (!problem)
+            throw Exception(who + ": null problem");
+        return *problem;
     }
 }  // namespace ompl_manip

@@ -194,6 +194,10 @@ namespace ompl_manip
         void finalize();
     };
 
+    /** \brief *problem; throws Exception "WHO: null problem" when \e problem is null. For what is built from a
+        problem before its members are (GraspSpace, PlacementSpace: their base class's intervals). */
+    const ManipulationProblem &requireProblem(const ManipulationProblem::ConstPtr &problem, const std::string &who);
+
     /** \brief Reads a problem file (docs/problem-format.md). Relative paths in it are relative to the file's
         directory; "${OMPL_MANIP_SHARED_DATA}" in a path expands to that environment variable (default: the
         directory configured at build time). Every error is an InputError "FILE:LINE: key.path: expected ...". */

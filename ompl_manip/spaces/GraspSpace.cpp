@@ -7,20 +7,14 @@ namespace ompl_manip
 {
     namespace
     {
-        std::vector<std::vector<IntervalParameter>> graspIntervals(const ManipulationProblem::ConstPtr &problem)
+        /** \brief The parameters of grasp class \e gc as a class of the space: a rotation over a full turn wraps. */
+        std::vector<IntervalParameter> graspClassIntervals(const GraspClass &gc)
         {
-            if (!problem)
-                throw Exception("GraspSpace: null problem");
-            std::vector<std::vector<IntervalParameter>> classes;
-            for (const GraspClass &gc : problem->grasps)
-            {
-                std::vector<IntervalParameter> c;
-                for (const GraspParameter &p : gc.params)
-                    c.push_back({p.lower, p.upper,
-                                 p.kind == GraspParameter::Kind::Rotation && spansFullTurn(p.lower, p.upper)});
-                classes.push_back(std::move(c));
-            }
-            return classes;
+            std::vector<IntervalParameter> c;
+            for (const GraspParameter &p : gc.params)
+                c.push_back(
+                    {p.lower, p.upper, p.kind == GraspParameter::Kind::Rotation && spansFullTurn(p.lower, p.upper)});
+            return c;
         }
     }  // namespace
 
@@ -35,7 +29,9 @@ namespace ompl_manip
     }
 
     GraspSpace::GraspSpace(ManipulationProblem::ConstPtr problem)
-        : IndexedIntervalSpace(graspIntervals(problem), "Grasp"), problem_(std::move(problem))
+        : IndexedIntervalSpace(classIntervals(requireProblem(problem, "GraspSpace").grasps, graspClassIntervals),
+                               "Grasp")
+        , problem_(std::move(problem))
     {
     }
 

@@ -30,6 +30,19 @@ namespace ompl_manip
     /** \brief True if [lower, upper] spans a full turn (2 pi, up to 1e-9 rad), so an angle in it may wrap. */
     bool spansFullTurn(double lower, double upper);
 
+    /** \brief The classes of an IndexedIntervalSpace, one per entry of \e items: class i has the parameters
+        intervalsOf(items[i]), in order. GraspSpace (a problem's grasp classes) and PlacementSpace (its placement
+        regions) build their spaces with it: only the parameters of one entry differ between them. */
+    template <typename Item, typename IntervalsOf>
+    std::vector<std::vector<IntervalParameter>> classIntervals(const std::vector<Item> &items, IntervalsOf intervalsOf)
+    {
+        std::vector<std::vector<IntervalParameter>> classes;
+        classes.reserve(items.size());
+        for (const Item &item : items)
+            classes.push_back(intervalsOf(item));
+        return classes;
+    }
+
     /** \brief Common base of GraspSpace and PlacementSpace: the disjoint union of boxes ("classes") B_0..B_{n-1},
         class i having its own list of parameters, each bounded by its own interval. A state is (class index,
         values[0..maxDimension())); entries past the class's own dimension are kept at 0.

@@ -7,16 +7,12 @@ namespace ompl_manip
 {
     namespace
     {
-        std::vector<std::vector<IntervalParameter>> placementIntervals(const ManipulationProblem::ConstPtr &problem)
+        /** \brief The x, y, theta intervals of region \e r as a class of the space: theta over a full turn wraps. */
+        std::vector<IntervalParameter> regionIntervals(const PlacementRegion &r)
         {
-            if (!problem)
-                throw Exception("PlacementSpace: null problem");
-            std::vector<std::vector<IntervalParameter>> regions;
-            for (const PlacementRegion &r : problem->placements)
-                regions.push_back({{r.xMin, r.xMax, false},
-                                   {r.yMin, r.yMax, false},
-                                   {r.thetaMin, r.thetaMax, spansFullTurn(r.thetaMin, r.thetaMax)}});
-            return regions;
+            return {{r.xMin, r.xMax, false},
+                    {r.yMin, r.yMax, false},
+                    {r.thetaMin, r.thetaMax, spansFullTurn(r.thetaMin, r.thetaMax)}};
         }
     }  // namespace
 
@@ -31,7 +27,9 @@ namespace ompl_manip
     }
 
     PlacementSpace::PlacementSpace(ManipulationProblem::ConstPtr problem)
-        : IndexedIntervalSpace(placementIntervals(problem), "Placement"), problem_(std::move(problem))
+        : IndexedIntervalSpace(classIntervals(requireProblem(problem, "PlacementSpace").placements, regionIntervals),
+                               "Placement")
+        , problem_(std::move(problem))
     {
     }
 
