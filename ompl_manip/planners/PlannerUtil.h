@@ -52,24 +52,30 @@ namespace ompl_manip
         return l;
     }
 
+    /** \brief A free segment of \e kind along \e waypoints in the mode \e placement (a transit: where the object
+        rests) or \e grasp (a transfer: how it is held); the other mode field is the default one. transitSegment()
+        and transferSegment() are its two uses. */
+    inline PathSegment modeSegment(PathSegment::Kind kind, const Placement &placement, const Grasp &grasp,
+                                   std::vector<Eigen::VectorXd> waypoints)
+    {
+        PathSegment s;
+        s.kind = kind;
+        s.placement = placement;
+        s.grasp = grasp;
+        s.waypoints = std::move(waypoints);
+        return s;
+    }
+
     /** \brief A transit segment at \e p along \e waypoints. */
     inline PathSegment transitSegment(const Placement &p, std::vector<Eigen::VectorXd> waypoints)
     {
-        PathSegment s;
-        s.kind = PathSegment::Kind::Transit;
-        s.placement = p;
-        s.waypoints = std::move(waypoints);
-        return s;
+        return modeSegment(PathSegment::Kind::Transit, p, Grasp(), std::move(waypoints));
     }
 
     /** \brief A transfer segment holding \e g along \e waypoints. */
     inline PathSegment transferSegment(const Grasp &g, std::vector<Eigen::VectorXd> waypoints)
     {
-        PathSegment s;
-        s.kind = PathSegment::Kind::Transfer;
-        s.grasp = g;
-        s.waypoints = std::move(waypoints);
-        return s;
+        return modeSegment(PathSegment::Kind::Transfer, Placement(), g, std::move(waypoints));
     }
 
     /** \brief The object state of a segment's mode: at rest at its placement (transit) or held at its grasp. */
