@@ -160,31 +160,33 @@ namespace ompl_manip
         return i;
     }
 
-    bool CGCPRefiner::singleStep(const CGCPSpace &sp, const std::vector<Eigen::VectorXd> &X, std::size_t i,
+    bool CGCPRefiner::cornerStep(const CGCPSpace &sp, const Sample &a, const Sample &b, bool transitFirst,
                                  std::vector<PathSegment> &out) const
     {
         const ManipulationContext &ctx = *c_.ctx;
         const CollisionWorld &cw = ctx.collision();
         const double res = c_.resolution();
-        const Sample si = at(sp, X, i), sn = at(sp, X, i + 1);
+        // the corner holds b's grasp at a's placement (transit first) or a's grasp at b's placement (transfer first)
+        const Grasp &g = transitFirst ? b.g : a.g;
+        const Placement &p = transitFirst ? a.p : b.p;
         Eigen::VectorXd qv;
-        if (fixJoints(sp, sn.q, sn.g, si.p, qv) && ctx.validAtRest(qv, si.p) &&
-            cw.motionValid(ctx.data(), si.q, qv, ctx.atRest(si.p), res) &&
-            cw.motionValid(ctx.data(), qv, sn.q, ctx.attached(sn.g), res))
-        {
-            out.push_back(transitSegment(si.p, {si.q, qv}));
-            out.push_back(transferSegment(sn.g, {qv, sn.q}));
-            return true;
-        }
-        if (fixJoints(sp, sn.q, si.g, sn.p, qv) && ctx.validAttached(qv, si.g) &&
-            cw.motionValid(ctx.data(), si.q, qv, ctx.attached(si.g), res) &&
-            cw.motionValid(ctx.data(), qv, sn.q, ctx.atRest(sn.p), res))
-        {
-            out.push_back(transferSegment(si.g, {si.q, qv}));
-            out.push_back(transitSegment(sn.p, {qv, sn.q}));
-            return true;
-        }
-        return false;
+        if (!fixJoints(sp, b.q, g, p, qv) || !(transitFirst ? ctx.validAtRest(qv, p) : ctx.validAttached(qv, g)))
+            return false;
+        PathSegment first = transitFirst ? transitSegment(p, {a.q, qv}) : transferSegment(g, {a.q, qv});
+        PathSegment second = transitFirst ? transferSegment(g, {qv, b.q}) : transitSegment(p, {qv, b.q});
+        if (!cw.motionValid(ctx.data(), a.q, qv, segmentObject(ctx, first), res) ||
+            !cw.motionValid(ctx.data(), qv, b.q, segmentObject(ctx, second), res))
+            return false;
+        out.push_back(std::move(first));
+        out.push_back(std::move(second));
+        return true;
+    }
+
+    bool CGCPRefiner::singleStep(const CGCPSpace &sp, const std::vector<Eigen::VectorXd> &X, std::size_t i,
+                                 std::vector<PathSegment> &out) const
+    {
+        const Sample si = at(sp, X, i), sn = at(sp, X, i + 1);
+        return cornerStep(sp, si, sn, true, out) || cornerStep(sp, si, sn, false, out);
     }
 
     bool CGCPRefiner::refine(const CGCPSpace &sp, std::vector<Eigen::VectorXd> X, std::vector<PathSegment> &out)

@@ -78,6 +78,12 @@ namespace ompl_manip
             valid. */
         bool singleStep(const CGCPSpace &sp, const std::vector<Eigen::VectorXd> &X, std::size_t i,
                         std::vector<PathSegment> &out) const;
+        /** \brief singleStep()'s two ways from \e a to \e b through one corner configuration (joints projected from
+            b's): with \e transitFirst, a transit at a's placement to b's grasp, then a transfer holding it; else a
+            transfer holding a's grasp to b's placement, then a transit there. Appends the two pieces when the corner
+            is valid and both motions are collision-free; one function, so that both ways make the same checks. */
+        bool cornerStep(const CGCPSpace &sp, const Sample &a, const Sample &b, bool transitFirst,
+                        std::vector<PathSegment> &out) const;
 
         PlannerCore &c_;
     };
