@@ -567,14 +567,8 @@ namespace ompl_manip
         return false;
     }
 
-    ob::PlannerStatus FiniteManipulationPlanner::solve(const ob::PlannerTerminationCondition &ptc)
+    ob::PlannerStatus FiniteManipulationPlanner::solveChecked(const ob::PlannerTerminationCondition &ptc)
     {
-        return guardedSolve([this, &ptc] { return solveHere(ptc); });
-    }
-
-    ob::PlannerStatus FiniteManipulationPlanner::solveHere(const ob::PlannerTerminationCondition &ptc)
-    {
-        checkValidity();
         Impl &I = *impl_;
         const ompl::time::point t0 = ompl::time::now();
         I.ptc = &ptc;
@@ -588,11 +582,9 @@ namespace ompl_manip
         } resetPtc{I};
 
         Query query;
-        const ob::PlannerStatus invalid = decodeQuery(query);
-        if (invalid != ob::PlannerStatus::UNKNOWN)
-            return invalid;
-        if (ptc())
-            return ob::PlannerStatus::TIMEOUT;
+        const ob::PlannerStatus early = startQuery(ptc, query);
+        if (early != ob::PlannerStatus::UNKNOWN)
+            return early;
         // made at the first solve() after construction or clear(), so that a seed set before it fixes the run
         if (!I.rng)
             I.setRng(std::make_unique<ompl::RNG>());

@@ -41,7 +41,7 @@ namespace ompl_manip
         Statuses: INVALID_START / INVALID_GOAL (not a valid CS state at rest at a placement), UNRECOGNIZED_GOAL_TYPE
         (goal not an ompl::base::GoalState), TIMEOUT (ptc became true), ABORT (every node generated and no route of
         edges that are not invalid is left: the finite graph is exhausted), EXACT_SOLUTION, CRASH (an exception
-        inside solve(), see ManipulationPlannerBase::guardedSolve()).
+        inside solve(), see ManipulationPlannerBase::solve()).
         solve() twice continues with the same samples, nodes and edge cache; clear() forgets everything (and
         recreates the RNG); changing k also discards the graph.
 
@@ -69,7 +69,6 @@ namespace ompl_manip
         void setK(int k);
         int getK() const;
 
-        ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &ptc) override;
         void clear() override;
         void setup() override;
         /** \brief Start, goal and grasping nodes (states at rest, tag: component of the valid-edge graph) and the
@@ -82,8 +81,8 @@ namespace ompl_manip
         std::size_t numSampledPlacements() const;
 
     private:
-        /** \brief solve() without its guard against exceptions. */
-        ompl::base::PlannerStatus solveHere(const ompl::base::PlannerTerminationCondition &ptc);
+        /** \brief Samples the graph for the query (once per query), generates its nodes and searches routes. */
+        ompl::base::PlannerStatus solveChecked(const ompl::base::PlannerTerminationCondition &ptc) override;
         /** \brief The lazy search (see the class comment) until a route's solution is built (true), the finite graph
             is exhausted (\e status ABORT) or \e ptc is true. */
         bool searchRoutes(const ompl::base::PlannerTerminationCondition &ptc, ManipulationPath &path,

@@ -231,15 +231,10 @@ namespace ompl_manip
         impl_->improvements = 0;
     }
 
-    ob::PlannerStatus ManipulationPlanner::solve(const ob::PlannerTerminationCondition &ptc)
+    ob::PlannerStatus ManipulationPlanner::solveChecked(const ob::PlannerTerminationCondition &ptc)
     {
-        return guardedSolve(
-            [this, &ptc]
-            {
-                checkValidity();
-                // the anytime improvement runs on the calling thread: threads races for a first solution only
-                return impl_->core.params.threads > 1 && !optimizing() ? solveRace(ptc) : solveHere(ptc);
-            });
+        // the anytime improvement runs on the calling thread: threads races for a first solution only
+        return impl_->core.params.threads > 1 && !optimizing() ? solveRace(ptc) : solveHere(ptc);
     }
 
     void ManipulationPlanner::addQueryNodes(const Query &query)
@@ -282,11 +277,9 @@ namespace ompl_manip
         const ResolutionScope explore(c, c.params.exploreStep());
 
         Query query;
-        const ob::PlannerStatus invalid = decodeQuery(query);
-        if (invalid != ob::PlannerStatus::UNKNOWN)
-            return invalid;
-        if (ptc())
-            return ob::PlannerStatus::TIMEOUT;
+        const ob::PlannerStatus early = startQuery(ptc, query);
+        if (early != ob::PlannerStatus::UNKNOWN)
+            return early;
         if (!c.rng)
             c.resetRng();
         addQueryNodes(query);

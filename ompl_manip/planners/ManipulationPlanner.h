@@ -20,7 +20,7 @@ namespace ompl_manip
         ABORT (the start or the goal has no reachable grasp, found at a stall of the exploration: "no expansion in
         MAX_NTRY tries"; or the opt-in max_nodes cap: "node cap reached"; the path info's "exploration end" says
         which), EXACT_SOLUTION, CRASH (an
-        exception inside solve(), see ManipulationPlannerBase::guardedSolve()).
+        exception inside solve(), see ManipulationPlannerBase::solve()).
         Parameters (params(); `ompl_manip params PROBLEM.yaml` lists them with their values and the ranges they
         accept, setParam() returns false outside them): those of
         ManipulationPlannerBase and max_ntry, max_nodes, in_gnp_bias, regrasp_ratio, existing_node_ratio,
@@ -83,7 +83,6 @@ namespace ompl_manip
         void setThreads(unsigned int threads);
         unsigned int getThreads() const;
 
-        ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &ptc) override;
         void clear() override;
         void setup() override;
         /** \brief The graph's nodes (states at rest; tag: component) and edges (ManipulationGraphEdge). */
@@ -93,6 +92,8 @@ namespace ompl_manip
         const ManipulationGraph &graph() const;
 
     private:
+        /** \brief solveRace() with threads > 1 (and no anytime improvement), else solveHere(). */
+        ompl::base::PlannerStatus solveChecked(const ompl::base::PlannerTerminationCondition &ptc) override;
         /** \brief solve() on this planner's own graph, on the calling thread. */
         ompl::base::PlannerStatus solveHere(const ompl::base::PlannerTerminationCondition &ptc);
         /** \brief solve() with threads > 1: races this planner against threads - 1 others (see "threads"). */

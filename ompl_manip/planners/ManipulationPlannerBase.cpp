@@ -143,11 +143,12 @@ namespace ompl_manip
         stats_ = ManipulationStatistics();
     }
 
-    ob::PlannerStatus ManipulationPlannerBase::guardedSolve(const std::function<ob::PlannerStatus()> &body)
+    ob::PlannerStatus ManipulationPlannerBase::solve(const ob::PlannerTerminationCondition &ptc)
     {
         try
         {
-            return body();
+            checkValidity();
+            return solveChecked(ptc);
         }
         catch (const std::exception &e)
         {
@@ -160,7 +161,8 @@ namespace ompl_manip
         return ob::PlannerStatus::CRASH;
     }
 
-    ob::PlannerStatus ManipulationPlannerBase::decodeQuery(Query &query) const
+    ob::PlannerStatus ManipulationPlannerBase::startQuery(const ob::PlannerTerminationCondition &ptc,
+                                                          Query &query) const
     {
         auto decode = [this](const ob::State *s, Eigen::VectorXd &q, Placement &p)
         {
@@ -192,7 +194,7 @@ namespace ompl_manip
                 getName().c_str());
             return ob::PlannerStatus::INVALID_GOAL;
         }
-        return ob::PlannerStatus::UNKNOWN;
+        return ptc() ? ob::PlannerStatus::TIMEOUT : ob::PlannerStatus::UNKNOWN;
     }
 
     ob::PlannerStatus ManipulationPlannerBase::finishSolve(ob::PlannerStatus status, ManipulationPath *solved,

@@ -5,7 +5,6 @@
 #include <ompl/util/Time.h>
 
 #include <atomic>
-#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -68,6 +67,12 @@ namespace ompl_manip
     {
     public:
         ~ManipulationPlannerBase() override;
+
+        /** \brief Plans: checkValidity(), then the planner's solveChecked(), and never throws past the Planner API:
+            an exception (a sub-planner's, IK's, the collision check of a NaN configuration, checkValidity()'s)
+            becomes PlannerStatus::CRASH with an OMPL_ERROR giving its message. The planner stays usable: clear()
+            then solve() plans afresh. Both planners solve through it, so that both are guarded alike. */
+        ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &ptc) final;
 
         /** \brief The manipulation path of the last solution (empty if none). */
         const ManipulationPath &manipulationPath() const
@@ -138,10 +143,15 @@ namespace ompl_manip
             Placement startP, goalP;
         };
 
-        /** \brief Decodes the problem definition's start (the first) and goal (an ompl::base::GoalState); returns
-            UNKNOWN when both are valid CS states at rest at a placement, else INVALID_START, INVALID_GOAL or
-            UNRECOGNIZED_GOAL_TYPE (each with an OMPL_ERROR saying why). */
-        ompl::base::PlannerStatus decodeQuery(Query &query) const;
+        /** \brief The planner's own solve() (the work of solve(), after checkValidity()); it may throw: solve()
+            turns an exception into PlannerStatus::CRASH. */
+        virtual ompl::base::PlannerStatus solveChecked(const ompl::base::PlannerTerminationCondition &ptc) = 0;
+
+        /** \brief What a solve() does first: decodes the problem definition's start (the first) and goal (an
+            ompl::base::GoalState) into \e query, then looks at \e ptc. Returns UNKNOWN when both are valid CS
+            states at rest at a placement and there is time left, else the status solve() returns: INVALID_START,
+            INVALID_GOAL or UNRECOGNIZED_GOAL_TYPE (each with an OMPL_ERROR saying why), or TIMEOUT. */
+        ompl::base::PlannerStatus startQuery(const ompl::base::PlannerTerminationCondition &ptc, Query &query) const;
 
         /** \brief Ends a solve(): records the statistics (counters, regrasps and segments of \e solved if not null,
             timeTotal since \e t0), makes \e solved the solution and adds it to the problem definition (EXACT_SOLUTION
@@ -174,12 +184,6 @@ namespace ompl_manip
             edges from one vertex to another (PlannerData holds one), the planned one, then the cheapest. */
         void exportPlannerData(ompl::base::PlannerData &data, const std::vector<DataVertex> &vertices,
                                const std::vector<DataEdge> &edges) const;
-
-        /** \brief Runs \e body (the work of a solve()) and returns its status, or, if it throws (a sub-planner, IK, the
-            collision check of a NaN configuration, checkValidity()), PlannerStatus::CRASH with an OMPL_ERROR giving
-            the exception's message: solve() never throws past the Planner API. The planner stays usable: clear()
-            then solve() plans afresh. */
-        ompl::base::PlannerStatus guardedSolve(const std::function<ompl::base::PlannerStatus()> &body);
 
         /** \brief Forgets the solution, the counters and the statistics (clear()). */
         void resetBase();
