@@ -136,67 +136,87 @@ namespace ompl_manip
                     error(seg(s) + " (" + kindName(sg.kind) + "): no waypoint");
                     ok = false;
                 }
-                if (sg.kind == PathSegment::Kind::Transit)
-                {
-                    const Placement &p = sg.placement;
-                    if (p.region < 0 || static_cast<std::size_t>(p.region) >= problem_.placements.size())
-                    {
-                        error(seg(s) + ".placement: region index " + std::to_string(p.region) +
-                              " does not exist (the problem has " + std::to_string(problem_.placements.size()) +
-                              " placement regions)");
-                        return false;
-                    }
-                    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.theta))
-                    {
-                        error(seg(s) + ".placement: (x, y, theta) = (" + num(p.x) + ", " + num(p.y) + ", " +
-                              num(p.theta) + ") is not finite");
-                        return false;
-                    }
-                    const PlacementRegion &r = problem_.placements[static_cast<std::size_t>(p.region)];
-                    if (!r.contains(p.x, p.y, p.theta, options_.poseTolerance))
-                        error(seg(s) + ".placement: " + placementText(p) + " is outside its region: x in [" +
-                              num(r.xMin) + ", " + num(r.xMax) + "], y in [" + num(r.yMin) + ", " + num(r.yMax) +
-                              "], theta in [" + num(r.thetaMin) + ", " + num(r.thetaMax) + "]");
-                }
-                else
-                {
-                    const Grasp &g = sg.grasp;
-                    if (g.graspClass < 0 || static_cast<std::size_t>(g.graspClass) >= problem_.grasps.size())
-                    {
-                        error(seg(s) + ".grasp: class index " + std::to_string(g.graspClass) +
-                              " does not exist (the problem has " + std::to_string(problem_.grasps.size()) +
-                              " grasp classes)");
-                        return false;
-                    }
-                    const GraspClass &gc = problem_.grasps[static_cast<std::size_t>(g.graspClass)];
-                    if (static_cast<std::size_t>(g.params.size()) != gc.dimension())
-                    {
-                        error(seg(s) + ".grasp: " + std::to_string(g.params.size()) + " parameters, class '" + gc.name +
-                              "' has " + std::to_string(gc.dimension()));
-                        return false;
-                    }
-                    if (!g.params.allFinite())
-                    {
-                        error(seg(s) + ".grasp: parameters " + vec(g.params) + " are not finite");
-                        return false;
-                    }
-                    if (!gc.contains(g.params, options_.poseTolerance))
-                    {
-                        std::string which;
-                        for (std::size_t k = 0; k < gc.dimension(); ++k)
-                        {
-                            const double v = g.params[static_cast<Eigen::Index>(k)];
-                            const GraspParameter &gp = gc.params[k];
-                            if (v < gp.lower - options_.poseTolerance || v > gp.upper + options_.poseTolerance)
-                                which += (which.empty() ? "" : "; ") + gp.name + " = " + num(v) + " not in [" +
-                                         num(gp.lower) + ", " + num(gp.upper) + "]";
-                        }
-                        error(seg(s) + ".grasp: " + graspText(g) + " is outside its class" +
-                              (which.empty() ? std::string() : ": " + which));
-                    }
-                }
+                const bool modeUsable =
+                    sg.kind == PathSegment::Kind::Transit ? checkPlacement(s, sg.placement) : checkGrasp(s, sg.grasp);
+                if (!modeUsable)
+                    return false;
+                const bool waypointsUsable = checkWaypoints(s);
+                return ok && waypointsUsable;
+            }
 
+            /** The placement \e p of transit segment \e s: an existing region, finite, inside the region (an error
+                only). Returns false when the placement cannot be used (no such region, not finite). */
+            bool checkPlacement(std::size_t s, const Placement &p)
+            {
+                if (p.region < 0 || static_cast<std::size_t>(p.region) >= problem_.placements.size())
+                {
+                    error(seg(s) + ".placement: region index " + std::to_string(p.region) +
+                          " does not exist (the problem has " + std::to_string(problem_.placements.size()) +
+                          " placement regions)");
+                    return false;
+                }
+                if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.theta))
+                {
+                    error(seg(s) + ".placement: (x, y, theta) = (" + num(p.x) + ", " + num(p.y) + ", " + num(p.theta) +
+                          ") is not finite");
+                    return false;
+                }
+                const PlacementRegion &r = problem_.placements[static_cast<std::size_t>(p.region)];
+                if (!r.contains(p.x, p.y, p.theta, options_.poseTolerance))
+                    error(seg(s) + ".placement: " + placementText(p) + " is outside its region: x in [" + num(r.xMin) +
+                          ", " + num(r.xMax) + "], y in [" + num(r.yMin) + ", " + num(r.yMax) + "], theta in [" +
+                          num(r.thetaMin) + ", " + num(r.thetaMax) + "]");
+                return true;
+            }
+
+            /** The grasp \e g of transfer segment \e s: an existing class, as many parameters as the class has,
+                finite, inside the class (an error naming each parameter outside its interval, only). Returns false
+                when the grasp cannot be used (no such class, wrong size, not finite). */
+            bool checkGrasp(std::size_t s, const Grasp &g)
+            {
+                if (g.graspClass < 0 || static_cast<std::size_t>(g.graspClass) >= problem_.grasps.size())
+                {
+                    error(seg(s) + ".grasp: class index " + std::to_string(g.graspClass) +
+                          " does not exist (the problem has " + std::to_string(problem_.grasps.size()) +
+                          " grasp classes)");
+                    return false;
+                }
+                const GraspClass &gc = problem_.grasps[static_cast<std::size_t>(g.graspClass)];
+                if (static_cast<std::size_t>(g.params.size()) != gc.dimension())
+                {
+                    error(seg(s) + ".grasp: " + std::to_string(g.params.size()) + " parameters, class '" + gc.name +
+                          "' has " + std::to_string(gc.dimension()));
+                    return false;
+                }
+                if (!g.params.allFinite())
+                {
+                    error(seg(s) + ".grasp: parameters " + vec(g.params) + " are not finite");
+                    return false;
+                }
+                if (!gc.contains(g.params, options_.poseTolerance))
+                {
+                    std::string which;
+                    for (std::size_t k = 0; k < gc.dimension(); ++k)
+                    {
+                        const double v = g.params[static_cast<Eigen::Index>(k)];
+                        const GraspParameter &gp = gc.params[k];
+                        if (v < gp.lower - options_.poseTolerance || v > gp.upper + options_.poseTolerance)
+                            which += (which.empty() ? "" : "; ") + gp.name + " = " + num(v) + " not in [" +
+                                     num(gp.lower) + ", " + num(gp.upper) + "]";
+                    }
+                    error(seg(s) + ".grasp: " + graspText(g) + " is outside its class" +
+                          (which.empty() ? std::string() : ": " + which));
+                }
+                return true;
+            }
+
+            /** The waypoints of segment \e s: the group's size and finite (else the waypoint cannot be used), within
+                the joint limits (an error only). Returns false when some waypoint cannot be used. */
+            bool checkWaypoints(std::size_t s)
+            {
+                const PathSegment &sg = path_.segments[s];
                 const std::size_t n = group_.dimension();
+                bool ok = true;
                 for (std::size_t i = 0; i < sg.waypoints.size(); ++i)
                 {
                     const Eigen::VectorXd &q = sg.waypoints[i];
