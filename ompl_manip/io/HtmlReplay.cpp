@@ -279,161 +279,232 @@ namespace ompl_manip
                     {"components", std::move(components)},
                     {"edgeKinds", std::move(kinds)}};
         }
-    }  // namespace
 
-    std::string replayDataJson(const ManipulationProblem &problem, const ManipulationPath &path,
-                               const ReplayOptions &options)
-    {
-        checkInputs(problem, path, options);
-        const RobotModel &robot = *problem.robot;
-        const PlanningGroup &group = *problem.group;
-        const bool hulls = problem.collisionOptions.robotMeshesAsConvexHulls;
-        MeshTable meshes;
-
-        // Bodies: robot links with geometry, then the object (both move), then the static scene bodies.
-        json bodies = json::array();
-        std::vector<int> movingLinks;
-        for (std::size_t l = 0; l < robot.links().size(); ++l)
+        /** The replay's bodies: the robot links with geometry, then the object (both move: each frame holds their
+            poses, in this order), then the static scene bodies. \e movingLinks gets the indices of the links drawn. */
+        json bodiesJson(const ManipulationProblem &problem, MeshTable &meshes, bool hulls,
+                        std::vector<int> &movingLinks)
         {
-            const Link &link = robot.links()[l];
-            if (link.collisions.empty())
-                continue;
-            json geoms = json::array();
-            for (const CollisionGeometry &g : link.collisions)
-                geoms.push_back(geometryJson(g, meshes, hulls));
-            bodies.push_back({{"name", link.name},
-                              {"kind", group.isGripperLink(static_cast<int>(l)) ? "gripper" : "robot"},
-                              {"link", l},
-                              {"geometries", std::move(geoms)}});
-            movingLinks.push_back(static_cast<int>(l));
-        }
-        {
-            json geoms = json::array();
-            for (const CollisionGeometry &g : problem.object->geometries)
-                geoms.push_back(geometryJson(g, meshes, false));
-            bodies.push_back({{"name", problem.object->name}, {"kind", "object"}, {"link", -1}, {"geometries", geoms}});
-        }
-        const std::size_t numMoving = bodies.size();
-        if (problem.scene)
-            for (const SceneBody &sb : problem.scene->bodies)
+            const RobotModel &robot = *problem.robot;
+            json bodies = json::array();
+            for (std::size_t l = 0; l < robot.links().size(); ++l)
+            {
+                const Link &link = robot.links()[l];
+                if (link.collisions.empty())
+                    continue;
+                json geoms = json::array();
+                for (const CollisionGeometry &g : link.collisions)
+                    geoms.push_back(geometryJson(g, meshes, hulls));
+                bodies.push_back({{"name", link.name},
+                                  {"kind", problem.group->isGripperLink(static_cast<int>(l)) ? "gripper" : "robot"},
+                                  {"link", l},
+                                  {"geometries", std::move(geoms)}});
+                movingLinks.push_back(static_cast<int>(l));
+            }
             {
                 json geoms = json::array();
-                for (const CollisionGeometry &g : sb.body.geometries)
+                for (const CollisionGeometry &g : problem.object->geometries)
                     geoms.push_back(geometryJson(g, meshes, false));
-                bodies.push_back({{"name", sb.body.name},
-                                  {"kind", "scene"},
-                                  {"link", -1},
-                                  {"pose", poseJson(sb.pose)},
-                                  {"geometries", geoms}});
+                bodies.push_back(
+                    {{"name", problem.object->name}, {"kind", "object"}, {"link", -1}, {"geometries", geoms}});
+            }
+            if (problem.scene)
+                for (const SceneBody &sb : problem.scene->bodies)
+                {
+                    json geoms = json::array();
+                    for (const CollisionGeometry &g : sb.body.geometries)
+                        geoms.push_back(geometryJson(g, meshes, false));
+                    bodies.push_back({{"name", sb.body.name},
+                                      {"kind", "scene"},
+                                      {"link", -1},
+                                      {"pose", poseJson(sb.pose)},
+                                      {"geometries", geoms}});
+                }
+            return bodies;
+        }
+
+        /** The replay's frames: every segment's waypoints joined by straight joint-space motions cut at maxStep, a
+            frame holding the poses of the moving links and then of the object, and the index of its segment. The
+            one KinematicsData also computes the traces of the segments with a role. */
+        class ReplayFrames
+        {
+        public:
+            ReplayFrames(const ManipulationProblem &problem, std::vector<int> movingLinks, double maxStep)
+                : group_(*problem.group), movingLinks_(std::move(movingLinks)), maxStep_(maxStep), kd_(*problem.robot)
+            {
             }
 
-        // Frames: every segment's waypoints joined by straight joint-space motions cut at options.maxStep.
-        KinematicsData kd(robot);
-        json poses = json::array(), frameSegment = json::array(), segments = json::array();
-        std::size_t frame = 0;
-        unsigned int transfersSoFar = 0;
-        const std::size_t numTransfers = path.numTransfers();
-        auto addFrame = [&](const Eigen::VectorXd &q, const PathSegment &seg, const Pose &objectAtRest,
-                            const Pose &objectInGripper, std::size_t s)
-        {
-            forwardKinematics(group, q, kd);
-            json f = json::array();
-            for (int l : movingLinks)
-                for (auto &v : poseJson(kd.linkPoses[static_cast<std::size_t>(l)]))
+            /** The frames of segment \e s of \e path, the object at rest at \e objectAtRest (transit) or held at
+                \e objectInGripper (transfer). Consecutive segments share their boundary waypoint: it is drawn once,
+                in the earlier segment. */
+            void addSegment(const ManipulationPath &path, std::size_t s, const Pose &objectAtRest,
+                            const Pose &objectInGripper)
+            {
+                const PathSegment &seg = path.segments[s];
+                std::size_t first = 0;
+                if (s > 0 && seg.waypoints.size() > 1 &&
+                    (seg.waypoints.front() - path.segments[s - 1].waypoints.back()).norm() <= 1e-12)
+                    first = 1;
+                for (std::size_t i = first; i < seg.waypoints.size(); ++i)
+                {
+                    if (i == 0)
+                    {
+                        add(seg.waypoints[0], seg, objectAtRest, objectInGripper, s);
+                        continue;
+                    }
+                    const Eigen::VectorXd &a = seg.waypoints[i - 1], &b = seg.waypoints[i];
+                    const auto steps = static_cast<std::size_t>(std::max(1.0, std::ceil((b - a).norm() / maxStep_)));
+                    for (std::size_t k = 1; k <= steps; ++k)
+                        add(Eigen::VectorXd(a + (b - a) * (static_cast<double>(k) / static_cast<double>(steps))), seg,
+                            objectAtRest, objectInGripper, s);
+                }
+            }
+
+            /** The straight line an approach, retreat, lift or set-down follows, through its waypoints: the gripper's
+                positions (transit) or the object's (transfer, held at \e objectInGripper). */
+            json trace(const PathSegment &seg, const Pose &objectInGripper)
+            {
+                json points = json::array();
+                for (const Eigen::VectorXd &q : seg.waypoints)
+                {
+                    forwardKinematics(group_, q, kd_);
+                    const Pose g = gripperPose(group_, kd_);
+                    const Pose at = seg.kind == PathSegment::Kind::Transit ? g : Pose(g * objectInGripper);
+                    points.push_back({at.translation().x(), at.translation().y(), at.translation().z()});
+                }
+                return points;
+            }
+
+            std::size_t count() const
+            {
+                return count_;
+            }
+            json &poses()
+            {
+                return poses_;
+            }
+            json &segmentOfFrame()
+            {
+                return segmentOfFrame_;
+            }
+
+        private:
+            void add(const Eigen::VectorXd &q, const PathSegment &seg, const Pose &objectAtRest,
+                     const Pose &objectInGripper, std::size_t s)
+            {
+                forwardKinematics(group_, q, kd_);
+                json f = json::array();
+                for (int l : movingLinks_)
+                    for (auto &v : poseJson(kd_.linkPoses[static_cast<std::size_t>(l)]))
+                        f.push_back(v);
+                const Pose object = seg.kind == PathSegment::Kind::Transit
+                                        ? objectAtRest
+                                        : Pose(gripperPose(group_, kd_) * objectInGripper);
+                for (auto &v : poseJson(object))
                     f.push_back(v);
-            const Pose object =
-                seg.kind == PathSegment::Kind::Transit ? objectAtRest : Pose(gripperPose(group, kd) * objectInGripper);
-            for (auto &v : poseJson(object))
-                f.push_back(v);
-            poses.push_back(std::move(f));
-            frameSegment.push_back(s);
-            ++frame;
+                poses_.push_back(std::move(f));
+                segmentOfFrame_.push_back(s);
+                ++count_;
+            }
+
+            const PlanningGroup &group_;
+            const std::vector<int> movingLinks_;
+            const double maxStep_;
+            KinematicsData kd_;
+            json poses_ = json::array(), segmentOfFrame_ = json::array();
+            std::size_t count_{0};
         };
-        for (std::size_t s = 0; s < path.segments.size(); ++s)
+
+        /** Writes the mode of \e seg into its replay JSON \e j and returns its label: a transit's placement and
+            whether it is a regrasp (\e regrasp: it lies between two transfers), a transfer's grasp.
+            \e objectAtRest / \e objectInGripper get the object's pose at rest (transit) or in the gripper
+            (transfer). */
+        std::string segmentMode(const ManipulationProblem &problem, const PathSegment &seg, bool regrasp, json &j,
+                                Pose &objectAtRest, Pose &objectInGripper)
         {
-            const PathSegment &seg = path.segments[s];
-            Pose objectAtRest = Pose::Identity(), objectInGripper = Pose::Identity();
-            json j = {{"index", s}, {"kind", segmentKind(seg.kind)}, {"role", roleName(seg.role)}};
-            std::string label;
             if (seg.kind == PathSegment::Kind::Transit)
             {
                 objectAtRest = problem.objectPose(seg.placement);
                 const PlacementRegion &r = problem.placements[static_cast<std::size_t>(seg.placement.region)];
                 j["placement"] = {
                     {"region", r.name}, {"x", seg.placement.x}, {"y", seg.placement.y}, {"theta", seg.placement.theta}};
-                // A transit between two transfers is a release + regrasp.
-                const bool regrasp = transfersSoFar > 0 && transfersSoFar < numTransfers;
                 j["regrasp"] = regrasp;
-                label = "object on '" + r.name + "' at (" + formatFixed(seg.placement.x) + ", " +
-                        formatFixed(seg.placement.y) + ", " + formatFixed(seg.placement.theta) + ")";
+                return "object on '" + r.name + "' at (" + formatFixed(seg.placement.x) + ", " +
+                       formatFixed(seg.placement.y) + ", " + formatFixed(seg.placement.theta) + ")";
             }
-            else
+            objectInGripper = problem.gripperInObject(seg.grasp).inverse();
+            const GraspClass &gc = problem.grasps[static_cast<std::size_t>(seg.grasp.graspClass)];
+            j["grasp"] = {{"class", gc.name}, {"params", vectorJson(seg.grasp.params)}};
+            j["regrasp"] = false;
+            std::string label = "grasp '" + gc.name + "'";
+            if (seg.grasp.params.size() > 0)
             {
-                ++transfersSoFar;
-                objectInGripper = problem.gripperInObject(seg.grasp).inverse();
-                const GraspClass &gc = problem.grasps[static_cast<std::size_t>(seg.grasp.graspClass)];
-                j["grasp"] = {{"class", gc.name}, {"params", vectorJson(seg.grasp.params)}};
-                j["regrasp"] = false;
-                label = "grasp '" + gc.name + "'";
-                if (seg.grasp.params.size() > 0)
-                {
-                    label += " (";
-                    for (Eigen::Index k = 0; k < seg.grasp.params.size(); ++k)
-                        label += (k ? ", " : "") + formatFixed(seg.grasp.params[k]);
-                    label += ")";
-                }
+                label += " (";
+                for (Eigen::Index k = 0; k < seg.grasp.params.size(); ++k)
+                    label += (k ? ", " : "") + formatFixed(seg.grasp.params[k]);
+                label += ")";
             }
+            return label;
+        }
+
+        /** Segment \e s of \e path as replay JSON (kind, role, mode, label, the trace of a segment with a role,
+            its frames and duration), its frames added to \e frames. */
+        json segmentJson(const ManipulationProblem &problem, const ManipulationPath &path, std::size_t s, bool regrasp,
+                         ReplayFrames &frames, double samplesPerSecond)
+        {
+            const PathSegment &seg = path.segments[s];
+            Pose objectAtRest = Pose::Identity(), objectInGripper = Pose::Identity();
+            json j = {{"index", s}, {"kind", segmentKind(seg.kind)}, {"role", roleName(seg.role)}};
+            std::string label = segmentMode(problem, seg, regrasp, j, objectAtRest, objectInGripper);
             if (seg.role != PathSegment::Role::Free)
             {
                 // an approach, retreat, lift or set-down: labelled first, and the straight line it follows drawn
-                // through the waypoints (the gripper for an approach or retreat, the object for a lift or set-down)
                 label = std::string(seg.role == PathSegment::Role::SetDown ? "set-down" : roleName(seg.role)) + ": " +
                         label;
-                json trace = json::array();
-                for (const Eigen::VectorXd &q : seg.waypoints)
-                {
-                    forwardKinematics(group, q, kd);
-                    const Pose g = gripperPose(group, kd);
-                    const Pose at = seg.kind == PathSegment::Kind::Transit ? g : Pose(g * objectInGripper);
-                    trace.push_back({at.translation().x(), at.translation().y(), at.translation().z()});
-                }
-                j["trace"] = std::move(trace);
+                j["trace"] = frames.trace(seg, objectInGripper);
             }
             j["label"] = label;
-            const std::size_t startFrame = frame;
-            // Consecutive segments share their boundary waypoint: it is drawn once, in the earlier segment.
-            std::size_t first = 0;
-            if (s > 0 && seg.waypoints.size() > 1 &&
-                (seg.waypoints.front() - path.segments[s - 1].waypoints.back()).norm() <= 1e-12)
-                first = 1;
-            for (std::size_t i = first; i < seg.waypoints.size(); ++i)
-            {
-                if (i == 0)
-                {
-                    addFrame(seg.waypoints[0], seg, objectAtRest, objectInGripper, s);
-                    continue;
-                }
-                const Eigen::VectorXd &a = seg.waypoints[i - 1], &b = seg.waypoints[i];
-                const auto steps = static_cast<std::size_t>(std::max(1.0, std::ceil((b - a).norm() / options.maxStep)));
-                for (std::size_t k = 1; k <= steps; ++k)
-                    addFrame(Eigen::VectorXd(a + (b - a) * (static_cast<double>(k) / static_cast<double>(steps))), seg,
-                             objectAtRest, objectInGripper, s);
-            }
+            const std::size_t startFrame = frames.count();
+            frames.addSegment(path, s, objectAtRest, objectInGripper);
             j["startFrame"] = startFrame;
-            j["endFrame"] = frame - 1;
-            j["frames"] = frame - startFrame;
+            j["endFrame"] = frames.count() - 1;
+            j["frames"] = frames.count() - startFrame;
             j["waypoints"] = seg.waypoints.size();
             j["length"] = seg.length();
-            j["duration"] = static_cast<double>(frame - startFrame) / options.samplesPerSecond;
-            segments.push_back(std::move(j));
+            j["duration"] = static_cast<double>(frames.count() - startFrame) / samplesPerSecond;
+            return j;
         }
+    }  // namespace
+
+    std::string replayDataJson(const ManipulationProblem &problem, const ManipulationPath &path,
+                               const ReplayOptions &options)
+    {
+        checkInputs(problem, path, options);
+        const bool hulls = problem.collisionOptions.robotMeshesAsConvexHulls;
+        MeshTable meshes;
+        std::vector<int> movingLinks;
+        json bodies = bodiesJson(problem, meshes, hulls, movingLinks);
+        const std::size_t numMoving = movingLinks.size() + 1;  // the drawn links and the object
+        ReplayFrames frames(problem, std::move(movingLinks), options.maxStep);
+        json segments = json::array();
+        const std::size_t numTransfers = path.numTransfers();
+        unsigned int transfersSoFar = 0;
+        for (std::size_t s = 0; s < path.segments.size(); ++s)
+        {
+            if (path.segments[s].kind == PathSegment::Kind::Transfer)
+                ++transfersSoFar;
+            // a transit between two transfers is a release + regrasp
+            const bool regrasp = transfersSoFar > 0 && transfersSoFar < numTransfers;
+            segments.push_back(segmentJson(problem, path, s, regrasp, frames, options.samplesPerSecond));
+        }
+        const std::size_t frame = frames.count();
 
         json data = {{"format", "ompl_manip.replay"},
                      {"version", 1},
                      {"title", options.title.empty() ? problem.name : options.title},
                      {"problem", problem.name},
                      {"source", problem.sourceFile},
-                     {"robot", robot.name()},
+                     {"robot", problem.robot->name()},
                      {"robotMeshesAsConvexHulls", hulls},
                      {"samplesPerSecond", options.samplesPerSecond},
                      {"maxStep", options.maxStep},
@@ -441,8 +512,8 @@ namespace ompl_manip
                      {"bodies", std::move(bodies)},
                      {"movingBodies", numMoving},
                      {"frameCount", frame},
-                     {"framePoses", std::move(poses)},
-                     {"frameSegment", std::move(frameSegment)},
+                     {"framePoses", std::move(frames.poses())},
+                     {"frameSegment", std::move(frames.segmentOfFrame())},
                      {"segments", std::move(segments)},
                      {"summary",
                       {{"segments", path.segments.size()},
