@@ -59,10 +59,11 @@ namespace ompl_manip
         (a ManipulationStateSpace of the planner's problem), the transit and transfer SubQuerySolvers and their
         parameters ("subquery_checks": the most collision checks one planner sub-query may do, "transit_planner",
         "transfer_planner" with the selected planners' parameters as "transit_planner.NAME" /
-        "transfer_planner.NAME"), the common parameters "shortcut_steps", "ik_retries" and "regrasp_cost", the decoding
-       of the query (start and goal: CS states with the object at rest at a placement), the progress properties "nodes
-       INTEGER", "components INTEGER", "manipulation paths INTEGER", the statistics of the last solve(), the Benchmark
-       run properties, the re-check of a solution segment and the export of a graph as PlannerData. */
+        "transfer_planner.NAME"), the common parameters "shortcut_steps", "ik_retries" and "regrasp_cost", solve()
+        itself (the guard around each planner's solveChecked()), the decoding of the query (start and goal: CS states
+        with the object at rest at a placement), the progress properties "nodes INTEGER", "components INTEGER",
+        "manipulation paths INTEGER", the statistics of the last solve(), the Benchmark run properties, the re-check
+        of a solution segment and the export of a graph as PlannerData. */
     class ManipulationPlannerBase : public ompl::base::Planner
     {
     public:
