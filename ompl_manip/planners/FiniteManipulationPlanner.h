@@ -55,10 +55,8 @@ namespace ompl_manip
     class FiniteManipulationPlanner : public ManipulationPlannerBase
     {
     public:
-        /** \brief \e si must be built on a ManipulationStateSpace (see ManipulationSetup or
-            createManipulationSpaceInformation()) for \e problem (null: the space's problem, so that
-            `std::make_shared<FiniteManipulationPlanner>(si)` is an ompl::base::PlannerAllocator); throws Exception
-            otherwise. */
+        /** \brief The requirements of ManipulationPlanner's constructor (\e si on a ManipulationStateSpace for
+            \e problem, null: the space's); `std::make_shared<FiniteManipulationPlanner>(si)` is a PlannerAllocator. */
         explicit FiniteManipulationPlanner(const ompl::base::SpaceInformationPtr &si,
                                            ManipulationProblem::ConstPtr problem = nullptr);
         ~FiniteManipulationPlanner() override;

@@ -257,6 +257,32 @@ namespace ompl_manip
         c.updateProgress();
     }
 
+    bool ManipulationPlanner::stallMove(const char *stalled, ExplorationEnd &end)
+    {
+        PlannerCore &c = impl_->core;
+        // max_ntry tries failed in a row (or expansions without progress): at the node cap the run ends; else the
+        // exploration changes what it tries (GraphExpansion::escalate()) and ends only when the graph cannot grow
+        // to the query
+        if (c.graph.numNodes() >= c.params.maxNodes)
+        {
+            OMPL_INFORM("%s: %s (max_nodes = %u) and %u expansion tries failed in a row", getName().c_str(),
+                        explorationEndString(ExplorationEnd::NodeCap), c.params.maxNodes, c.params.maxNtry);
+            end = ExplorationEnd::NodeCap;
+            return false;
+        }
+        std::string why;
+        if (!impl_->expansion.escalate(why))
+        {
+            OMPL_INFORM("%s: %s (max_ntry = %u): %s", getName().c_str(),
+                        explorationEndString(ExplorationEnd::NoExpansion), c.params.maxNtry, why.c_str());
+            end = ExplorationEnd::NoExpansion;
+            return false;
+        }
+        OMPL_DEBUG("%s: %u %s in a row: stall moves at level %u", getName().c_str(), c.params.maxNtry, stalled,
+                   c.stallLevel);
+        return true;
+    }
+
     ob::PlannerStatus ManipulationPlanner::solveHere(const ob::PlannerTerminationCondition &ptc)
     {
         PlannerCore &c = impl_->core;
@@ -287,7 +313,6 @@ namespace ompl_manip
         ManipulationPath path;
         bool solved = false;
         ExplorationEnd end = ExplorationEnd::TimeLimit;
-        std::string why;
         while (!ptc())
         {
             if (impl_->query.tryQuery(path))
@@ -318,27 +343,8 @@ namespace ompl_manip
                 stalled = "expansions without fewer components";
             }
             c.expansionsWithoutJoin = 0;
-            if (ptc())
+            if (ptc() || !stallMove(stalled, end))
                 break;
-            // max_ntry tries failed in a row (or expansions without progress): at the node cap the run ends; else
-            // the exploration changes what it tries (GraphExpansion::escalate()) and ends only when the graph
-            // cannot grow to the query
-            if (c.graph.numNodes() >= c.params.maxNodes)
-            {
-                OMPL_INFORM("%s: %s (max_nodes = %u) and %u expansion tries failed in a row", getName().c_str(),
-                            explorationEndString(ExplorationEnd::NodeCap), c.params.maxNodes, c.params.maxNtry);
-                end = ExplorationEnd::NodeCap;
-                break;
-            }
-            if (!impl_->expansion.escalate(why))
-            {
-                OMPL_INFORM("%s: %s (max_ntry = %u): %s", getName().c_str(),
-                            explorationEndString(ExplorationEnd::NoExpansion), c.params.maxNtry, why.c_str());
-                end = ExplorationEnd::NoExpansion;
-                break;
-            }
-            OMPL_DEBUG("%s: %u %s in a row: stall moves at level %u", getName().c_str(), c.params.maxNtry, stalled,
-                       c.stallLevel);
         }
         ob::PlannerStatus status = ob::PlannerStatus::TIMEOUT;
         std::map<std::string, std::string> info;

@@ -7,6 +7,8 @@
 
 namespace ompl_manip
 {
+    enum class ExplorationEnd;  // PlannerCore.h (internal to the planners module)
+
     /** \brief Sahbani, Cortes, Simeon, "A probabilistic algorithm for manipulation planning under continuous grasps
         and placements", IROS 2002: a manipulation graph of CG∩CP nodes grown by EXPAND_GRAPH, queried for a path
         between the start and goal of a ManipulationProblem. A drop-in ompl::base::Planner on the SpaceInformation
@@ -104,6 +106,9 @@ namespace ompl_manip
         void prepareRacers();
         /** \brief Adds the start and goal of \e query to the graph unless they are its query nodes already. */
         void addQueryNodes(const Query &query);
+        /** \brief After max_ntry failed expansion tries (\e stalled says which kind): false when the run ends (node
+            cap, or no stall move left: \e end says which), else the stall moves of the next level are on. */
+        bool stallMove(const char *stalled, ExplorationEnd &end);
 
         void declareExplorationParams();
         void declareRoutingParams();
