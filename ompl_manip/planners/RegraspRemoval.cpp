@@ -308,17 +308,22 @@ namespace ompl_manip
         for (std::size_t j = W1.size() - 1; j + W3.size() >= n + 1 && tries < c_.params.removalQueries && !c_.stop();
              --j)
         {
+            // at either end of the transfer the object rests where the path releases it already, held there by the
+            // path's own joints (W1[0] before the transfer, W3[0] after it): kept as they are, no gap to the segments
+            // kept; inside it, IK at the placement found corrects the tracked joints
+            const bool first = j == 0, last = j == n;
             Placement p;
-            if (!ctx.findPlacement(ctx.gripperPose(steps[j]) * inObject2, p))
-            {
-                if (j == 0)
-                    break;
+            if (first)
+                p = segs[k].placement;
+            else if (last)
+                p = segs[k + 2].placement;
+            else if (!ctx.findPlacement(ctx.gripperPose(steps[j]) * inObject2, p))
                 continue;
-            }
-            Eigen::VectorXd q1, q3;
-            const bool ok = graspAt(p, g1, W1[j], q1) && graspAt(p, g3, W3[n - j], q3) &&
-                            (j == 0 || solutionMotionValid(ctx, W1[j - 1], q1, ctx.attached(g1), c_.resolution())) &&
-                            (j == n || solutionMotionValid(ctx, q3, W3[n - j - 1], ctx.attached(g3), c_.resolution()));
+            Eigen::VectorXd q1 = W1[j], q3 = W3[n - j];
+            const bool ok = (first || (graspAt(p, g1, W1[j], q1) &&
+                                       solutionMotionValid(ctx, W1[j - 1], q1, ctx.attached(g1), c_.resolution()))) &&
+                            (last || (graspAt(p, g3, W3[n - j], q3) &&
+                                      solutionMotionValid(ctx, q3, W3[n - j - 1], ctx.attached(g3), c_.resolution())));
             ++tries;
             std::vector<Eigen::VectorXd> transit;
             if (ok && c_.transitPath(q1, q3, p, transit))
