@@ -23,6 +23,12 @@ namespace ompl_manip
             return true;
         }
 
+        /** The tracking steps of the motion from \e a to \e b: joint steps of at most kTrackStep (max norm). */
+        int trackSteps(const Eigen::VectorXd &a, const Eigen::VectorXd &b)
+        {
+            return std::max(1, static_cast<int>(std::ceil((b - a).cwiseAbs().maxCoeff() / RegraspRemover::kTrackStep)));
+        }
+
         /** \e a followed by \e b without b's first waypoint (the same configuration as a's last). */
         std::vector<Eigen::VectorXd> joined(std::vector<Eigen::VectorXd> a, const std::vector<Eigen::VectorXd> &b)
         {
@@ -47,7 +53,7 @@ namespace ompl_manip
         for (std::size_t k = 1; k < source.size(); ++k)
         {
             const Eigen::VectorXd &a = source[k - 1], &b = source[k];
-            const int n = std::max(1, static_cast<int>(std::ceil((b - a).cwiseAbs().maxCoeff() / kTrackStep)));
+            const int n = trackSteps(a, b);
             for (int t = 1; t <= n; ++t)
             {
                 if (c_.stop())
@@ -296,7 +302,7 @@ namespace ompl_manip
         for (std::size_t m = 1; m < mid.waypoints.size(); ++m)
         {
             const Eigen::VectorXd &a = mid.waypoints[m - 1], &b = mid.waypoints[m];
-            const int n = std::max(1, static_cast<int>(std::ceil((b - a).cwiseAbs().maxCoeff() / kTrackStep)));
+            const int n = trackSteps(a, b);
             for (int t = 1; t <= n; ++t)
                 steps.push_back(a + (b - a) * (static_cast<double>(t) / n));
         }

@@ -126,6 +126,24 @@ protected:
         return transferSegment(g, std::move(w));
     }
 
+    /** start -> a middle placement (0.3, 0.15, 0) -> goal with a regrasp in the middle, from grasp (along 0, yaw 0)
+        to (0.08, 0.1), that the first grasp does not need. */
+    std::vector<PathSegment> needlessRegraspPath()
+    {
+        const Placement P0 = problem_->start.object, P1 = problem_->goal.object;
+        Placement Pm = P0;
+        Pm.x = 0.3;
+        Pm.y = 0.15;
+        Pm.theta = 0.0;
+        const Grasp g1 = grasp(0.0, 0.0), g2 = grasp(0.08, 0.1);
+        const Eigen::VectorXd &start = problem_->start.robot, &goal = problem_->goal.robot;
+        const Eigen::VectorXd a = holding(g1, P0, start);
+        const Eigen::VectorXd b = holding(g1, Pm, a);
+        const Eigen::VectorXd c = holding(g2, Pm, b);
+        const Eigen::VectorXd d = holding(g2, P1, c);
+        return {transit(P0, start, a), transfer(g1, a, b), transit(Pm, b, c), transfer(g2, c, d), transit(P1, d, goal)};
+    }
+
     ManipulationProblem::Ptr problem_;
     ManipulationContext::Ptr ctx_;
     std::unique_ptr<SubQuerySolver> transit_, transfer_;
@@ -138,20 +156,9 @@ protected:
 // regrasp, and a path the independent validator accepts.
 TEST_F(RegraspRemovalTest, TrackingRemovesARegraspTheFirstGraspDoesNotNeed)
 {
-    const Placement P0 = problem_->start.object, P1 = problem_->goal.object;
-    Placement Pm = P0;
-    Pm.x = 0.3;
-    Pm.y = 0.15;
-    Pm.theta = 0.0;
-    const Grasp g1 = grasp(0.0, 0.0), g2 = grasp(0.08, 0.1);
-    const Eigen::VectorXd &start = problem_->start.robot, &goal = problem_->goal.robot;
-    const Eigen::VectorXd a = holding(g1, P0, start);
-    const Eigen::VectorXd b = holding(g1, Pm, a);
-    const Eigen::VectorXd c = holding(g2, Pm, b);
-    const Eigen::VectorXd d = holding(g2, P1, c);
+    const Grasp g1 = grasp(0.0, 0.0);
     ManipulationPath path;
-    path.segments = {transit(P0, start, a), transfer(g1, a, b), transit(Pm, b, c), transfer(g2, c, d),
-                     transit(P1, d, goal)};
+    path.segments = needlessRegraspPath();
     ASSERT_EQ(path.numRegrasps(), 1u);
     const PathValidationReport before = validatePath(*problem_, path);
     ASSERT_TRUE(before.valid) << before.errors.front();
@@ -214,18 +221,8 @@ TEST_F(RegraspRemovalTest, TrackedConfigurationsHoldTheObjectOnTheTransfersTraje
 TEST_F(RegraspRemovalTest, PlannedPassCarriesThroughARegraspInBothDirections)
 {
     const Placement P0 = problem_->start.object, P1 = problem_->goal.object;
-    Placement Pm = P0;
-    Pm.x = 0.3;
-    Pm.y = 0.15;
-    Pm.theta = 0.0;
     const Grasp g1 = grasp(0.0, 0.0), g2 = grasp(0.08, 0.1);
-    const Eigen::VectorXd &start = problem_->start.robot, &goal = problem_->goal.robot;
-    const Eigen::VectorXd a = holding(g1, P0, start);
-    const Eigen::VectorXd b = holding(g1, Pm, a);
-    const Eigen::VectorXd c = holding(g2, Pm, b);
-    const Eigen::VectorXd d = holding(g2, P1, c);
-    const std::vector<PathSegment> original{transit(P0, start, a), transfer(g1, a, b), transit(Pm, b, c),
-                                            transfer(g2, c, d), transit(P1, d, goal)};
+    const std::vector<PathSegment> original = needlessRegraspPath();
     RegraspRemover remover(core_);
     for (const bool forward : {true, false})
     {
