@@ -7,6 +7,7 @@
 #include <atomic>
 #include <memory>
 
+#include "core_fixture.h"
 #include "ompl_manip/path/PathValidator.h"
 #include "ompl_manip/planners/ManipulationGraph.h"
 #include "ompl_manip/planners/ManipulationPlanner.h"
@@ -72,60 +73,9 @@ TEST(RouteCost, RefinedRegraspsOfACGCPEdgeChangeTheRoute)
     EXPECT_EQ(route, (std::vector<int>{sa, ag}));
 }
 
-class RegraspRemovalTest : public ::testing::Test
+class RegraspRemovalTest : public PickPlaceCoreTest
 {
 protected:
-    void SetUp() override
-    {
-        ompl_manip_test::seedOmpl(7);
-        problem_ = loadProblem(ompl_manip_test::resource("problems/pick_place.yaml"));
-        ctx_ = std::make_shared<ManipulationContext>(problem_);
-        transit_ = std::make_unique<SubQuerySolver>(ctx_);
-        transfer_ = std::make_unique<SubQuerySolver>(ctx_);
-        transit_->setResolution(core_.params.finalResolution);
-        transfer_->setResolution(core_.params.finalResolution);
-        core_.problem = problem_;
-        core_.ctx = ctx_;
-        core_.transit = transit_.get();
-        core_.transfer = transfer_.get();
-        core_.timeCGCP = &timeCGCP_;
-        core_.timeTransit = &timeTransit_;
-        core_.timeTransfer = &timeTransfer_;
-        core_.resetRng(7);
-    }
-
-    /** Joints holding \e g with the object at \e p, by IK from \e seed. */
-    Eigen::VectorXd holding(const Grasp &g, const Placement &p, const Eigen::VectorXd &seed)
-    {
-        Eigen::VectorXd q;
-        ompl::RNG rng(3);
-        EXPECT_TRUE(ctx_->ik().solve(ctx_->graspTarget(p, g), seed, rng, ctx_->data().kinematics, q));
-        EXPECT_TRUE(ctx_->validAtRest(q, p));
-        return q;
-    }
-
-    Grasp grasp(double along, double yaw) const
-    {
-        Grasp g;
-        g.graspClass = 0;
-        g.params = Eigen::Vector2d(along, yaw);
-        return g;
-    }
-
-    /** transit at \e p or transfer holding \e g from \e a to \e b by a sub-query. */
-    PathSegment transit(const Placement &p, const Eigen::VectorXd &a, const Eigen::VectorXd &b)
-    {
-        std::vector<Eigen::VectorXd> w;
-        EXPECT_TRUE(transit_->solve(a, b, ctx_->atRest(p), w, nullptr));
-        return transitSegment(p, std::move(w));
-    }
-    PathSegment transfer(const Grasp &g, const Eigen::VectorXd &a, const Eigen::VectorXd &b)
-    {
-        std::vector<Eigen::VectorXd> w;
-        EXPECT_TRUE(transfer_->solve(a, b, ctx_->attached(g), w, nullptr));
-        return transferSegment(g, std::move(w));
-    }
-
     /** start -> a middle placement (0.3, 0.15, 0) -> goal with a regrasp in the middle, from grasp (along 0, yaw 0)
         to (0.08, 0.1), that the first grasp does not need. */
     std::vector<PathSegment> needlessRegraspPath()
@@ -143,12 +93,6 @@ protected:
         const Eigen::VectorXd d = holding(g2, P1, c);
         return {transit(P0, start, a), transfer(g1, a, b), transit(Pm, b, c), transfer(g2, c, d), transit(P1, d, goal)};
     }
-
-    ManipulationProblem::Ptr problem_;
-    ManipulationContext::Ptr ctx_;
-    std::unique_ptr<SubQuerySolver> transit_, transfer_;
-    std::atomic<double> timeCGCP_{0.0}, timeTransit_{0.0}, timeTransfer_{0.0};
-    PlannerCore core_;
 };
 
 // The object goes start -> a middle placement -> goal with a regrasp in the middle (grasp along = 0 then along =
