@@ -288,20 +288,20 @@ namespace ompl_manip
         return true;
     }
 
-    bool RegraspRemover::meetAcross(std::vector<PathSegment> &segs, std::size_t k)
+    bool RegraspRemover::meetOver(const PathSegment &mid, const Placement &before, const Placement &after,
+                                  const Grasp &g1, const Eigen::VectorXd &q1, const Grasp &g3,
+                                  const Eigen::VectorXd &q3, Meeting &m)
     {
         const ManipulationContext &ctx = *c_.ctx;
-        const PathSegment &mid = segs[k + 1];
-        const Grasp g1 = segs[k - 1].grasp, g3 = segs[k + 3].grasp;
-        // the earlier grasp forwards and the later one backwards over the transfer between the two regrasps: step i
-        // of the one is step n - i of the other (track() subdivides each motion the same way in both directions)
-        std::vector<Eigen::VectorXd> W1{segs[k - 1].waypoints.back()}, W3{segs[k + 3].waypoints.front()};
+        // g1 forwards and g3 backwards over the transfer between the two regrasps: step i of the one is step n - i of
+        // the other (track() subdivides each motion the same way in both directions)
+        std::vector<Eigen::VectorXd> W1{q1}, W3{q3};
         track(mid, g1, false, W1);
         track(mid, g3, true, W3);
         std::vector<Eigen::VectorXd> steps{mid.waypoints.front()};
-        for (std::size_t m = 1; m < mid.waypoints.size(); ++m)
+        for (std::size_t i = 1; i < mid.waypoints.size(); ++i)
         {
-            const Eigen::VectorXd &a = mid.waypoints[m - 1], &b = mid.waypoints[m];
+            const Eigen::VectorXd &a = mid.waypoints[i - 1], &b = mid.waypoints[i];
             const int n = trackSteps(a, b);
             for (int t = 1; t <= n; ++t)
                 steps.push_back(a + (b - a) * (static_cast<double>(t) / n));
@@ -309,48 +309,148 @@ namespace ompl_manip
         const std::size_t n = steps.size() - 1;
         if (W1.size() + W3.size() < n + 2)
             return false;  // the two reaches do not overlap
-        const Pose inObject2 = ctx.problem().gripperInObject(mid.grasp).inverse();
+        const Pose inObjectMid = ctx.problem().gripperInObject(mid.grasp).inverse();
         unsigned int tries = 0;
         for (std::size_t j = W1.size() - 1; j + W3.size() >= n + 1 && tries < c_.params.removalQueries && !c_.stop();
              --j)
         {
             // at either end of the transfer the object rests where the path releases it already, held there by the
-            // path's own joints (W1[0] before the transfer, W3[0] after it): kept as they are, no gap to the segments
+            // tracking's first joints (q1 before the transfer, q3 after it): kept as they are, no gap to the segments
             // kept; inside it, IK at the placement found corrects the tracked joints
             const bool first = j == 0, last = j == n;
-            Placement p;
             if (first)
-                p = segs[k].placement;
+                m.p = before;
             else if (last)
-                p = segs[k + 2].placement;
-            else if (!ctx.findPlacement(ctx.gripperPose(steps[j]) * inObject2, p))
+                m.p = after;
+            else if (!ctx.findPlacement(ctx.gripperPose(steps[j]) * inObjectMid, m.p))
                 continue;
-            Eigen::VectorXd q1 = W1[j], q3 = W3[n - j];
-            const bool ok = (first || (graspAt(p, g1, W1[j], q1) &&
-                                       solutionMotionValid(ctx, W1[j - 1], q1, ctx.attached(g1), c_.resolution()))) &&
-                            (last || (graspAt(p, g3, W3[n - j], q3) &&
-                                      solutionMotionValid(ctx, q3, W3[n - j - 1], ctx.attached(g3), c_.resolution())));
+            Eigen::VectorXd m1 = W1[j], m3 = W3[n - j];
+            const bool ok = (first || (graspAt(m.p, g1, W1[j], m1) &&
+                                       solutionMotionValid(ctx, W1[j - 1], m1, ctx.attached(g1), c_.resolution()))) &&
+                            (last || (graspAt(m.p, g3, W3[n - j], m3) &&
+                                      solutionMotionValid(ctx, m3, W3[n - j - 1], ctx.attached(g3), c_.resolution())));
             ++tries;
-            std::vector<Eigen::VectorXd> transit;
-            if (ok && c_.transitPath(q1, q3, p, transit))
+            if (ok && c_.transitPath(m1, m3, m.p, m.transit))
             {
-                std::vector<Eigen::VectorXd> carry1(W1.begin(), W1.begin() + static_cast<long>(j));
-                carry1.push_back(q1);
-                std::vector<Eigen::VectorXd> carry3(W3.begin(), W3.begin() + static_cast<long>(n - j));
-                carry3.push_back(q3);
-                std::reverse(carry3.begin(), carry3.end());
-                std::vector<PathSegment> out(segs.begin(), segs.begin() + static_cast<long>(k) - 1);
-                out.push_back(transferSegment(g1, joined(segs[k - 1].waypoints, thin(carry1, g1))));
-                out.push_back(transitSegment(p, std::move(transit)));
-                out.push_back(transferSegment(g3, joined(thin(carry3, g3), segs[k + 3].waypoints)));
-                out.insert(out.end(), segs.begin() + static_cast<long>(k) + 4, segs.end());
-                segs = std::move(out);
+                m.carry1.assign(W1.begin(), W1.begin() + static_cast<long>(j));
+                m.carry1.push_back(m1);
+                m.carry3.assign(W3.begin(), W3.begin() + static_cast<long>(n - j));
+                m.carry3.push_back(m3);
+                std::reverse(m.carry3.begin(), m.carry3.end());
                 return true;
             }
             if (j == 0)
                 break;
         }
         return false;
+    }
+
+    bool RegraspRemover::meetAcross(std::vector<PathSegment> &segs, std::size_t k)
+    {
+        const Grasp g1 = segs[k - 1].grasp, g3 = segs[k + 3].grasp;
+        Meeting m;
+        if (!meetOver(segs[k + 1], segs[k].placement, segs[k + 2].placement, g1, segs[k - 1].waypoints.back(), g3,
+                      segs[k + 3].waypoints.front(), m))
+            return false;
+        std::vector<PathSegment> out(segs.begin(), segs.begin() + static_cast<long>(k) - 1);
+        out.push_back(transferSegment(g1, joined(segs[k - 1].waypoints, thin(m.carry1, g1))));
+        out.push_back(transitSegment(m.p, std::move(m.transit)));
+        out.push_back(transferSegment(g3, joined(thin(m.carry3, g3), segs[k + 3].waypoints)));
+        out.insert(out.end(), segs.begin() + static_cast<long>(k) + 4, segs.end());
+        segs = std::move(out);
+        return true;
+    }
+
+    bool RegraspRemover::carryOrTransit(bool plan, const Eigen::VectorXd &a, const Eigen::VectorXd &b, const Grasp *g,
+                                        const Placement *p, std::vector<Eigen::VectorXd> &path)
+    {
+        if (plan)
+            return g != nullptr ? c_.transferPath(a, b, *g, path) : c_.transitPath(a, b, *p, path);
+        if (g != nullptr)
+            return c_.straightTransfer(a, b, *g, path);
+        ScopedTimer timer(*c_.timeTransit);
+        return c_.transit->straightLine(a, b, c_.ctx->atRest(*p), path);
+    }
+
+    bool RegraspRemover::shortcutAcross(std::vector<PathSegment> &segs, std::size_t i, std::size_t j)
+    {
+        const ManipulationContext &ctx = *c_.ctx;
+        const PathSegment &pick = segs[i], &drop = segs[j];
+        const PathSegment &after = segs[i + 1], &before = segs[j - 1];
+        unsigned int queries = 0;
+        for (unsigned int d = 0; d < kSampledGrasps + 2 && queries < c_.params.removalQueries && !c_.stop(); ++d)
+        {
+            // the path's own grasps first, each held where the path holds it already (its joints kept: no new
+            // transit at that end), then grasps sampled in the classes of the two ends
+            const bool ownI = d == 0, ownJ = d == 1;
+            const Grasp g = ownI   ? after.grasp
+                            : ownJ ? before.grasp
+                                   : ctx.sampleGrasp(*c_.rng, (d % 2 == 0 ? after : before).grasp.graspClass);
+            Eigen::VectorXd qi = after.waypoints.front(), qj = before.waypoints.back();
+            if ((!ownI && !graspAt(pick.placement, g, after.waypoints.front(), qi)) ||
+                (!ownJ && !graspAt(drop.placement, g, before.waypoints.back(), qj)))
+                continue;
+            const bool plan = queries++ == 0 && shortcutPlans_ > 0;
+            shortcutPlans_ -= plan ? 1 : 0;
+            std::vector<Eigen::VectorXd> carry, in, out;
+            if (!carryOrTransit(plan, qi, qj, &g, nullptr, carry) ||
+                (!ownI && !carryOrTransit(plan, pick.waypoints.front(), qi, nullptr, &pick.placement, in)) ||
+                (!ownJ && !carryOrTransit(plan, qj, drop.waypoints.back(), nullptr, &drop.placement, out)))
+                continue;
+            std::vector<PathSegment> rewritten(segs.begin(), segs.begin() + static_cast<long>(i));
+            rewritten.push_back(ownI ? pick : transitSegment(pick.placement, std::move(in)));
+            rewritten.push_back(transferSegment(g, std::move(carry)));
+            rewritten.push_back(ownJ ? drop : transitSegment(drop.placement, std::move(out)));
+            rewritten.insert(rewritten.end(), segs.begin() + static_cast<long>(j) + 1, segs.end());
+            segs = std::move(rewritten);
+            return true;
+        }
+        return j >= i + 6 && regraspAcross(segs, i, j);
+    }
+
+    bool RegraspRemover::regraspAcross(std::vector<PathSegment> &segs, std::size_t i, std::size_t j)
+    {
+        const ManipulationContext &ctx = *c_.ctx;
+        const PathSegment &after = segs[i + 1], &before = segs[j - 1];
+        const Grasp &ga = after.grasp, &gb = before.grasp;
+        unsigned int queries = 0;
+        for (unsigned int d = 0; d < kShortcutPlacements && queries < c_.params.removalQueries && !c_.stop(); ++d)
+        {
+            // a placement where the grasp the path picks the object up with at i and the one it puts it down with at
+            // j both hold it, IK seeded by their joints at the other end of their transfers
+            const Placement p = ctx.samplePlacement(*c_.rng);
+            Eigen::VectorXd qa, qb;
+            if (!graspAt(p, ga, after.waypoints.back(), qa) || !graspAt(p, gb, before.waypoints.front(), qb))
+                continue;
+            const bool plan = queries++ == 0 && shortcutPlans_ > 0;
+            shortcutPlans_ -= plan ? 1 : 0;
+            std::vector<Eigen::VectorXd> carryA, transit, carryB;
+            if (!carryOrTransit(plan, after.waypoints.front(), qa, &ga, nullptr, carryA) ||
+                !carryOrTransit(plan, qb, before.waypoints.back(), &gb, nullptr, carryB) ||
+                !carryOrTransit(plan, qa, qb, nullptr, &p, transit))
+                continue;
+            std::vector<PathSegment> rewritten(segs.begin(), segs.begin() + static_cast<long>(i) + 1);
+            rewritten.push_back(transferSegment(ga, std::move(carryA)));
+            rewritten.push_back(transitSegment(p, std::move(transit)));
+            rewritten.push_back(transferSegment(gb, std::move(carryB)));
+            rewritten.insert(rewritten.end(), segs.begin() + static_cast<long>(j), segs.end());
+            segs = std::move(rewritten);
+            return true;
+        }
+        return false;
+    }
+
+    void RegraspRemover::shortcutRegrasps(std::vector<PathSegment> &segs)
+    {
+        shortcutPlans_ = c_.params.removalQueries;
+        for (bool changed = true; changed && !c_.stop();)
+        {
+            changed = false;
+            const std::size_t m = segs.size() / 2;  // transits 0, 2, ..., 2m
+            for (std::size_t span = m; span >= 2 && !changed && !c_.stop(); --span)
+                for (std::size_t i = 0; i + span <= m && !changed && !c_.stop(); ++i)
+                    changed = shortcutAcross(segs, 2 * i, 2 * (i + span));
+        }
     }
 
     void RegraspRemover::removeRegrasps(std::vector<PathSegment> &segs)
@@ -369,15 +469,20 @@ namespace ompl_manip
         for (std::size_t k = 2; k + 2 < segs.size() && !c_.stop();)
             if (!replaceAround(segs, k))
                 k += 2;
-        // meeting and planned passes, with the whole budget: a success removes a regrasp
-        const FullBudgetScope full(c_);
-        for (std::size_t k = 2; k + 4 < segs.size() && !c_.stop();)
-            if (!meetAcross(segs, k))
-                k += 2;
-        // both rewrites leave a later regrasp (if any) at transit k
-        for (std::size_t k = 2; k + 2 < segs.size() && !c_.stop();)
-            if (!bridgeForward(segs, k) && !bridgeBackward(segs, k))
-                k += 2;
+        {
+            // meeting and planned passes, with the whole budget: a success removes a regrasp
+            const FullBudgetScope full(c_);
+            for (std::size_t k = 2; k + 4 < segs.size() && !c_.stop();)
+                if (!meetAcross(segs, k))
+                    k += 2;
+            // both rewrites leave a later regrasp (if any) at transit k
+            for (std::size_t k = 2; k + 2 < segs.size() && !c_.stop();)
+                if (!bridgeForward(segs, k) && !bridgeBackward(segs, k))
+                    k += 2;
+        }
+        // the shortcut pass last and with the adaptive budgets: it tries many pairs of placements, most of them in
+        // vain, and it removes what the passes above could not (a run of short re-grips)
+        shortcutRegrasps(segs);
         mergeSegments(segs);
     }
 }  // namespace ompl_manip

@@ -31,13 +31,16 @@ namespace ompl_manip
         transfer sub-query carries the object on to where that transfer leaves it (then a transit sub-query to the
         next release's end), else the later grasp the same way backwards; its sub-queries get the whole
         subquery_checks (FullBudgetScope, as the meeting pass's), since a success removes a regrasp.
-        At most removal_queries releases are tried per transfer and direction. When the problem
-        asks for approach motions, a new grasp or release is kept only where they are feasible
-        (approachMotionsFeasible()). */
+        Shortcut pass, last, with the adaptive budgets: for two placements of the path (the furthest apart first), one
+       grasp held at both carries the object from the one to the other by a transfer sub-query and replaces every
+       regrasp in between (a CG∩CP path that slides along the edge of the arm's reach, refined into many small re-grips,
+       becomes one carry); where no grasp is held at both, one regrasp at a new placement where the grasps at both ends
+       hold the object. At most removal_queries releases are tried per transfer and direction. When the problem asks for
+       approach motions, a new grasp or release is kept only where they are feasible (approachMotionsFeasible()). */
     class RegraspRemover
     {
     public:
-        explicit RegraspRemover(PlannerCore &core) : c_(core)
+        explicit RegraspRemover(PlannerCore &core) : c_(core), shortcutPlans_(core.params.removalQueries)
         {
         }
 
@@ -62,7 +65,7 @@ namespace ompl_manip
         std::vector<Eigen::VectorXd> thin(const std::vector<Eigen::VectorXd> &W, const Grasp &g) const;
 
         // The passes on their own (removeRegrasps() runs them in this order: forward, backward, sampled, meeting,
-        // planned); each takes segments that alternate transit, transfer, ..., transit and leaves them so.
+        // planned, shortcut); each takes segments that alternate transit, transfer, ..., transit and leaves them so.
 
         /** \brief Forward pass from transfer \e a; true when it removed a regrasp (segs rewritten). */
         bool extendForward(std::vector<PathSegment> &segs, std::size_t a);
@@ -81,6 +84,24 @@ namespace ompl_manip
         /** \brief Meeting pass at the regrasps \e k and k + 2: where the earlier grasp's forward and the later grasp's
             backward tracking of transfer k + 1 overlap at a placement, one regrasp there replaces both. */
         bool meetAcross(std::vector<PathSegment> &segs, std::size_t k);
+        /** \brief Shortcut pass from transit \e i to transit \e j (both even, j >= i + 4): one grasp held at both
+            placements (the grasp of transfer i + 1, that of transfer j - 1, then kSampledGrasps sampled in their
+            classes) carries the object from the one to the other by a transfer sub-query, joined to the path by
+            transit sub-queries; replaces the (j - i) / 2 - 1 regrasps in between. At most removal_queries grasps
+            held at both ends are tried, the first by sub-queries while the pass has some left (shortcutPlans_), the
+            others by straight motions only (most pairs of placements far apart have no carry: sub-queries for each
+            would cost more than the rest of the solution); then regraspAcross(). */
+        bool shortcutAcross(std::vector<PathSegment> &segs, std::size_t i, std::size_t j);
+        /** \brief The rest of shortcutAcross() when no one grasp carries the object from transit \e i to transit \e j
+            (j >= i + 6): one regrasp instead of the (j - i) / 2 - 1 in between, at a placement sampled in the
+            regions (up to kShortcutPlacements draws) where the grasp of transfer i + 1 and that of transfer j - 1
+            both hold the object; two transfers and a transit there, by sub-queries for the first placement held by
+            both (as in shortcutAcross()), by straight motions for the others (at most removal_queries). */
+        bool regraspAcross(std::vector<PathSegment> &segs, std::size_t i, std::size_t j);
+        /** \brief Placements drawn by regraspAcross() for one pair of transits. */
+        static constexpr unsigned int kShortcutPlacements = 32;
+        /** \brief shortcutAcross() over every pair of transits, the widest spans first, again after each success. */
+        void shortcutRegrasps(std::vector<PathSegment> &segs);
         /** \brief A configuration \e q (IK seeded at \e seed) holding the object at rest at \e p with \e g, valid at
             rest and held, keeping the approach motions the problem asks for. */
         bool graspAt(const Placement &p, const Grasp &g, const Eigen::VectorXd &seed, Eigen::VectorXd &q) const;
@@ -89,6 +110,28 @@ namespace ompl_manip
         bool keepsApproachMotions(const Eigen::VectorXd &q, const Grasp &g, const Placement &p) const;
 
     private:
+        /** \brief Where grasps g1 and g3 meet over transfer \e mid (meetOver()): the placement, g1's joints from q1
+            to the meeting (forwards), g3's from the meeting to q3, and the transit between the two grasps there. */
+        struct Meeting
+        {
+            Placement p;
+            std::vector<Eigen::VectorXd> carry1, carry3, transit;
+        };
+        /** \brief Grasp g1 tracks \e mid forwards from joints \e q1 (holding the object where mid starts, at rest at
+            \e before), g3 backwards from \e q3 (where mid ends, at rest at \e after); from the furthest step g1
+            reaches back, the first step both reach where the object can rest at a placement (IK of both grasps there)
+            and a transit sub-query links the two: \e m. At most removal_queries transits tried. */
+        bool meetOver(const PathSegment &mid, const Placement &before, const Placement &after, const Grasp &g1,
+                      const Eigen::VectorXd &q1, const Grasp &g3, const Eigen::VectorXd &q3, Meeting &m);
+
+        /** \brief A transfer holding \e g (non-null) or a transit at \e p from \e a to \e b: a sub-query when
+            \e plan, else the straight motion only. */
+        bool carryOrTransit(bool plan, const Eigen::VectorXd &a, const Eigen::VectorXd &b, const Grasp *g,
+                            const Placement *p, std::vector<Eigen::VectorXd> &path);
+
         PlannerCore &c_;
+        /** \brief Pairs of transits the shortcut pass may still try by sub-queries (removal_queries per pass, the
+            widest spans first); the others get straight motions only. */
+        unsigned int shortcutPlans_{0};
     };
 }  // namespace ompl_manip

@@ -76,23 +76,55 @@ TEST(RouteCost, RefinedRegraspsOfACGCPEdgeChangeTheRoute)
 class RegraspRemovalTest : public PickPlaceCoreTest
 {
 protected:
+    /** start -> \e mids -> goal, the object carried to each placement by the next of \e grasps (one more than
+        \e mids) and regrasped there: transits and transfers by sub-queries, joints by IK. */
+    std::vector<PathSegment> regraspPath(const std::vector<Placement> &mids, const std::vector<Grasp> &grasps)
+    {
+        std::vector<Placement> at{problem_->start.object};
+        at.insert(at.end(), mids.begin(), mids.end());
+        at.push_back(problem_->goal.object);
+        Eigen::VectorXd q = problem_->start.robot;
+        std::vector<PathSegment> segs;
+        for (std::size_t k = 0; k < grasps.size(); ++k)
+        {
+            const Eigen::VectorXd pick = holding(grasps[k], at[k], q);
+            const Eigen::VectorXd drop = holding(grasps[k], at[k + 1], pick);
+            segs.push_back(transit(at[k], q, pick));
+            segs.push_back(transfer(grasps[k], pick, drop));
+            q = drop;
+        }
+        segs.push_back(transit(at.back(), q, problem_->goal.robot));
+        return segs;
+    }
+    static Placement placementAt(const Placement &like, double x, double y, double theta)
+    {
+        Placement p = like;
+        p.x = x;
+        p.y = y;
+        p.theta = theta;
+        return p;
+    }
+
     /** start -> a middle placement (0.3, 0.15, 0) -> goal with a regrasp in the middle, from grasp (along 0, yaw 0)
         to (0.08, 0.1), that the first grasp does not need. */
     std::vector<PathSegment> needlessRegraspPath()
     {
-        const Placement P0 = problem_->start.object, P1 = problem_->goal.object;
-        Placement Pm = P0;
-        Pm.x = 0.3;
-        Pm.y = 0.15;
-        Pm.theta = 0.0;
-        const Grasp g1 = grasp(0.0, 0.0), g2 = grasp(0.08, 0.1);
-        const Eigen::VectorXd &start = problem_->start.robot, &goal = problem_->goal.robot;
-        const Eigen::VectorXd a = holding(g1, P0, start);
-        const Eigen::VectorXd b = holding(g1, Pm, a);
-        const Eigen::VectorXd c = holding(g2, Pm, b);
-        const Eigen::VectorXd d = holding(g2, P1, c);
-        return {transit(P0, start, a), transfer(g1, a, b), transit(Pm, b, c), transfer(g2, c, d), transit(P1, d, goal)};
+        return regraspPath({placementAt(problem_->start.object, 0.3, 0.15, 0.0)}, {grasp(0.0, 0.0), grasp(0.08, 0.1)});
     }
+    /** start -> mid1_ -> mid2_ -> goal with grasps (0, 0), (0.08, 0.1), last2_: two regrasps. */
+    std::vector<PathSegment> twoRegraspPath()
+    {
+        return regraspPath({mid1_, mid2_}, {grasp(0.0, 0.0), grasp(0.08, 0.1), last2_});
+    }
+    void SetUp() override
+    {
+        PickPlaceCoreTest::SetUp();
+        mid1_ = placementAt(problem_->start.object, 0.3, 0.15, 0.0);
+        mid2_ = placementAt(problem_->start.object, 0.25, 0.3, -0.2);
+        last2_ = grasp(0.04, -0.05);
+    }
+    Placement mid1_, mid2_;
+    Grasp last2_;
 };
 
 // The object goes start -> a middle placement -> goal with a regrasp in the middle (grasp along = 0 then along =
@@ -255,4 +287,41 @@ TEST(AnytimeImprovement, NeverReturnsWorseThanTheFirstSolutionAndReportsTheBest)
     run(true, improved, improvedLength);
     EXPECT_TRUE(improved < first || (improved == first && improvedLength <= firstLength + 1e-9))
         << first << " regrasps, length " << firstLength << " -> " << improved << ", " << improvedLength;
+}
+
+// Shortcut pass on a path with two regrasps: the first transfer's own grasp, held at the start placement and at
+// the goal placement, carries the object from the one to the other (a transfer sub-query): no regrasp left.
+TEST_F(RegraspRemovalTest, ShortcutPassCarriesAcrossTwoRegraspsWithOneGrasp)
+{
+    ManipulationPath path;
+    path.segments = twoRegraspPath();
+    ASSERT_EQ(path.numRegrasps(), 2u);
+    const PathValidationReport before = validatePath(*problem_, path);
+    ASSERT_TRUE(before.valid) << before.errors.front();
+    RegraspRemover remover(core_);
+    remover.shortcutRegrasps(path.segments);
+    EXPECT_EQ(path.numRegrasps(), 0u);
+    ASSERT_EQ(path.segments.size(), 3u);
+    EXPECT_TRUE(sameGrasp(path.segments[1].grasp, grasp(0.0, 0.0)));
+    const PathValidationReport after = validatePath(*problem_, path);
+    EXPECT_TRUE(after.valid) << (after.errors.empty() ? "" : after.errors.front());
+}
+
+// The shortcut pass's regrasp at a new placement on its own: from the start to the goal with the path's first and
+// last grasps and one regrasp between them, at a sampled placement both hold, instead of two regrasps.
+TEST_F(RegraspRemovalTest, RegraspAcrossReplacesTwoRegraspsByOneAtANewPlacement)
+{
+    ManipulationPath path;
+    path.segments = twoRegraspPath();
+    ASSERT_EQ(path.numRegrasps(), 2u);
+    RegraspRemover remover(core_);
+    ASSERT_TRUE(remover.regraspAcross(path.segments, 0, 6));
+    EXPECT_EQ(path.numRegrasps(), 1u);
+    ASSERT_EQ(path.segments.size(), 5u);
+    EXPECT_TRUE(sameGrasp(path.segments[1].grasp, grasp(0.0, 0.0)));
+    EXPECT_TRUE(sameGrasp(path.segments[3].grasp, last2_));
+    EXPECT_FALSE(samePlacement(path.segments[2].placement, mid1_));
+    EXPECT_FALSE(samePlacement(path.segments[2].placement, mid2_));
+    const PathValidationReport after = validatePath(*problem_, path);
+    EXPECT_TRUE(after.valid) << (after.errors.empty() ? "" : after.errors.front());
 }
