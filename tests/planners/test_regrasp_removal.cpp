@@ -1,14 +1,17 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The steps of the query (section 3.3 of the paper) on their own: the route cost of ManipulationGraph on a
 // hand-built graph, and the regrasp removal by tracking (RegraspRemover) on a hand-built path of the pick_place
-// problem whose one regrasp is unnecessary.
+// problem whose one regrasp is unnecessary, its shortcut pass on paths with two regrasps, and the refinement of a
+// sliding CG∩CP edge (CGCPRefiner).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <memory>
 
 #include "core_fixture.h"
 #include "ompl_manip/path/PathValidator.h"
+#include "ompl_manip/planners/CGCPRefinement.h"
 #include "ompl_manip/planners/ManipulationGraph.h"
 #include "ompl_manip/planners/ManipulationPlanner.h"
 #include "ompl_manip/planners/PlannerCore.h"
@@ -324,4 +327,52 @@ TEST_F(RegraspRemovalTest, RegraspAcrossReplacesTwoRegraspsByOneAtANewPlacement)
     EXPECT_FALSE(samePlacement(path.segments[2].placement, mid2_));
     const PathValidationReport after = validatePath(*problem_, path);
     EXPECT_TRUE(after.valid) << (after.errors.empty() ? "" : after.errors.front());
+}
+
+class CGCPRefinementTest : public PickPlaceCoreTest
+{
+};
+
+// The refinement of one CG∩CP edge that slides the bar from the start placement to (0.3, 0.15, 0) while the grasp
+// changes from (0, 0) to (0.08, 0.1): on pick_place every grasp of the path carries the bar the whole way, so the
+// fewest regrasps is 1 (the end node holds another grasp than the start node), and the refinement makes exactly one.
+// Its pieces go from the first node's joints to the second's, alternate transfers and transits, and every motion is
+// valid in its mode at the solution's step.
+TEST_F(CGCPRefinementTest, SlidingEdgeRefinesIntoTheFewestRegrasps)
+{
+    const Placement P0 = problem_->start.object;
+    Placement Pm = P0;
+    Pm.x = 0.3;
+    Pm.y = 0.15;
+    Pm.theta = 0.0;
+    const Grasp g0 = grasp(0.0, 0.0), g1 = grasp(0.08, 0.1);
+    const Eigen::VectorXd q0 = holding(g0, P0, problem_->start.robot);
+    const Eigen::VectorXd q1 = holding(g1, Pm, q0);
+    const CGCPSpace &sp = *core_.pairSpace(0, 0);
+    std::vector<Eigen::VectorXd> X;
+    ASSERT_TRUE(sp.connect(sp.pack(q0, g0, P0), sp.pack(q1, g1, Pm), &X));
+    ASSERT_GT(X.size(), 5u) << "the geodesic is a slide of several steps";
+    CGCPRefiner refiner(core_);
+    std::vector<PathSegment> pieces;
+    ASSERT_TRUE(refiner.refine(sp, X, pieces));
+    mergeSegments(pieces);
+    ASSERT_FALSE(pieces.empty());
+    EXPECT_EQ(pieces.front().waypoints.front(), q0);
+    EXPECT_EQ(pieces.back().waypoints.back(), q1);
+    const auto transits = std::count_if(pieces.begin(), pieces.end(),
+                                        [](const PathSegment &s) { return s.kind == PathSegment::Kind::Transit; });
+    EXPECT_EQ(transits, 1);
+    for (std::size_t k = 0; k < pieces.size(); ++k)
+    {
+        if (k > 0)
+        {
+            EXPECT_NE(pieces[k].kind, pieces[k - 1].kind) << "piece " << k;
+            EXPECT_EQ(pieces[k].waypoints.front(), pieces[k - 1].waypoints.back()) << "piece " << k;
+        }
+        const ObjectState object = segmentObject(*ctx_, pieces[k]);
+        for (std::size_t i = 1; i < pieces[k].waypoints.size(); ++i)
+            EXPECT_TRUE(solutionMotionValid(*ctx_, pieces[k].waypoints[i - 1], pieces[k].waypoints[i], object,
+                                            ctx_->resolution()))
+                << "piece " << k << ", motion " << i;
+    }
 }
