@@ -288,20 +288,20 @@ namespace ompl_manip
         return true;
     }
 
-    bool RegraspRemover::meetOver(const PathSegment &mid, const Placement &before, const Placement &after,
-                                  const Grasp &g1, const Eigen::VectorXd &q1, const Grasp &g3,
-                                  const Eigen::VectorXd &q3, Meeting &m)
+    bool RegraspRemover::meetAcross(std::vector<PathSegment> &segs, std::size_t k)
     {
         const ManipulationContext &ctx = *c_.ctx;
-        // g1 forwards and g3 backwards over the transfer between the two regrasps: step i of the one is step n - i of
-        // the other (track() subdivides each motion the same way in both directions)
-        std::vector<Eigen::VectorXd> W1{q1}, W3{q3};
+        const PathSegment &mid = segs[k + 1];
+        const Grasp g1 = segs[k - 1].grasp, g3 = segs[k + 3].grasp;
+        // the earlier grasp forwards and the later one backwards over the transfer between the two regrasps: step i
+        // of the one is step n - i of the other (track() subdivides each motion the same way in both directions)
+        std::vector<Eigen::VectorXd> W1{segs[k - 1].waypoints.back()}, W3{segs[k + 3].waypoints.front()};
         track(mid, g1, false, W1);
         track(mid, g3, true, W3);
         std::vector<Eigen::VectorXd> steps{mid.waypoints.front()};
-        for (std::size_t i = 1; i < mid.waypoints.size(); ++i)
+        for (std::size_t m = 1; m < mid.waypoints.size(); ++m)
         {
-            const Eigen::VectorXd &a = mid.waypoints[i - 1], &b = mid.waypoints[i];
+            const Eigen::VectorXd &a = mid.waypoints[m - 1], &b = mid.waypoints[m];
             const int n = trackSteps(a, b);
             for (int t = 1; t <= n; ++t)
                 steps.push_back(a + (b - a) * (static_cast<double>(t) / n));
@@ -309,56 +309,48 @@ namespace ompl_manip
         const std::size_t n = steps.size() - 1;
         if (W1.size() + W3.size() < n + 2)
             return false;  // the two reaches do not overlap
-        const Pose inObjectMid = ctx.problem().gripperInObject(mid.grasp).inverse();
+        const Pose inObject2 = ctx.problem().gripperInObject(mid.grasp).inverse();
         unsigned int tries = 0;
         for (std::size_t j = W1.size() - 1; j + W3.size() >= n + 1 && tries < c_.params.removalQueries && !c_.stop();
              --j)
         {
             // at either end of the transfer the object rests where the path releases it already, held there by the
-            // tracking's first joints (q1 before the transfer, q3 after it): kept as they are, no gap to the segments
+            // path's own joints (W1[0] before the transfer, W3[0] after it): kept as they are, no gap to the segments
             // kept; inside it, IK at the placement found corrects the tracked joints
             const bool first = j == 0, last = j == n;
+            Placement p;
             if (first)
-                m.p = before;
+                p = segs[k].placement;
             else if (last)
-                m.p = after;
-            else if (!ctx.findPlacement(ctx.gripperPose(steps[j]) * inObjectMid, m.p))
+                p = segs[k + 2].placement;
+            else if (!ctx.findPlacement(ctx.gripperPose(steps[j]) * inObject2, p))
                 continue;
-            Eigen::VectorXd m1 = W1[j], m3 = W3[n - j];
-            const bool ok = (first || (graspAt(m.p, g1, W1[j], m1) &&
-                                       solutionMotionValid(ctx, W1[j - 1], m1, ctx.attached(g1), c_.resolution()))) &&
-                            (last || (graspAt(m.p, g3, W3[n - j], m3) &&
-                                      solutionMotionValid(ctx, m3, W3[n - j - 1], ctx.attached(g3), c_.resolution())));
+            Eigen::VectorXd q1 = W1[j], q3 = W3[n - j];
+            const bool ok = (first || (graspAt(p, g1, W1[j], q1) &&
+                                       solutionMotionValid(ctx, W1[j - 1], q1, ctx.attached(g1), c_.resolution()))) &&
+                            (last || (graspAt(p, g3, W3[n - j], q3) &&
+                                      solutionMotionValid(ctx, q3, W3[n - j - 1], ctx.attached(g3), c_.resolution())));
             ++tries;
-            if (ok && c_.transitPath(m1, m3, m.p, m.transit))
+            std::vector<Eigen::VectorXd> transit;
+            if (ok && c_.transitPath(q1, q3, p, transit))
             {
-                m.carry1.assign(W1.begin(), W1.begin() + static_cast<long>(j));
-                m.carry1.push_back(m1);
-                m.carry3.assign(W3.begin(), W3.begin() + static_cast<long>(n - j));
-                m.carry3.push_back(m3);
-                std::reverse(m.carry3.begin(), m.carry3.end());
+                std::vector<Eigen::VectorXd> carry1(W1.begin(), W1.begin() + static_cast<long>(j));
+                carry1.push_back(q1);
+                std::vector<Eigen::VectorXd> carry3(W3.begin(), W3.begin() + static_cast<long>(n - j));
+                carry3.push_back(q3);
+                std::reverse(carry3.begin(), carry3.end());
+                std::vector<PathSegment> out(segs.begin(), segs.begin() + static_cast<long>(k) - 1);
+                out.push_back(transferSegment(g1, joined(segs[k - 1].waypoints, thin(carry1, g1))));
+                out.push_back(transitSegment(p, std::move(transit)));
+                out.push_back(transferSegment(g3, joined(thin(carry3, g3), segs[k + 3].waypoints)));
+                out.insert(out.end(), segs.begin() + static_cast<long>(k) + 4, segs.end());
+                segs = std::move(out);
                 return true;
             }
             if (j == 0)
                 break;
         }
         return false;
-    }
-
-    bool RegraspRemover::meetAcross(std::vector<PathSegment> &segs, std::size_t k)
-    {
-        const Grasp g1 = segs[k - 1].grasp, g3 = segs[k + 3].grasp;
-        Meeting m;
-        if (!meetOver(segs[k + 1], segs[k].placement, segs[k + 2].placement, g1, segs[k - 1].waypoints.back(), g3,
-                      segs[k + 3].waypoints.front(), m))
-            return false;
-        std::vector<PathSegment> out(segs.begin(), segs.begin() + static_cast<long>(k) - 1);
-        out.push_back(transferSegment(g1, joined(segs[k - 1].waypoints, thin(m.carry1, g1))));
-        out.push_back(transitSegment(m.p, std::move(m.transit)));
-        out.push_back(transferSegment(g3, joined(thin(m.carry3, g3), segs[k + 3].waypoints)));
-        out.insert(out.end(), segs.begin() + static_cast<long>(k) + 4, segs.end());
-        segs = std::move(out);
-        return true;
     }
 
     bool RegraspRemover::carryOrTransit(bool plan, const Eigen::VectorXd &a, const Eigen::VectorXd &b, const Grasp *g,

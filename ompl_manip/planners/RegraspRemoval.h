@@ -31,12 +31,14 @@ namespace ompl_manip
         transfer sub-query carries the object on to where that transfer leaves it (then a transit sub-query to the
         next release's end), else the later grasp the same way backwards; its sub-queries get the whole
         subquery_checks (FullBudgetScope, as the meeting pass's), since a success removes a regrasp.
-        Shortcut pass, last, with the adaptive budgets: for two placements of the path (the furthest apart first), one
-       grasp held at both carries the object from the one to the other by a transfer sub-query and replaces every
-       regrasp in between (a CG∩CP path that slides along the edge of the arm's reach, refined into many small re-grips,
-       becomes one carry); where no grasp is held at both, one regrasp at a new placement where the grasps at both ends
-       hold the object. At most removal_queries releases are tried per transfer and direction. When the problem asks for
-       approach motions, a new grasp or release is kept only where they are feasible (approachMotionsFeasible()). */
+        At most removal_queries releases are tried per transfer and direction.
+        Shortcut pass, last, with the adaptive budgets: for two placements of the path (the furthest apart first),
+        one grasp held at both carries the object from the one to the other and replaces every regrasp in between
+        (a CG∩CP path that slides along the edge of the arm's reach, refined into many small re-grips, becomes one
+        carry); where no grasp is held at both, one regrasp at a new placement where the grasps at both ends hold
+        the object.
+        When the problem asks for approach motions, a new grasp or release is kept only where they are feasible
+        (approachMotionsFeasible()). */
     class RegraspRemover
     {
     public:
@@ -110,20 +112,6 @@ namespace ompl_manip
         bool keepsApproachMotions(const Eigen::VectorXd &q, const Grasp &g, const Placement &p) const;
 
     private:
-        /** \brief Where grasps g1 and g3 meet over transfer \e mid (meetOver()): the placement, g1's joints from q1
-            to the meeting (forwards), g3's from the meeting to q3, and the transit between the two grasps there. */
-        struct Meeting
-        {
-            Placement p;
-            std::vector<Eigen::VectorXd> carry1, carry3, transit;
-        };
-        /** \brief Grasp g1 tracks \e mid forwards from joints \e q1 (holding the object where mid starts, at rest at
-            \e before), g3 backwards from \e q3 (where mid ends, at rest at \e after); from the furthest step g1
-            reaches back, the first step both reach where the object can rest at a placement (IK of both grasps there)
-            and a transit sub-query links the two: \e m. At most removal_queries transits tried. */
-        bool meetOver(const PathSegment &mid, const Placement &before, const Placement &after, const Grasp &g1,
-                      const Eigen::VectorXd &q1, const Grasp &g3, const Eigen::VectorXd &q3, Meeting &m);
-
         /** \brief A transfer holding \e g (non-null) or a transit at \e p from \e a to \e b: a sub-query when
             \e plan, else the straight motion only. */
         bool carryOrTransit(bool plan, const Eigen::VectorXd &a, const Eigen::VectorXd &b, const Grasp *g,

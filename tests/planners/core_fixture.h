@@ -71,6 +71,25 @@ protected:
         return ompl_manip::transferSegment(g, std::move(w));
     }
 
+    /** \e like moved to (x, y, theta) in its region. */
+    static ompl_manip::Placement placementAt(const ompl_manip::Placement &like, double x, double y, double theta)
+    {
+        ompl_manip::Placement p = like;
+        p.x = x;
+        p.y = y;
+        p.theta = theta;
+        return p;
+    }
+    /** Whether every motion of \e s is valid in its mode at the solution's step. */
+    bool motionsValid(const ompl_manip::PathSegment &s) const
+    {
+        for (std::size_t i = 1; i < s.waypoints.size(); ++i)
+            if (!ompl_manip::solutionMotionValid(*ctx_, s.waypoints[i - 1], s.waypoints[i],
+                                                 ompl_manip::segmentObject(*ctx_, s), ctx_->resolution()))
+                return false;
+        return true;
+    }
+
     /** The grasp (along, yaw) of pick_place's one class. */
     ompl_manip::Grasp grasp(double along, double yaw) const
     {

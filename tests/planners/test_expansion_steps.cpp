@@ -84,16 +84,6 @@ protected:
         return n;
     }
 
-    /** Whether every motion of \e s is valid in its mode at the solution's step. */
-    bool motionsValid(const PathSegment &s) const
-    {
-        for (std::size_t i = 1; i < s.waypoints.size(); ++i)
-            if (!solutionMotionValid(*ctx_, s.waypoints[i - 1], s.waypoints[i], segmentObject(*ctx_, s),
-                                     ctx_->resolution()))
-                return false;
-        return true;
-    }
-
     NodeGenerator nodes_{core_};
     GraphLinker links_{core_, nodes_};
 

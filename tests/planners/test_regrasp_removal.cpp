@@ -99,14 +99,6 @@ protected:
         segs.push_back(transit(at.back(), q, problem_->goal.robot));
         return segs;
     }
-    static Placement placementAt(const Placement &like, double x, double y, double theta)
-    {
-        Placement p = like;
-        p.x = x;
-        p.y = y;
-        p.theta = theta;
-        return p;
-    }
 
     /** start -> a middle placement (0.3, 0.15, 0) -> goal with a regrasp in the middle, from grasp (along 0, yaw 0)
         to (0.08, 0.1), that the first grasp does not need. */
@@ -340,11 +332,7 @@ class CGCPRefinementTest : public PickPlaceCoreTest
 // valid in its mode at the solution's step.
 TEST_F(CGCPRefinementTest, SlidingEdgeRefinesIntoTheFewestRegrasps)
 {
-    const Placement P0 = problem_->start.object;
-    Placement Pm = P0;
-    Pm.x = 0.3;
-    Pm.y = 0.15;
-    Pm.theta = 0.0;
+    const Placement P0 = problem_->start.object, Pm = placementAt(P0, 0.3, 0.15, 0.0);
     const Grasp g0 = grasp(0.0, 0.0), g1 = grasp(0.08, 0.1);
     const Eigen::VectorXd q0 = holding(g0, P0, problem_->start.robot);
     const Eigen::VectorXd q1 = holding(g1, Pm, q0);
@@ -369,10 +357,6 @@ TEST_F(CGCPRefinementTest, SlidingEdgeRefinesIntoTheFewestRegrasps)
             EXPECT_NE(pieces[k].kind, pieces[k - 1].kind) << "piece " << k;
             EXPECT_EQ(pieces[k].waypoints.front(), pieces[k - 1].waypoints.back()) << "piece " << k;
         }
-        const ObjectState object = segmentObject(*ctx_, pieces[k]);
-        for (std::size_t i = 1; i < pieces[k].waypoints.size(); ++i)
-            EXPECT_TRUE(solutionMotionValid(*ctx_, pieces[k].waypoints[i - 1], pieces[k].waypoints[i], object,
-                                            ctx_->resolution()))
-                << "piece " << k << ", motion " << i;
+        EXPECT_TRUE(motionsValid(pieces[k])) << "piece " << k;
     }
 }
