@@ -275,8 +275,9 @@ namespace ompl_manip
         return false;
     }
 
-    void GraphExpansion::applyStallBudget()
+    void GraphExpansion::applyStallLevel()
     {
+        c_.transfer->setStalled(c_.stallLevel > 0);
         const std::array<SubQueryBudget *, 3> budgets = c_.budgets();
         for (std::size_t i = 0; i < budgets.size(); ++i)
         {
@@ -298,7 +299,7 @@ namespace ompl_manip
     void GraphExpansion::endStall()
     {
         c_.stallLevel = 0;
-        applyStallBudget();
+        applyStallLevel();
     }
 
     bool GraphExpansion::queryEndsReachable(std::string &why)
@@ -319,7 +320,7 @@ namespace ompl_manip
             return false;
         if (c_.stallLevel < c_.params.maxStallLevel)
             ++c_.stallLevel;
-        applyStallBudget();
+        applyStallLevel();
         c_.triedPairs.clear();
         return true;
     }

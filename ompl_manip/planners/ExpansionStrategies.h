@@ -33,7 +33,8 @@ namespace ompl_manip
             existing ones), the sub-query budgets get at least minWork x 4^level collision checks (up to the
             sub-query limit), the node pairs LINKED_OUT_OF_GnP tried in vain are tried again (with that budget), and
             EXPAND_USING_TRANSFER takes (1 + level) x transfer_candidates candidates per component from
-            (1 + level) x transfer_components components, and the adaptive strategy weights are off. The moves stay
+            (1 + level) x transfer_components components, the adaptive strategy weights are off, and the transfer
+            sub-queries run stall_transfer_planner (LBKPIECE1 by default) instead of transfer_planner. The moves stay
             on until the number of components goes below its least so far (endStall()). */
         bool escalate(std::string &why);
 
@@ -48,8 +49,8 @@ namespace ompl_manip
         static constexpr unsigned int kMinQueryEndTries = 200;
         /** \brief queryEndReachable() for the start and the goal; \e why names the one that is not. */
         bool queryEndsReachable(std::string &why);
-        /** \brief Turns the stall moves off (stall level 0, the budgets' least work back at the parameter's value):
-            after progress, and when solve() returns. */
+        /** \brief Turns the stall moves off (stall level 0, the budgets' least work back at the parameter's value,
+            transfer_planner for the transfers): after progress, and when solve() returns. */
         void endStall();
 
         /** \brief RANDOM_STRATEGY (section 3): EXPAND_IN_GnP with probability in_gnp_bias * (1 - r) +
@@ -90,7 +91,7 @@ namespace ompl_manip
         std::array<double, 3> savedMinWork_{{-1.0, -1.0, -1.0}};
 
         /** \brief Sets the sub-query budgets' least work for the current stall level (level 0 restores the
-            parameter's value). */
-        void applyStallBudget();
+            parameter's value), and lets the transfer solver run its stall planner while the level is above 0. */
+        void applyStallLevel();
     };
 }  // namespace ompl_manip

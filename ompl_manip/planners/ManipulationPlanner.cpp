@@ -106,6 +106,15 @@ namespace ompl_manip
         return impl_->core.params.threads;
     }
 
+    void ManipulationPlanner::setStallTransferPlanner(const std::string &name)
+    {
+        setCheckedParam(params(), "stall_transfer_planner", name);
+    }
+    const std::string &ManipulationPlanner::getStallTransferPlanner() const
+    {
+        return transfer_->stallPlannerName();
+    }
+
     void ManipulationPlanner::declareExplorationParams()
     {
         ManipulationPlannerParams *P = &impl_->core.params;
@@ -146,6 +155,10 @@ namespace ompl_manip
                                                           {"lazy_transits", &P->lazyTransits}})
             declareValueParam(params(), flag.first, flag.second, "0,1");
         declareValueParam(params(), "threads", &P->threads, "1:64");
+        // a stall's transfers: LBKPIECE1's lazy, cell-guided trees got the arm, hand and box of hpp_wall_window
+        // through its window where RRTConnect's did not (docs/architecture.md, "Stalls and how a run ends")
+        transfer_->setStallPlannerName("LBKPIECE1");
+        transfer_->declareStallPlannerParameter(*this, "stall_transfer_planner");
     }
 
     void ManipulationPlanner::declareRoutingParams()

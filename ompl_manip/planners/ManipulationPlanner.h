@@ -84,6 +84,11 @@ namespace ompl_manip
         /** \brief "threads": planners raced by solve() (see the class comment), in [1, 64]. */
         void setThreads(unsigned int threads);
         unsigned int getThreads() const;
+        /** \brief "stall_transfer_planner": the planner of the transfer sub-queries while the exploration is stalled
+            (GraphExpansion::escalate(); LBKPIECE1 by default, "none": transfer_planner then too), by name (one of
+            geometricPlannerNames()); its parameters become "stall_transfer_planner.NAME". */
+        void setStallTransferPlanner(const std::string &name);
+        const std::string &getStallTransferPlanner() const;
 
         void clear() override;
         void setup() override;

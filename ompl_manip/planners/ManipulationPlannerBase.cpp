@@ -211,6 +211,8 @@ namespace ompl_manip
         if (solved != nullptr)
         {
             solution_ = std::move(*solved);
+            for (PathSegment &s : solution_.segments)
+                dropTinyMotions(*context_, s, transit_->resolution());
             st.regrasps = solution_.numRegrasps();
             st.pathSegments = static_cast<unsigned int>(solution_.segments.size());
             st.approachMotions = solution_.numApproachMotions();

@@ -37,6 +37,6 @@ namespace ompl_manip
         others. */
     inline bool selectsSubPlanner(const std::string &param)
     {
-        return param == "transit_planner" || param == "transfer_planner";
+        return param == "transit_planner" || param == "transfer_planner" || param == "stall_transfer_planner";
     }
 }  // namespace ompl_manip

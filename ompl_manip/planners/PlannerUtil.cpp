@@ -71,6 +71,21 @@ namespace ompl_manip
         return true;
     }
 
+    void dropTinyMotions(const ManipulationContext &ctx, PathSegment &s, double resolution)
+    {
+        const ObjectState object = segmentObject(ctx, s);
+        std::vector<Eigen::VectorXd> &w = s.waypoints;
+        // an inner waypoint within kTinyMotion of a neighbour goes when its neighbours' straight motion is valid
+        for (std::size_t i = 1; i + 1 < w.size();)
+        {
+            const bool tiny = (w[i] - w[i - 1]).norm() < kTinyMotion || (w[i + 1] - w[i]).norm() < kTinyMotion;
+            if (tiny && solutionMotionValid(ctx, w[i - 1], w[i + 1], object, resolution))
+                w.erase(w.begin() + static_cast<std::ptrdiff_t>(i));
+            else
+                ++i;
+        }
+    }
+
     void shortcutSegment(const ManipulationContext &ctx, SubQuerySolver &transit, SubQuerySolver &transfer,
                          unsigned int steps, ompl::RNG &rng, double coarse, double resolution, PathSegment &s)
     {

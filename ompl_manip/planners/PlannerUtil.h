@@ -101,6 +101,16 @@ namespace ompl_manip
     bool solutionMotionValid(const ManipulationContext &ctx, const Eigen::VectorXd &a, const Eigen::VectorXd &b,
                              const ObjectState &object, double resolution);
 
+    /** \brief Joint-space distance (rad/m) below which a motion of a solution counts as none: its waypoints are the
+        same configuration up to IK and projection round-off. */
+    constexpr double kTinyMotion = 1e-6;
+
+    /** \brief Removes from \e s each inner waypoint closer than kTinyMotion to a neighbour, where the straight motion
+        between its neighbours is valid (solutionMotionValid() at \e resolution); the ends stay. A motion that short
+        moves neither robot nor object measurably, so a converted path (toPathGeometric()) cannot tell its mode:
+        toManipulationPath() would put it into the neighbouring segment. */
+    void dropTinyMotions(const ManipulationContext &ctx, PathSegment &s, double resolution);
+
     /** \brief Every waypoint of \e s within bounds and every motion valid (solutionMotionValid()) in its mode. */
     bool verifySegment(const ManipulationContext &ctx, const PathSegment &s, double resolution);
 

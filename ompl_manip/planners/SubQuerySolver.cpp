@@ -249,32 +249,89 @@ namespace ompl_manip
         setPlannerName(plannerName);
     }
 
+    const std::string SubQuerySolver::kNoPlanner = "none";
+
+    const ob::PlannerPtr &SubQuerySolver::prototypeOf(const std::string &name)
+    {
+        auto it = prototypes_.find(name);
+        if (it == prototypes_.end())
+            it = prototypes_.emplace(name, allocateGeometricPlanner(name, si_)).first;
+        return it->second;
+    }
+
     void SubQuerySolver::setPlannerName(const std::string &name)
     {
-        if (prototypes_.find(name) == prototypes_.end())
-            prototypes_[name] = allocateGeometricPlanner(name, si_);
+        prototypeOf(name);
         plannerName_ = name;
     }
 
-    void SubQuerySolver::declarePlannerParameter(ob::Planner &owner, const std::string &name)
+    void SubQuerySolver::setStallPlannerName(const std::string &name)
+    {
+        const std::string chosen = name.empty() ? kNoPlanner : name;
+        if (chosen == stallPlannerName_)
+            return;
+        if (chosen != kNoPlanner)
+            prototypeOf(chosen);
+        stallPlannerName_ = chosen;
+        makeStallInstance();
+    }
+
+    void SubQuerySolver::setRng(ompl::RNG *rng)
+    {
+        rng_ = rng;
+        makeStallInstance();
+    }
+
+    void SubQuerySolver::makeStallInstance()
+    {
+        stallInstance_.reset();
+        if (rng_ != nullptr && stallPlannerName_ != kNoPlanner)
+            stallInstance_ = allocateGeometricPlanner(stallPlannerName_, si_);
+    }
+
+    void SubQuerySolver::declareSelector(ob::Planner &owner, const std::string &name,
+                                         std::function<void(const std::string &)> select,
+                                         std::function<std::string()> get,
+                                         std::function<const ob::Planner *()> included, const std::string &range)
     {
         ob::ParamSet &ps = owner.params();
+        auto include = [&ps, name, included]
+        {
+            if (const ob::Planner *p = included())
+                ps.include(p->params(), name);
+        };
         declarePlannerParam<std::string>(
             ps, name,
-            [this, &ps, name](const std::string &v)
+            [select, include, name](const std::string &v)
             {
                 try
                 {
-                    setPlannerName(v);
+                    select(v);
                 }
                 catch (const Exception &e)
                 {
                     throw Exception(name + ": " + e.what());
                 }
-                ps.include(prototype()->params(), name);
+                include();
             },
-            [this] { return plannerName_; }, joinedPlannerNames(","));
-        ps.include(prototype()->params(), name);
+            std::move(get), range);
+        include();
+    }
+
+    void SubQuerySolver::declarePlannerParameter(ob::Planner &owner, const std::string &name)
+    {
+        declareSelector(
+            owner, name, [this](const std::string &v) { setPlannerName(v); }, [this] { return plannerName_; },
+            [this] { return prototype().get(); }, joinedPlannerNames(","));
+    }
+
+    void SubQuerySolver::declareStallPlannerParameter(ob::Planner &owner, const std::string &name)
+    {
+        declareSelector(
+            owner, name, [this](const std::string &v) { setStallPlannerName(v); }, [this] { return stallPlannerName_; },
+            [this]() -> const ob::Planner *
+            { return stallPlannerName_ == kNoPlanner ? nullptr : prototypes_.at(stallPlannerName_).get(); },
+            kNoPlanner + "," + joinedPlannerNames(","));
     }
 
     void SubQueryBudget::setFactor(double f)
@@ -425,11 +482,14 @@ namespace ompl_manip
 
     ob::PlannerPtr SubQuerySolver::makePlanner(const Eigen::VectorXd &a, const Eigen::VectorXd &b)
     {
-        ob::PlannerPtr planner = allocateGeometricPlanner(plannerName_, si_);
+        const std::string &name = activePlannerName();
+        ob::PlannerPtr planner = name == stallPlannerName_ && stalled_ && stallInstance_ != nullptr
+                                     ? stallInstance_
+                                     : allocateGeometricPlanner(name, si_);
         // copy only the values that differ from a fresh instance's: a getter read before setup() may report a
         // value its setter would take literally (OMPL 1.5's PRM reports max_nearest_neighbors = 0 until its
         // connection strategy exists, and setting 0 leaves its roadmap without a single edge)
-        for (const auto &p : prototype()->params().getParams())
+        for (const auto &p : prototypes_.at(name)->params().getParams())
         {
             const std::string value = p.second->getValue();
             if (planner->params().hasParam(p.first) && planner->params().getParam(p.first)->getValue() != value)
@@ -467,10 +527,12 @@ namespace ompl_manip
         }
         if (outer != nullptr && (*outer)())
             return false;
+        if (rng_ == nullptr)
+            throw Exception("SubQuerySolver: no RNG set (setRng) before a planner query");
         ++plannerCalls_;
         ob::PlannerPtr planner = makePlanner(a, b);
-        // clear() before the planner is dropped: some OMPL 1.5 planners (LazyPRM, LazyPRMstar) free their
-        // roadmap's states only in clear(), not in their destructor
+        // clear() after each query: some OMPL 1.5 planners (LazyPRM, LazyPRMstar) free their roadmap's states only
+        // in clear(), not in their destructor, and the stall planner's instance runs the next stalled query
         const struct ClearOnExit
         {
             ob::Planner &planner;
@@ -479,8 +541,6 @@ namespace ompl_manip
                 planner.clear();
             }
         } clearOnExit{*planner};
-        if (rng_ == nullptr)
-            throw Exception("SubQuerySolver: no RNG set (setRng) before a planner query");
         double adaptive = workLimit_;
         double limit = budget_ != nullptr ? budget_->budget(workLimit_, *rng_, &adaptive) : workLimit_;
         if (!fullDraws_)
@@ -495,7 +555,7 @@ namespace ompl_manip
             planner->solve(outer != nullptr ? ob::plannerOrTerminationCondition(*outer, counted) : counted);
         const double used = static_cast<double>(work() - start);
         const bool solved = st == ob::PlannerStatus::EXACT_SOLUTION;
-        OMPL_DEBUG("sub-query %s: %s after %.0f of %.0f collision checks, %.4f s", plannerName_.c_str(),
+        OMPL_DEBUG("sub-query %s: %s after %.0f of %.0f collision checks, %.4f s", activePlannerName().c_str(),
                    solved ? "solved" : "failed", used, limit, ompl::time::seconds(ompl::time::now() - t0));
         // a query stopped from outside (time limit, another racer) tells nothing about its budget
         if (budget_ != nullptr && (solved || !(outer != nullptr && (*outer)())))

@@ -132,7 +132,8 @@ namespace ompl_manip
     /** \brief Transit or transfer sub-query solver on the group's joint space with the object in a fixed
         ObjectState (at rest at a placement, or attached at a grasp). Tries the straight joint-space motion first,
         then an OMPL planner chosen by name (RRTConnect by default) within a work budget (collision checks, see
-        SubQueryBudget), then shortcuts the path. The planner's parameters live on one prototype instance per planner
+        SubQueryBudget), then shortcuts the path; while stalled (setStalled()), a stall planner chosen by name runs
+        instead, if one is set. The planner's parameters live on one prototype instance per planner
         name (prototype()->params()); each query runs a fresh instance with the prototype's values copied, and its
         state sampler is seeded from the budget's RNG, so that a query's outcome depends only on its inputs and that
         RNG (for RRTConnect, whose only randomness is its sampler, even when other threads plan at the same time).
@@ -154,6 +155,38 @@ namespace ompl_manip
         void declarePlannerParameter(ompl::base::Planner &owner, const std::string &name);
         /** \brief The prototype of the selected planner (whose params() are copied onto each query's planner). */
         const ompl::base::PlannerPtr &prototype() const;
+
+        /** \brief Selects the planner that runs the planner queries instead of the selected one while the solver is
+            stalled (setStalled()), by name; "none" (or an empty name): the selected one runs then too. Throws
+            Exception for an unknown name. Unlike the selected planner, whose every query runs a fresh instance,
+            the stall planner's queries share one instance (cleared after each), made when the RNG is set (or the
+            name changes with one set): a planner with generators of its own (LBKPIECE1's cell choices) seeds them
+            from OMPL's seed sequence when it is made, and the solvers of racing planners make theirs on the calling
+            thread, before the race, in a fixed order, so that a seed fixes their runs too. */
+        void setStallPlannerName(const std::string &name);
+        /** \brief The stall planner's name, "none" for none. */
+        const std::string &stallPlannerName() const
+        {
+            return stallPlannerName_;
+        }
+        /** \brief As declarePlannerParameter(), for the stall planner ("none" accepted, no parameters then). */
+        void declareStallPlannerParameter(ompl::base::Planner &owner, const std::string &name);
+        /** \brief While \e on, planner queries run the stall planner (if there is one). */
+        void setStalled(bool on)
+        {
+            stalled_ = on;
+        }
+        bool stalled() const
+        {
+            return stalled_;
+        }
+        /** \brief The planner the next planner query runs: the stall planner while stalled, else the selected one. */
+        const std::string &activePlannerName() const
+        {
+            return stalled_ && stallPlannerName_ != kNoPlanner ? stallPlannerName_ : plannerName_;
+        }
+        /** \brief The name that selects no stall planner. */
+        static const std::string kNoPlanner;
         /** \brief The joint-space step (rad/m) at which this solver checks motions: its sub-planners' motion
             validator, straightLine() and shortcut() without an explicit one. The solver's own (a planner sets it on
             its solvers, ResolutionScope), so that planners on one SpaceInformation never change each other's; a new
@@ -189,11 +222,9 @@ namespace ompl_manip
             return budget_;
         }
         /** \brief The RNG that draws the budgets' full-budget draws, seeds each query's state sampler and draws the
-            shortcuts of its result (must outlive its use; null: no query may run). */
-        void setRng(ompl::RNG *rng)
-        {
-            rng_ = rng;
-        }
+            shortcuts of its result (must outlive its use; null: no query may run). Setting one also makes the stall
+            planner's instance (see setStallPlannerName()). */
+        void setRng(ompl::RNG *rng);
         /** \brief Shortcut attempts on each planned result (0: none). */
         void setShortcutSteps(unsigned int steps)
         {
@@ -246,8 +277,18 @@ namespace ompl_manip
         }
 
     private:
-        /** \brief A fresh instance of the selected planner with the prototype's parameters, for the query a -> b. */
+        /** \brief A fresh instance of the active planner with its prototype's parameters, for the query a -> b. */
         ompl::base::PlannerPtr makePlanner(const Eigen::VectorXd &a, const Eigen::VectorXd &b);
+        /** \brief Makes stallInstance_ (or drops it: no stall planner, or no RNG). */
+        void makeStallInstance();
+        /** \brief The prototype of \e name (allocated on first use; throws Exception for an unknown name). */
+        const ompl::base::PlannerPtr &prototypeOf(const std::string &name);
+        /** \brief Declares on \e owner's params() the string parameter \e name read by \e get and set by \e select
+            (an error names the parameter), including the parameters of the planner \e included() returns (none if
+            null) as "name.PARAM", again after each selection. */
+        void declareSelector(ompl::base::Planner &owner, const std::string &name,
+                             std::function<void(const std::string &)> select, std::function<std::string()> get,
+                             std::function<const ompl::base::Planner *()> included, const std::string &range);
 
         ManipulationContext::ConstPtr context_;
         ompl::base::SpaceInformationPtr si_;
@@ -255,7 +296,10 @@ namespace ompl_manip
         std::shared_ptr<std::atomic<std::uint64_t>> work_;
         /** \brief Shared with the motion validator of si_. */
         std::shared_ptr<std::atomic<double>> resolution_;
-        std::string plannerName_;
+        std::string plannerName_, stallPlannerName_{kNoPlanner};
+        /** \brief The stall planner's instance (null while there is no stall planner or no RNG). */
+        ompl::base::PlannerPtr stallInstance_;
+        bool stalled_{false};
         std::map<std::string, ompl::base::PlannerPtr> prototypes_;
         std::shared_ptr<SubQueryBudget> budget_;
         ompl::RNG *rng_{nullptr};

@@ -194,3 +194,31 @@ TEST_F(ExpansionStepsTest, LinkedOutOfGnPNeedsNoVirtualNodeForOneGraspOrOnePlace
     EXPECT_EQ(segs[0].waypoints.back(), C.q);
     EXPECT_TRUE(motionsValid(segs[0]));
 }
+
+// A solution's motions shorter than kTinyMotion (IK and projection round-off) go where their neighbours join: a
+// converted path could not tell their mode. Ordinary inner waypoints and the ends stay.
+TEST_F(PickPlaceCoreTest, TinyMotionsLeaveASegmentWhereTheirNeighboursJoin)
+{
+    const Placement P0 = problem_->start.object;
+    const Eigen::VectorXd q0 = problem_->start.robot;
+    const Eigen::VectorXd q1 = holding(grasp(0.0, 0.0), P0, q0);
+    const PathSegment planned = transit(P0, q0, q1);
+    ASSERT_TRUE(motionsValid(planned));
+    const Eigen::VectorXd tiny = Eigen::VectorXd::Constant(q0.size(), 1e-8);
+
+    PathSegment s = planned;
+    s.waypoints.insert(s.waypoints.begin() + 1, q0 + tiny);  // a tiny first motion
+    s.waypoints.insert(s.waypoints.end() - 1, q1 - tiny);    // and a tiny last one
+    dropTinyMotions(*ctx_, s, ctx_->resolution());
+    ASSERT_EQ(s.waypoints.size(), planned.waypoints.size());
+    for (std::size_t i = 0; i < s.waypoints.size(); ++i)
+        EXPECT_EQ(s.waypoints[i], planned.waypoints[i]) << i;
+
+    // a straight transit through its midpoint: nothing tiny, nothing removed
+    PathSegment straight = transitSegment(P0, {q0, 0.5 * (q0 + q1), q1});
+    if (motionsValid(straight))
+    {
+        dropTinyMotions(*ctx_, straight, ctx_->resolution());
+        EXPECT_EQ(straight.waypoints.size(), 3u);
+    }
+}

@@ -3,15 +3,18 @@
 // node cap with "node cap reached", and a stall (max_ntry tries failed in a row) that the stall moves get past to a
 // solution the independent validator accepts. Fixed seeds; no timed assertion.
 #include <gtest/gtest.h>
+#include <ompl/geometric/planners/kpiece/LBKPIECE1.h>
 #include <ompl/util/Console.h>
 
 #include <algorithm>
+#include <atomic>
 #include <map>
 #include <string>
 #include <vector>
 
 #include "ompl_manip/path/PathValidator.h"
 #include "ompl_manip/planners/ManipulationPlanner.h"
+#include "ompl_manip/planners/SubQuerySolver.h"
 #include "test_util.h"
 
 namespace ob = ompl::base;
@@ -137,6 +140,126 @@ TEST(Exploration, StallMovesGetPastAStall)
     ASSERT_EQ(paths[0].size(), paths[1].size());
     for (std::size_t i = 0; i < paths[0].size(); ++i)
         EXPECT_EQ(paths[0][i], paths[1][i]) << "waypoint " << i;
+}
+
+namespace
+{
+    /** LBKPIECE1 counting its solve() calls, selected by name through registerGeometricPlanner(). */
+    class CountingLBKPIECE1 : public ompl::geometric::LBKPIECE1
+    {
+    public:
+        explicit CountingLBKPIECE1(const ob::SpaceInformationPtr &si) : ompl::geometric::LBKPIECE1(si)
+        {
+        }
+        ob::PlannerStatus solve(const ob::PlannerTerminationCondition &ptc) override
+        {
+            ++calls;
+            return ompl::geometric::LBKPIECE1::solve(ptc);
+        }
+        static std::atomic<int> calls;
+    };
+    std::atomic<int> CountingLBKPIECE1::calls{0};
+
+    /** A sub-planner that never finds a path (and counts its calls): as transfer_planner, only straight transfers
+        succeed until a stall. */
+    class FailingPlanner : public ob::Planner
+    {
+    public:
+        explicit FailingPlanner(const ob::SpaceInformationPtr &si) : ob::Planner(si, "FailingPlanner")
+        {
+        }
+        ob::PlannerStatus solve(const ob::PlannerTerminationCondition &) override
+        {
+            ++calls;
+            return ob::PlannerStatus::TIMEOUT;
+        }
+        static std::atomic<int> calls;
+    };
+    std::atomic<int> FailingPlanner::calls{0};
+
+    void registerTestPlanners()
+    {
+        registerGeometricPlanner("CountingLBKPIECE1", [](const ob::SpaceInformationPtr &si)
+                                 { return std::make_shared<CountingLBKPIECE1>(si); });
+        registerGeometricPlanner(
+            "FailingPlanner", [](const ob::SpaceInformationPtr &si) { return std::make_shared<FailingPlanner>(si); });
+    }
+
+    std::vector<Eigen::VectorXd> waypoints(const ManipulationSetup &setup)
+    {
+        std::vector<Eigen::VectorXd> w;
+        for (const PathSegment &s : setup.manipulationPath().segments)
+            w.insert(w.end(), s.waypoints.begin(), s.waypoints.end());
+        return w;
+    }
+}  // namespace
+
+TEST(Exploration, StalledTransfersRunTheStallPlanner)
+{
+    registerTestPlanners();
+    // approach_shelf.yaml, whose transfers into the shelf need a planner: with a transfer_planner that never finds
+    // a path the exploration stalls, and then the transfers run stall_transfer_planner, which gets the run to a
+    // valid solution
+    {
+        ManipulationSetup setup(load("approach_shelf"));
+        ompl_manip_test::MessageLog log;
+        CountingLBKPIECE1::calls = 0;
+        FailingPlanner::calls = 0;
+        const ob::PlannerStatus st =
+            run(setup, {{"transfer_planner", "FailingPlanner"}, {"stall_transfer_planner", "CountingLBKPIECE1"}}, 1);
+        ASSERT_EQ(st, ob::PlannerStatus::EXACT_SOLUTION) << log.all();
+        expectValid(setup);
+        EXPECT_GE(log.count(ompl::msg::LOG_DEBUG, "stall moves at level"), 1u);
+        EXPECT_GE(FailingPlanner::calls.load(), 1);
+        EXPECT_GE(CountingLBKPIECE1::calls.load(), 1);
+        EXPECT_EQ(log.count(ompl::msg::LOG_ERROR, ""), 0u) << log.all();
+        EXPECT_EQ(setup.planner()->getTransferPlanner(), "FailingPlanner");
+    }
+    // a run that never stalls (seed 2 with the default max_ntry) never runs it
+    {
+        ManipulationSetup setup(load("regrasp"));
+        ompl_manip_test::MessageLog log;
+        CountingLBKPIECE1::calls = 0;
+        const ob::PlannerStatus st = run(setup, {{"stall_transfer_planner", "CountingLBKPIECE1"}}, 2);
+        ASSERT_EQ(st, ob::PlannerStatus::EXACT_SOLUTION) << log.all();
+        expectValid(setup);
+        EXPECT_EQ(log.count(ompl::msg::LOG_DEBUG, "stall moves at level"), 0u);
+        EXPECT_EQ(CountingLBKPIECE1::calls.load(), 0);
+    }
+}
+
+TEST(Exploration, StallPlannerRunsAreTheSameForASeedWithRacingThreads)
+{
+    registerTestPlanners();
+    // LBKPIECE1 draws its cell choices from generators of its own, seeded from OMPL's seed sequence when an
+    // instance is made: the stall planner's instance is made on the calling thread before the race (when the
+    // solver's RNG is set), so racing planners whose planned transfers all run it (approach_walls.yaml, where
+    // transfer_planner never finds a path) give the same path for a seed. The first run is not compared: in one
+    // process the first run that uses LBKPIECE1 can differ from the later ones with the same seed (with
+    // transfer_planner=LBKPIECE1 too, 75 then 79 and 79 waypoints here; separate processes agree, see the README's
+    // Determinism), so the second and third runs are compared
+    for (const char *threads : {"1", "2"})
+    {
+        std::vector<std::vector<Eigen::VectorXd>> paths;
+        for (int k = 0; k < 3; ++k)
+        {
+            ManipulationSetup setup(load("approach_walls"));
+            ompl_manip_test::MessageLog log;
+            CountingLBKPIECE1::calls = 0;
+            const ob::PlannerStatus st = run(setup,
+                                             {{"transfer_planner", "FailingPlanner"},
+                                              {"stall_transfer_planner", "CountingLBKPIECE1"},
+                                              {"threads", threads}},
+                                             2);
+            ASSERT_EQ(st, ob::PlannerStatus::EXACT_SOLUTION) << threads << "\n" << log.all();
+            expectValid(setup);
+            EXPECT_GE(CountingLBKPIECE1::calls.load(), 1) << threads;
+            paths.push_back(waypoints(setup));
+        }
+        ASSERT_EQ(paths[1].size(), paths[2].size()) << "threads " << threads;
+        for (std::size_t i = 0; i < paths[1].size(); ++i)
+            EXPECT_EQ(paths[1][i], paths[2][i]) << "threads " << threads << ", waypoint " << i;
+    }
 }
 
 TEST(Exploration, ContinuousJointsBeyondPiWithoutPlannerErrors)

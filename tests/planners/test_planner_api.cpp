@@ -184,6 +184,25 @@ TEST(PlannerParameters, TypedSettersShareTheChecks)
     EXPECT_EQ(p.getThreads(), 2u);
     EXPECT_DOUBLE_EQ(p.getRegraspCost(), 2.5);
     EXPECT_EQ(p.getTransferPlanner(), "RRTConnect");
+
+    // the stall planner of the transfers: LBKPIECE1 by default, with its parameters; "none" or another name
+    EXPECT_EQ(p.getStallTransferPlanner(), "LBKPIECE1");
+    EXPECT_EQ(p.params().getParam("stall_transfer_planner")->getValue(), "LBKPIECE1");
+    EXPECT_TRUE(p.params().hasParam("stall_transfer_planner.range"));
+    // (planners registered by other tests follow OMPL's in the list)
+    EXPECT_EQ(refusal([&] { p.setStallTransferPlanner("NoSuchPlanner"); })
+                  .find("stall_transfer_planner: unknown planner 'NoSuchPlanner' (expected one of: RRTConnect, RRT, "
+                        "RRTstar, LazyRRT, TRRT, BiTRRT, PRM, PRMstar, LazyPRM, LazyPRMstar, SPARS, SPARStwo, KPIECE1, "
+                        "BKPIECE1, LBKPIECE1, EST, BiEST, SBL, STRIDE, PDST"),
+              0u);
+    EXPECT_EQ(p.getStallTransferPlanner(), "LBKPIECE1");
+    p.setStallTransferPlanner("none");
+    EXPECT_EQ(p.getStallTransferPlanner(), "none");
+    EXPECT_EQ(p.params().getParam("stall_transfer_planner")->getValue(), "none");
+    ASSERT_TRUE(p.params().setParam("stall_transfer_planner", "BiEST"));
+    EXPECT_EQ(p.getStallTransferPlanner(), "BiEST");
+    EXPECT_TRUE(p.params().hasParam("stall_transfer_planner.range"));
+    EXPECT_EQ(p.getTransferPlanner(), "RRTConnect");
 }
 
 TEST(PlannerSpecs, GoalStateOnlyAndMultithreaded)
