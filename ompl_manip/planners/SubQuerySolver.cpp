@@ -110,6 +110,8 @@ namespace ompl_manip
     {
         if (name.empty() || !allocator)
             throw Exception("registerGeometricPlanner: a planner needs a name and an allocator");
+        if (name == SubQuerySolver::kNoPlanner)
+            throw Exception("registerGeometricPlanner: '" + name + "' selects no stall planner, it cannot name one");
         PlannerRegistry &r = plannerRegistry();
         std::lock_guard<std::mutex> lock(r.mutex);
         for (std::size_t i = 0; i < r.planners.size(); ++i)

@@ -26,10 +26,12 @@ namespace ompl_manip
     /** \brief Names accepted by allocateGeometricPlanner(): OMPL's planners, then the registered ones. */
     std::vector<std::string> geometricPlannerNames();
 
-    /** \brief Makes "transit_planner" / "transfer_planner" (and allocateGeometricPlanner()) accept \e name, a planner
+    /** \brief Makes "transit_planner" / "transfer_planner" / "stall_transfer_planner" (and allocateGeometricPlanner())
+        accept \e name, a planner
         of the caller's made by \e allocator on the sub-queries' joint-space SpaceInformation (a RealVectorStateSpace
         of the group's joints, with a validity checker and a motion validator that count the collision checks).
-        A second registration of \e name replaces the first; OMPL's names cannot be replaced (Exception). Register
+        A second registration of \e name replaces the first; OMPL's names cannot be replaced, and "none" (no stall
+        planner) is no name (Exception). Register
         before the planners that select it are made: their parameter's range suggestion lists the names known then.
         Thread-safe. */
     void registerGeometricPlanner(const std::string &name, const ompl::base::PlannerAllocator &allocator);

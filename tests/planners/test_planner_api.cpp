@@ -223,6 +223,9 @@ TEST(PlannerSolve, ThrowingSubPlannerIsACrashAndThePlannerStaysUsable)
     EXPECT_THROW(registerGeometricPlanner("RRTConnect", [](const ob::SpaceInformationPtr &si)
                                           { return std::make_shared<ThrowingPlanner>(si); }),
                  Exception);
+    EXPECT_THROW(registerGeometricPlanner(
+                     "none", [](const ob::SpaceInformationPtr &si) { return std::make_shared<ThrowingPlanner>(si); }),
+                 Exception);
     const std::vector<std::string> names = geometricPlannerNames();
     EXPECT_EQ(names.back(), "ThrowingPlanner");
 
