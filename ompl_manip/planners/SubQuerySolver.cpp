@@ -287,6 +287,7 @@ namespace ompl_manip
     void SubQuerySolver::makeStallInstance()
     {
         stallInstance_.reset();
+        stallInstanceParams_.clear();
         if (rng_ != nullptr && stallPlannerName_ != kNoPlanner)
             stallInstance_ = allocateGeometricPlanner(stallPlannerName_, si_);
     }
@@ -482,20 +483,28 @@ namespace ompl_manip
         return work_->load();
     }
 
-    ob::PlannerPtr SubQuerySolver::makePlanner(const Eigen::VectorXd &a, const Eigen::VectorXd &b)
+    ob::PlannerPtr SubQuerySolver::makePlanner(const Eigen::VectorXd &a, const Eigen::VectorXd &b, bool &setUp)
     {
         const std::string &name = activePlannerName();
-        ob::PlannerPtr planner = name == stallPlannerName_ && stalled_ && stallInstance_ != nullptr
-                                     ? stallInstance_
-                                     : allocateGeometricPlanner(name, si_);
-        // copy only the values that differ from a fresh instance's: a getter read before setup() may report a
-        // value its setter would take literally (OMPL 1.5's PRM reports max_nearest_neighbors = 0 until its
-        // connection strategy exists, and setting 0 leaves its roadmap without a single edge)
+        const bool reused = name == stallPlannerName_ && stalled_ && stallInstance_ != nullptr;
+        ob::PlannerPtr planner = reused ? stallInstance_ : allocateGeometricPlanner(name, si_);
+        std::map<std::string, std::string> values;
         for (const auto &p : prototypes_.at(name)->params().getParams())
+            values[p.first] = p.second->getValue();
+        // the stall planner's instance, set up once with the prototype's values, keeps its configuration (clear()
+        // keeps it, and OMPL warns at a second setup()) until those values change
+        setUp = !(reused && planner->isSetup() && values == stallInstanceParams_);
+        if (setUp)
         {
-            const std::string value = p.second->getValue();
-            if (planner->params().hasParam(p.first) && planner->params().getParam(p.first)->getValue() != value)
-                planner->params().setParam(p.first, value);
+            // copy only the values that differ from a fresh instance's: a getter read before setup() may report a
+            // value its setter would take literally (OMPL 1.5's PRM reports max_nearest_neighbors = 0 until its
+            // connection strategy exists, and setting 0 leaves its roadmap without a single edge)
+            for (const auto &kv : values)
+                if (planner->params().hasParam(kv.first) &&
+                    planner->params().getParam(kv.first)->getValue() != kv.second)
+                    planner->params().setParam(kv.first, kv.second);
+            if (reused)
+                stallInstanceParams_ = std::move(values);
         }
         auto pdef = std::make_shared<ob::ProblemDefinition>(si_);
         const unsigned int n = si_->getStateDimension();
@@ -532,7 +541,8 @@ namespace ompl_manip
         if (rng_ == nullptr)
             throw Exception("SubQuerySolver: no RNG set (setRng) before a planner query");
         ++plannerCalls_;
-        ob::PlannerPtr planner = makePlanner(a, b);
+        bool setUp = true;
+        ob::PlannerPtr planner = makePlanner(a, b, setUp);
         // clear() after each query: some OMPL 1.5 planners (LazyPRM, LazyPRMstar) free their roadmap's states only
         // in clear(), not in their destructor, and the stall planner's instance runs the next stalled query
         const struct ClearOnExit
@@ -550,7 +560,8 @@ namespace ompl_manip
         samplerSeed_ = static_cast<std::uint_fast32_t>(rng_->uniformInt(1, std::numeric_limits<int>::max()));
         const std::uint64_t start = work();
         const ompl::time::point t0 = ompl::time::now();
-        planner->setup();
+        if (setUp)
+            planner->setup();
         const ob::PlannerTerminationCondition counted([this, start, limit]
                                                       { return static_cast<double>(work() - start) >= limit; });
         const ob::PlannerStatus st =

@@ -279,8 +279,10 @@ namespace ompl_manip
         }
 
     private:
-        /** \brief A fresh instance of the active planner with its prototype's parameters, for the query a -> b. */
-        ompl::base::PlannerPtr makePlanner(const Eigen::VectorXd &a, const Eigen::VectorXd &b);
+        /** \brief The active planner for the query a -> b: a fresh instance with its prototype's parameters, or the
+            stall planner's instance; \e setUp tells whether it needs setup() (a fresh one, or the stall planner's
+            instance when new or when the prototype's values changed). */
+        ompl::base::PlannerPtr makePlanner(const Eigen::VectorXd &a, const Eigen::VectorXd &b, bool &setUp);
         /** \brief Makes stallInstance_ (or drops it: no stall planner, or no RNG). */
         void makeStallInstance();
         /** \brief The prototype of \e name (allocated on first use; throws Exception for an unknown name). */
@@ -301,6 +303,8 @@ namespace ompl_manip
         std::string plannerName_, stallPlannerName_{kNoPlanner};
         /** \brief The stall planner's instance (null while there is no stall planner or no RNG). */
         ompl::base::PlannerPtr stallInstance_;
+        /** \brief The prototype's parameter values the stall planner's instance was last set up with. */
+        std::map<std::string, std::string> stallInstanceParams_;
         bool stalled_{false};
         std::map<std::string, ompl::base::PlannerPtr> prototypes_;
         std::shared_ptr<SubQueryBudget> budget_;

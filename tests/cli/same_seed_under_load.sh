@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # A seed fixes the run, whatever the load: plans each problem twice with the same seed while two busy loops keep both
 # cores busy, with one thread and with threads=2, and requires the same path (the path JSON with its timing fields
-# removed) and the same graph size both times.
-# Usage: same_seed_under_load.sh OMPL_MANIP PROBLEM.yaml...
+# removed) and the same graph size both times. A problem may carry planner parameters: PROBLEM.yaml@name=value,...
+# Usage: same_seed_under_load.sh OMPL_MANIP PROBLEM.yaml[@name=value,...]...
 set -euo pipefail
 cli=$1; shift
 work=$(mktemp -d)
@@ -11,11 +11,17 @@ cleanup() { for h in "${hogs[@]}"; do kill "$h" 2>/dev/null || true; done; rm -r
 trap cleanup EXIT
 for _ in 1 2; do (while :; do :; done) & hogs+=($!); done
 status=0
-for problem in "$@"; do
-  name=$(basename "$problem" .yaml)
+for spec in "$@"; do
+  problem=${spec%%@*}
+  extra=()
+  if [[ "$spec" == *@* ]]; then
+    IFS=',' read -ra kvs <<< "${spec#*@}"
+    for kv in "${kvs[@]}"; do extra+=(--param "$kv"); done
+  fi
+  name=$(basename "$problem" .yaml)${extra:+.p}
   for threads in 1 2; do
     for run in 1 2; do
-      "$cli" plan "$problem" --seed 3 --time 120 --param threads=$threads --out "$work/$name.$threads.$run.json" \
+      "$cli" plan "$problem" --seed 3 --time 120 --param threads=$threads "${extra[@]}" --out "$work/$name.$threads.$run.json" \
         --quiet > "$work/$name.$threads.$run.log" 2>&1 || { echo "FAIL $name threads=$threads run $run: not solved"; cat "$work/$name.$threads.$run.log"; status=1; continue; }
       grep -h "^graph:" "$work/$name.$threads.$run.log" > "$work/$name.$threads.$run.graph"
     done

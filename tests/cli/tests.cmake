@@ -88,6 +88,10 @@ set(_same_seed_problems ${_res}/problems/pick_place.yaml ${_res}/problems/regras
 if(EXISTS ${OMPL_MANIP_SHARED_DATA}/robots)
   list(APPEND _same_seed_problems ${PROJECT_SOURCE_DIR}/problems/ur5/ur5.yaml)  # the shared UR5
 endif()
+# and runs whose planned transfers all go through the stall planner (LBKPIECE1, which has generators of its own):
+# RRTConnect with a 1e-4 step fails every transfer it must plan, so the exploration stalls; without the stall planner
+# seed 3 ends at the time limit, with it in about 10 s
+list(APPEND _same_seed_problems ${_res}/problems/approach_shelf.yaml@transfer_planner.range=0.0001)
 add_test(NAME cli.same_seed_same_path_under_load
   COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/same_seed_under_load.sh ${_cli} ${_same_seed_problems})
 set_tests_properties(cli.same_seed_same_path_under_load PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE

@@ -185,13 +185,6 @@ namespace
             "FailingPlanner", [](const ob::SpaceInformationPtr &si) { return std::make_shared<FailingPlanner>(si); });
     }
 
-    std::vector<Eigen::VectorXd> waypoints(const ManipulationSetup &setup)
-    {
-        std::vector<Eigen::VectorXd> w;
-        for (const PathSegment &s : setup.manipulationPath().segments)
-            w.insert(w.end(), s.waypoints.begin(), s.waypoints.end());
-        return w;
-    }
 }  // namespace
 
 TEST(Exploration, StalledTransfersRunTheStallPlanner)
@@ -211,8 +204,10 @@ TEST(Exploration, StalledTransfersRunTheStallPlanner)
         expectValid(setup);
         EXPECT_GE(log.count(ompl::msg::LOG_DEBUG, "stall moves at level"), 1u);
         EXPECT_GE(FailingPlanner::calls.load(), 1);
-        EXPECT_GE(CountingLBKPIECE1::calls.load(), 1);
+        EXPECT_GE(CountingLBKPIECE1::calls.load(), 2);
         EXPECT_EQ(log.count(ompl::msg::LOG_ERROR, ""), 0u) << log.all();
+        // its one instance is set up once: no "Planner setup called multiple times" from the second query on
+        EXPECT_EQ(log.count(ompl::msg::LOG_WARN, ""), 0u) << log.all();
         EXPECT_EQ(setup.planner()->getTransferPlanner(), "FailingPlanner");
     }
     // a run that never stalls (seed 2 with the default max_ntry) never runs it
@@ -228,39 +223,9 @@ TEST(Exploration, StalledTransfersRunTheStallPlanner)
     }
 }
 
-TEST(Exploration, StallPlannerRunsAreTheSameForASeedWithRacingThreads)
-{
-    registerTestPlanners();
-    // LBKPIECE1 draws its cell choices from generators of its own, seeded from OMPL's seed sequence when an
-    // instance is made: the stall planner's instance is made on the calling thread before the race (when the
-    // solver's RNG is set), so racing planners whose planned transfers all run it (approach_walls.yaml, where
-    // transfer_planner never finds a path) give the same path for a seed. The first run is not compared: in one
-    // process the first run that uses LBKPIECE1 can differ from the later ones with the same seed (with
-    // transfer_planner=LBKPIECE1 too, 75 then 79 and 79 waypoints here; separate processes agree, see the README's
-    // Determinism), so the second and third runs are compared
-    for (const char *threads : {"1", "2"})
-    {
-        std::vector<std::vector<Eigen::VectorXd>> paths;
-        for (int k = 0; k < 3; ++k)
-        {
-            ManipulationSetup setup(load("approach_walls"));
-            ompl_manip_test::MessageLog log;
-            CountingLBKPIECE1::calls = 0;
-            const ob::PlannerStatus st = run(setup,
-                                             {{"transfer_planner", "FailingPlanner"},
-                                              {"stall_transfer_planner", "CountingLBKPIECE1"},
-                                              {"threads", threads}},
-                                             2);
-            ASSERT_EQ(st, ob::PlannerStatus::EXACT_SOLUTION) << threads << "\n" << log.all();
-            expectValid(setup);
-            EXPECT_GE(CountingLBKPIECE1::calls.load(), 1) << threads;
-            paths.push_back(waypoints(setup));
-        }
-        ASSERT_EQ(paths[1].size(), paths[2].size()) << "threads " << threads;
-        for (std::size_t i = 0; i < paths[1].size(); ++i)
-            EXPECT_EQ(paths[1][i], paths[2][i]) << "threads " << threads << ", waypoint " << i;
-    }
-}
+// That a seed fixes a run whose transfers go through the stall planner, with one thread and with two, is checked
+// across processes by cli.same_seed_same_path_under_load (approach_shelf with a transfer_planner that cannot plan):
+// in one process, runs of one seed on new or cleared setups can differ (README, Determinism).
 
 TEST(Exploration, ContinuousJointsBeyondPiWithoutPlannerErrors)
 {
