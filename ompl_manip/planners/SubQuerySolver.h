@@ -161,7 +161,8 @@ namespace ompl_manip
         /** \brief Selects the planner that runs the planner queries instead of the selected one while the solver is
             stalled (setStalled()), by name; "none" (or an empty name): the selected one runs then too. Throws
             Exception for an unknown name. Unlike the selected planner, whose every query runs a fresh instance,
-            the stall planner's queries share one instance (cleared after each), made when the RNG is set (or the
+            the stall planner's queries share one instance (cleared after each, set up again only when its
+            prototype's values change: OMPL warns at a second setup()), made when the RNG is set (or the
             name changes with one set): a planner with generators of its own (LBKPIECE1's cell choices) seeds them
             from OMPL's seed sequence when it is made, and the solvers of racing planners make theirs on the calling
             thread, before the race, in a fixed order, so that a seed fixes their runs too. */
