@@ -333,7 +333,7 @@ namespace ompl_manip
         declareSelector(
             owner, name, [this](const std::string &v) { setStallPlannerName(v); }, [this] { return stallPlannerName_; },
             [this]() -> const ob::Planner *
-            { return stallPlannerName_ == kNoPlanner ? nullptr : prototypes_.at(stallPlannerName_).get(); },
+            { return stallPlannerName_ == kNoPlanner ? nullptr : prototypeOf(stallPlannerName_).get(); },
             kNoPlanner + "," + joinedPlannerNames(","));
     }
 
@@ -486,7 +486,8 @@ namespace ompl_manip
     ob::PlannerPtr SubQuerySolver::makePlanner(const Eigen::VectorXd &a, const Eigen::VectorXd &b, bool &setUp)
     {
         const std::string &name = activePlannerName();
-        const bool reused = name == stallPlannerName_ && stalled_ && stallInstance_ != nullptr;
+        // the stall planner's instance exists whenever a stall planner is set (and an RNG, which solve() requires)
+        const bool reused = stalled_ && stallInstance_ != nullptr;
         ob::PlannerPtr planner = reused ? stallInstance_ : allocateGeometricPlanner(name, si_);
         std::map<std::string, std::string> values;
         for (const auto &p : prototypes_.at(name)->params().getParams())

@@ -179,10 +179,6 @@ namespace ompl_manip
         {
             stalled_ = on;
         }
-        bool stalled() const
-        {
-            return stalled_;
-        }
         /** \brief The planner the next planner query runs: the stall planner while stalled, else the selected one. */
         const std::string &activePlannerName() const
         {
