@@ -114,6 +114,14 @@ namespace ompl_manip
     {
         return transfer_->stallPlannerName();
     }
+    void ManipulationPlanner::setQueryTransitPlanner(const std::string &name)
+    {
+        setCheckedParam(params(), "query_transit_planner", name);
+    }
+    const std::string &ManipulationPlanner::getQueryTransitPlanner() const
+    {
+        return transit_->stallPlannerName();
+    }
 
     void ManipulationPlanner::declareExplorationParams()
     {
@@ -159,6 +167,11 @@ namespace ompl_manip
         // through its window where RRTConnect's did not (docs/architecture.md, "Stalls and how a run ends")
         transfer_->setStallPlannerName("LBKPIECE1");
         transfer_->declareStallPlannerParameter(*this, "stall_transfer_planner");
+        // the second planner of the start's and the goal's transits to new nodes, as the transit solver's stall
+        // planner (SolutionBuilder::attachQueryNode()): LBKPIECE1 for the same reason (hpp_wall_window's arm reaching
+        // back through the window to the box on the far table)
+        transit_->setStallPlannerName("LBKPIECE1");
+        transit_->declareStallPlannerParameter(*this, "query_transit_planner");
     }
 
     void ManipulationPlanner::declareRoutingParams()

@@ -89,6 +89,13 @@ namespace ompl_manip
             geometricPlannerNames()); its parameters become "stall_transfer_planner.NAME". */
         void setStallTransferPlanner(const std::string &name);
         const std::string &getStallTransferPlanner() const;
+        /** \brief "query_transit_planner": the second planner of the transits that attach the start or the goal to
+            a new node (SolutionBuilder::attachQueryNode()): after a failure of transit_planner there, the one of
+            the two with the higher success rate from that query node runs (LBKPIECE1 by default, "none":
+            transit_planner always), by name (one of geometricPlannerNames()); its parameters become
+            "query_transit_planner.NAME". */
+        void setQueryTransitPlanner(const std::string &name);
+        const std::string &getQueryTransitPlanner() const;
 
         void clear() override;
         void setup() override;

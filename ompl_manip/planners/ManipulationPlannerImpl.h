@@ -37,6 +37,7 @@ namespace ompl_manip
         others. */
     inline bool selectsSubPlanner(const std::string &param)
     {
-        return param == "transit_planner" || param == "transfer_planner" || param == "stall_transfer_planner";
+        return param == "transit_planner" || param == "transfer_planner" || param == "stall_transfer_planner" ||
+               param == "query_transit_planner";
     }
 }  // namespace ompl_manip

@@ -61,6 +61,7 @@ namespace ompl_manip
         expansionsWithoutJoin = 0;
         queryEndFound = {{false, false}};
         queryEndFailures = {{0, 0}};
+        queryTransits = {};
         strategySuccesses = {{0, 0, 0}};
         strategyCost = {{0, 0, 0}};
         updateProgress();

@@ -88,6 +88,33 @@ namespace ompl_manip
     };
     constexpr std::size_t kNumStrategies = 3;
 
+    /** \brief The choice between the transit solver's planner (transit_planner) and its stall planner
+        (query_transit_planner) for the transits from one query node to new nodes (SolutionBuilder::attachQueryNode()):
+        each planner's planned transits from there and their successes; the one with the higher success rate, each
+        counted from a prior of one success in two tries (Laplace's rule of succession), runs the next planned
+        transit, transit_planner on a tie. So transit_planner runs until it fails there, the other is tried then, and
+        the one that succeeds more often keeps running. Transits that need no planner (a straight line) count for
+        neither. */
+    struct QueryTransitChoice
+    {
+        std::array<unsigned int, 2> tries{{0, 0}}, successes{{0, 0}};
+        double rate(std::size_t k) const
+        {
+            return (successes[k] + 1.0) / (tries[k] + 2.0);
+        }
+        /** \brief Whether the next planned transit runs the stall planner. */
+        bool stallPlanner() const
+        {
+            return rate(1) > rate(0);
+        }
+        void record(bool stallPlanner, bool solved)
+        {
+            ++tries[stallPlanner ? 1 : 0];
+            if (solved)
+                ++successes[stallPlanner ? 1 : 0];
+        }
+    };
+
     /** \brief The state the steps of ManipulationPlanner share: the problem and its context, the parameters, the
         planner's RNG, the manipulation graph and its query nodes, the CG∩CP space of every (class, region) pair,
         the transit and transfer sub-query solvers (owned by the planner) and the counters. */
@@ -130,6 +157,8 @@ namespace ompl_manip
             grasps tried there in vain so far (GraphExpansion::queryEndReachable()). */
         std::array<bool, 2> queryEndFound{{false, false}};
         std::array<unsigned int, 2> queryEndFailures{{0, 0}};
+        /** \brief Per query node (0: start, 1: goal): the choice of the planner of its transits to new nodes. */
+        std::array<QueryTransitChoice, 2> queryTransits;
         /** \brief The termination condition of the solve() in progress (null outside solve()). */
         const ompl::base::PlannerTerminationCondition *ptc{nullptr};
         /** \brief Progress counters and time columns (the planner's). */

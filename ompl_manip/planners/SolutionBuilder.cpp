@@ -44,7 +44,30 @@ namespace ompl_manip
         if (!nodes_.newNode(n, &query.placement, &query.q))
             return false;
         std::vector<Eigen::VectorXd> path;
-        if (!c_.transitPath(query.q, n.q, query.placement, path))
+        // the transits from a query node all start from its configuration in one scene, and the query tries one at
+        // every step: where transit_planner keeps failing from there, query_transit_planner (the transit solver's
+        // stall planner) runs, chosen by their success rates there (QueryTransitChoice). On hpp_wall_window the
+        // goal's transits (the arm reaching back through the window to the box on the far table) failed with
+        // RRTConnect hundreds of times in a run, most of its time.
+        QueryTransitChoice &choice = c_.queryTransits[qn == c_.startNode ? 0 : 1];
+        const bool second = c_.transit->stallPlannerName() != SubQuerySolver::kNoPlanner && choice.stallPlanner();
+        const struct StallScope
+        {
+            SubQuerySolver &solver;
+            StallScope(SubQuerySolver &s, bool on) : solver(s)
+            {
+                solver.setStalled(on);
+            }
+            ~StallScope()
+            {
+                solver.setStalled(false);
+            }
+        } stall{*c_.transit, second};
+        const unsigned int calls = c_.transit->plannerCalls();
+        const bool solved = c_.transitPath(query.q, n.q, query.placement, path);
+        if (c_.transit->plannerCalls() > calls)
+            choice.record(second, solved);
+        if (!solved)
             return false;
         std::vector<ManipulationEdge> links;
         if (!links_.linksToComponents(n, links))

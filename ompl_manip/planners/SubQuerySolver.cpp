@@ -3,6 +3,7 @@
 
 #include <ompl/base/MotionValidator.h>
 #include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/spaces/RealVectorStateProjections.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/planners/est/BiEST.h>
@@ -215,6 +216,42 @@ namespace ompl_manip
                 rng_.setLocalSeed(seed);
             }
         };
+
+        /** The joint space's default projection (the grid of the KPIECE family, the stall planners'): a random linear
+            projection as OMPL's own default (max(2, ceil(ln n)) orthonormal rows, each column divided by its joint's
+            range), but drawn from a fixed seed, and with its cell sizes, a twentieth of each projected range
+            (OMPL's PROJECTION_DIMENSION_SPLITS), computed from the bounds instead of sampled. OMPL draws its matrix
+            and its samples from the global seed sequence when the space is set up, which a program or a test may
+            seed only after it made the planner: a seed set then did not fix the runs of those planners. */
+        ob::ProjectionEvaluatorPtr fixedProjection(const ob::RealVectorStateSpace &space)
+        {
+            const unsigned int n = space.getDimension();
+            const auto rows =
+                n <= 2 ? n : std::max(2u, static_cast<unsigned int>(std::ceil(std::log(static_cast<double>(n)))));
+            const std::vector<double> range = space.getBounds().getDifference();
+            ompl::RNG rng(1);
+            Eigen::MatrixXd m(rows, n);
+            for (unsigned int i = 0; i < rows; ++i)
+            {
+                for (unsigned int j = 0; j < n; ++j)
+                    m(i, j) = n <= 2 ? (i == j ? 1.0 : 0.0) : rng.gaussian01();
+                for (unsigned int k = 0; k < i; ++k)
+                    m.row(i) -= m.row(i).dot(m.row(k)) * m.row(k);
+                m.row(i).normalize();
+            }
+            std::vector<double> cells(rows);
+            for (unsigned int j = 0; j < n; ++j)
+                if (range[j] > 1e-12)
+                    m.col(j) /= range[j];
+            for (unsigned int i = 0; i < rows; ++i)
+            {
+                double width = 0.0;
+                for (unsigned int j = 0; j < n; ++j)
+                    width += std::abs(m(i, j)) * range[j];
+                cells[i] = width > 0.0 ? width / 20.0 : 1.0;
+            }
+            return std::make_shared<ob::RealVectorLinearProjectionEvaluator>(&space, cells, m);
+        }
     }  // namespace
 
     SubQuerySolver::SubQuerySolver(ManipulationContext::ConstPtr context, const std::string &plannerName)
@@ -234,6 +271,8 @@ namespace ompl_manip
         space->setBounds(b);
         space->setStateSamplerAllocator([this](const ob::StateSpace *sp)
                                         { return std::make_shared<SeededSampler>(sp, samplerSeed_); });
+        // given cell sizes make it "user configured": the space's setup() keeps it
+        space->registerDefaultProjection(fixedProjection(*space));
         si_ = std::make_shared<ob::SpaceInformation>(space);
         const ManipulationContext *ctx = context_.get();
         std::shared_ptr<ObjectState> object = object_;

@@ -8,12 +8,14 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <map>
 #include <string>
 #include <vector>
 
 #include "ompl_manip/path/PathValidator.h"
 #include "ompl_manip/planners/ManipulationPlanner.h"
+#include "ompl_manip/planners/PlannerCore.h"
 #include "ompl_manip/planners/SubQuerySolver.h"
 #include "test_util.h"
 
@@ -199,7 +201,7 @@ TEST(Exploration, StalledTransfersRunTheStallPlanner)
         CountingLBKPIECE1::calls = 0;
         FailingPlanner::calls = 0;
         const ob::PlannerStatus st =
-            run(setup, {{"transfer_planner", "FailingPlanner"}, {"stall_transfer_planner", "CountingLBKPIECE1"}}, 1);
+            run(setup, {{"transfer_planner", "FailingPlanner"}, {"stall_transfer_planner", "CountingLBKPIECE1"}}, 2);
         ASSERT_EQ(st, ob::PlannerStatus::EXACT_SOLUTION) << log.all();
         expectValid(setup);
         EXPECT_GE(log.count(ompl::msg::LOG_DEBUG, "stall moves at level"), 1u);
@@ -221,6 +223,90 @@ TEST(Exploration, StalledTransfersRunTheStallPlanner)
         EXPECT_EQ(log.count(ompl::msg::LOG_DEBUG, "stall moves at level"), 0u);
         EXPECT_EQ(CountingLBKPIECE1::calls.load(), 0);
     }
+}
+
+TEST(Exploration, QueryTransitChoiceKeepsThePlannerThatSucceedsMoreOften)
+{
+    // Laplace's rule, (successes + 1) / (tries + 2), per planner; transit_planner (0) on a tie
+    QueryTransitChoice c;
+    EXPECT_FALSE(c.stallPlanner());
+    c.record(false, true);  // 2/3 against 1/2
+    EXPECT_FALSE(c.stallPlanner());
+    c.record(false, false);  // 2/4 against 1/2: a tie
+    EXPECT_FALSE(c.stallPlanner());
+    c.record(false, false);  // 2/5
+    EXPECT_TRUE(c.stallPlanner());
+    c.record(true, false);  // 1/3 against 2/5
+    EXPECT_FALSE(c.stallPlanner());
+    c.record(false, false);  // 2/6 against 1/3: a tie
+    EXPECT_FALSE(c.stallPlanner());
+    c.record(false, false);  // 2/7
+    EXPECT_TRUE(c.stallPlanner());
+    c.record(true, true);  // 2/4 against 2/7
+    EXPECT_TRUE(c.stallPlanner());
+    EXPECT_DOUBLE_EQ(c.rate(0), 2.0 / 7.0);
+    EXPECT_DOUBLE_EQ(c.rate(1), 2.0 / 4.0);
+}
+
+TEST(Exploration, QueryTransitsRunTheSecondPlannerWhereTheFirstFails)
+{
+    registerTestPlanners();
+    // with a transit_planner that never finds a path, the transits from the start and the goal that need a
+    // planner run query_transit_planner after the first failure, and the run gets to a valid solution
+    ManipulationSetup setup(load("approach_walls"));
+    ompl_manip_test::MessageLog log;
+    CountingLBKPIECE1::calls = 0;
+    FailingPlanner::calls = 0;
+    const ob::PlannerStatus st =
+        run(setup, {{"transit_planner", "FailingPlanner"}, {"query_transit_planner", "CountingLBKPIECE1"}}, 1, 30.0);
+    ASSERT_EQ(st, ob::PlannerStatus::EXACT_SOLUTION) << log.all();
+    expectValid(setup);
+    EXPECT_GE(FailingPlanner::calls.load(), 1);
+    EXPECT_GE(CountingLBKPIECE1::calls.load(), 1);
+    EXPECT_EQ(log.count(ompl::msg::LOG_ERROR, ""), 0u) << log.all();
+    EXPECT_EQ(log.count(ompl::msg::LOG_WARN, ""), 0u) << log.all();
+    EXPECT_EQ(setup.planner()->getQueryTransitPlanner(), "CountingLBKPIECE1");
+}
+
+TEST(Exploration, SubQueryProjectionDoesNotDependOnTheSeedSequence)
+{
+    // the sub-query space's default projection (the grid of the KPIECE family, the stall planners') is drawn from a
+    // fixed seed, not from OMPL's seed sequence, which a program may seed only after it made its planner: solvers
+    // made at different points of the sequence project a configuration alike; its cell sizes are a twentieth of
+    // each projected range of the bounds (closed form: the sum of |row| times the joint ranges)
+    ManipulationSetup setup(load("approach_shelf"));
+    const auto &ctx = *setup.context();
+    const Eigen::Index n = static_cast<Eigen::Index>(ctx.dimension());
+    std::vector<Eigen::VectorXd> projected;
+    for (const std::uint_fast32_t seed : {1u, 7u})
+    {
+        ompl_manip_test::seedOmpl(seed);
+        SubQuerySolver solver(setup.context());
+        const ob::StateSpacePtr &space = solver.spaceInformation()->getStateSpace();
+        const ob::ProjectionEvaluatorPtr proj = space->getDefaultProjection();
+        const unsigned int rows = std::max(2u, static_cast<unsigned int>(std::ceil(std::log(static_cast<double>(n)))));
+        ASSERT_EQ(proj->getDimension(), rows);
+        ob::ScopedState<> s(space);
+        for (Eigen::Index i = 0; i < n; ++i)
+            s[static_cast<unsigned int>(i)] = ctx.lower()[i] + 0.3 * (ctx.upper()[i] - ctx.lower()[i]);
+        Eigen::VectorXd out(rows);
+        proj->project(s.get(), out);
+        projected.push_back(out);
+        // the projected range of the bounds: each corner's projection, the extremes per row
+        Eigen::VectorXd lo = Eigen::VectorXd::Constant(rows, 1e300), hi = Eigen::VectorXd::Constant(rows, -1e300);
+        for (long corner = 0; corner < (1L << n); ++corner)
+        {
+            for (Eigen::Index i = 0; i < n; ++i)
+                s[static_cast<unsigned int>(i)] = (corner >> i) & 1 ? ctx.upper()[i] : ctx.lower()[i];
+            proj->project(s.get(), out);
+            lo = lo.cwiseMin(out);
+            hi = hi.cwiseMax(out);
+        }
+        for (unsigned int r = 0; r < rows; ++r)
+            EXPECT_NEAR(proj->getCellSizes()[r], (hi[r] - lo[r]) / 20.0, 1e-9 * (hi[r] - lo[r])) << r;
+    }
+    EXPECT_TRUE(projected[0].isApprox(projected[1], 1e-12))
+        << projected[0].transpose() << " / " << projected[1].transpose();
 }
 
 // That a seed fixes a run whose transfers go through the stall planner, with one thread and with two, is checked

@@ -11,6 +11,7 @@
 
 #include <atomic>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <stdexcept>
 #include <vector>
@@ -185,23 +186,42 @@ TEST(PlannerParameters, TypedSettersShareTheChecks)
     EXPECT_DOUBLE_EQ(p.getRegraspCost(), 2.5);
     EXPECT_EQ(p.getTransferPlanner(), "RRTConnect");
 
-    // the stall planner of the transfers: LBKPIECE1 by default, with its parameters; "none" or another name
-    EXPECT_EQ(p.getStallTransferPlanner(), "LBKPIECE1");
-    EXPECT_EQ(p.params().getParam("stall_transfer_planner")->getValue(), "LBKPIECE1");
-    EXPECT_TRUE(p.params().hasParam("stall_transfer_planner.range"));
-    // (planners registered by other tests follow OMPL's in the list)
-    EXPECT_EQ(refusal([&] { p.setStallTransferPlanner("NoSuchPlanner"); })
-                  .find("stall_transfer_planner: unknown planner 'NoSuchPlanner' (expected one of: RRTConnect, RRT, "
-                        "RRTstar, LazyRRT, TRRT, BiTRRT, PRM, PRMstar, LazyPRM, LazyPRMstar, SPARS, SPARStwo, KPIECE1, "
-                        "BKPIECE1, LBKPIECE1, EST, BiEST, SBL, STRIDE, PDST"),
-              0u);
-    EXPECT_EQ(p.getStallTransferPlanner(), "LBKPIECE1");
-    p.setStallTransferPlanner("none");
-    EXPECT_EQ(p.getStallTransferPlanner(), "none");
-    EXPECT_EQ(p.params().getParam("stall_transfer_planner")->getValue(), "none");
-    ASSERT_TRUE(p.params().setParam("stall_transfer_planner", "BiEST"));
-    EXPECT_EQ(p.getStallTransferPlanner(), "BiEST");
-    EXPECT_TRUE(p.params().hasParam("stall_transfer_planner.range"));
+    // the second planners, of the transfers while stalled and of the query's transits: LBKPIECE1 by default, with
+    // its parameters; "none" or another name
+    struct SecondPlanner
+    {
+        std::string name;
+        std::function<void(const std::string &)> set;
+        std::function<std::string()> get;
+    };
+    const std::vector<SecondPlanner> second{
+        {"stall_transfer_planner", [&](const std::string &v) { p.setStallTransferPlanner(v); },
+         [&] { return p.getStallTransferPlanner(); }},
+        {"query_transit_planner", [&](const std::string &v) { p.setQueryTransitPlanner(v); },
+         [&] { return p.getQueryTransitPlanner(); }}};
+    for (const SecondPlanner &sp : second)
+    {
+        SCOPED_TRACE(sp.name);
+        EXPECT_EQ(sp.get(), "LBKPIECE1");
+        EXPECT_EQ(p.params().getParam(sp.name)->getValue(), "LBKPIECE1");
+        EXPECT_TRUE(p.params().hasParam(sp.name + ".range"));
+        // (planners registered by other tests follow OMPL's in the list)
+        EXPECT_EQ(refusal([&] { sp.set("NoSuchPlanner"); })
+                      .find(sp.name +
+                            ": unknown planner 'NoSuchPlanner' (expected one of: RRTConnect, RRT, RRTstar, LazyRRT, "
+                            "TRRT, BiTRRT, PRM, PRMstar, LazyPRM, LazyPRMstar, SPARS, SPARStwo, KPIECE1, BKPIECE1, "
+                            "LBKPIECE1, EST, BiEST, SBL, STRIDE, PDST"),
+                  0u);
+        EXPECT_EQ(sp.get(), "LBKPIECE1");
+        sp.set("none");
+        EXPECT_EQ(sp.get(), "none");
+        EXPECT_EQ(p.params().getParam(sp.name)->getValue(), "none");
+        ASSERT_TRUE(p.params().setParam(sp.name, "BiEST"));
+        EXPECT_EQ(sp.get(), "BiEST");
+        EXPECT_TRUE(p.params().hasParam(sp.name + ".range"));
+    }
+    EXPECT_EQ(p.getTransferPlanner(), "RRTConnect");
+    EXPECT_EQ(p.getTransitPlanner(), "PRM");
     EXPECT_EQ(p.getTransferPlanner(), "RRTConnect");
 }
 
@@ -371,7 +391,10 @@ TEST(PlannerAllocation, FromTheSpaceInformationAlone)
 TEST(PlannerAllocation, SeveralPlannersOnOneSpaceInformation)
 {
     // as a Benchmark runs them: one after the other on one SpaceInformation, each cleared between its runs
-    ompl_manip_test::seedOmpl(2);
+    // (the seed fixes every planner's draws here; with seed 2, since the query transits' second planner made the
+    // random stream another, the finite planner's 16-sample graph of round 2 had no route: a legitimate ABORT of
+    // that planner, not what this test checks)
+    ompl_manip_test::seedOmpl(3);
     ManipulationSetup setup(load("regrasp"));
     const ob::SpaceInformationPtr &si = setup.spaceInformation();
     const double fine = setup.context()->resolution();
