@@ -30,9 +30,10 @@ namespace ompl_manip
         geodesic_step, use_visibility, expand_in_cgcp, remove_regrasps, link_candidates, transfer_candidates,
         transfer_components, query_nodes, adaptive_strategy, ik_seed_ratio, near_sample_ratio, near_sample_std,
         frontier_ratio, keep_frontier_regrasps, axis_walk_ratio, subquery_budget_factor, subquery_min_checks,
-        subquery_full_ratio, subquery_full_share, lazy_transits, removal_queries, threads, optimize. What each of the
-        additions to the paper does: docs/architecture.md ("The planner loop", "Exploration", "Budgets in work
-        counts").
+        subquery_full_ratio, subquery_full_share, lazy_transits, removal_queries, threads, optimize,
+        stall_transfer_planner, query_transit_planner. What each of the additions to the paper does:
+        docs/architecture.md ("The planner loop", "Exploration", "Stalls and how a run ends", "Query transits",
+        "Budgets in work counts").
 
         optimize (default 0; on as well when the problem definition has an ompl::base::OptimizationObjective): after
         the first solution, solve() keeps improving it until the termination condition (improveSolution()): fewer

@@ -85,13 +85,16 @@ ompl_manip_cli_test(params_bad_value CODE 2 REGEX "^error: command line: --param
 set(_same_seed_problems ${_res}/problems/pick_place.yaml ${_res}/problems/regrasp.yaml
   ${PROJECT_SOURCE_DIR}/problems/robr/robr.yaml ${PROJECT_SOURCE_DIR}/problems/mobm/mobm.yaml
   ${PROJECT_SOURCE_DIR}/problems/cage/cage.yaml)
+# and runs through the second planners (LBKPIECE1, which has generators of its own): hpp_wall_window, whose
+# exploration stalls (its transfers through the window then run stall_transfer_planner) and whose goal transits run
+# query_transit_planner (seed 3: about 9 s alone with one thread, 2 s with two); approach_walls with a 1e-4 RRTConnect
+# step for the transits, so that every planned query transit runs query_transit_planner after the first (seed 3:
+# about 7 s alone, and a time-out with query_transit_planner=none)
 if(EXISTS ${OMPL_MANIP_SHARED_DATA}/robots)
   list(APPEND _same_seed_problems ${PROJECT_SOURCE_DIR}/problems/ur5/ur5.yaml)  # the shared UR5
+  list(APPEND _same_seed_problems ${PROJECT_SOURCE_DIR}/problems/suite/hpp_wall_window/hpp_wall_window.yaml)
 endif()
-# and runs whose planned transfers all go through the stall planner (LBKPIECE1, which has generators of its own):
-# RRTConnect with a 1e-4 step fails every transfer it must plan, so the exploration stalls; without the stall planner
-# seed 3 ends at the time limit, with it in about 10 s
-list(APPEND _same_seed_problems ${_res}/problems/approach_shelf.yaml@transfer_planner.range=0.0001)
+list(APPEND _same_seed_problems ${_res}/problems/approach_walls.yaml@transit_planner.range=0.0001)
 add_test(NAME cli.same_seed_same_path_under_load
   COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/same_seed_under_load.sh ${_cli} ${_same_seed_problems})
 set_tests_properties(cli.same_seed_same_path_under_load PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE

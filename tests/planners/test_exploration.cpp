@@ -310,7 +310,7 @@ TEST(Exploration, SubQueryProjectionDoesNotDependOnTheSeedSequence)
 }
 
 // That a seed fixes a run whose transfers go through the stall planner, with one thread and with two, is checked
-// across processes by cli.same_seed_same_path_under_load (approach_shelf with a transfer_planner that cannot plan):
+// across processes by cli.same_seed_same_path_under_load (hpp_wall_window, with the shared data):
 // in one process, runs of one seed on new or cleared setups can differ (README, Determinism).
 
 TEST(Exploration, ContinuousJointsBeyondPiWithoutPlannerErrors)
