@@ -228,22 +228,23 @@ TEST(Exploration, StalledTransfersRunTheStallPlanner)
 TEST(Exploration, QueryTransitChoiceKeepsThePlannerThatSucceedsMoreOften)
 {
     // Laplace's rule, (successes + 1) / (tries + 2), per planner; transit_planner (0) on a tie
+    struct Step
+    {
+        bool stallPlanner, solved;  // the transit recorded
+        bool next;                  // the planner chosen after it
+        const char *rates;          // transit_planner's against the second's, after it
+    };
+    const Step steps[] = {{false, true, false, "2/3 against 1/2"},  {false, false, false, "2/4 against 1/2"},
+                          {false, false, true, "2/5 against 1/2"},  {true, false, false, "2/5 against 1/3"},
+                          {false, false, false, "2/6 against 1/3"}, {false, false, true, "2/7 against 1/3"},
+                          {true, true, true, "2/7 against 2/4"}};
     QueryTransitChoice c;
     EXPECT_FALSE(c.stallPlanner());
-    c.record(false, true);  // 2/3 against 1/2
-    EXPECT_FALSE(c.stallPlanner());
-    c.record(false, false);  // 2/4 against 1/2: a tie
-    EXPECT_FALSE(c.stallPlanner());
-    c.record(false, false);  // 2/5
-    EXPECT_TRUE(c.stallPlanner());
-    c.record(true, false);  // 1/3 against 2/5
-    EXPECT_FALSE(c.stallPlanner());
-    c.record(false, false);  // 2/6 against 1/3: a tie
-    EXPECT_FALSE(c.stallPlanner());
-    c.record(false, false);  // 2/7
-    EXPECT_TRUE(c.stallPlanner());
-    c.record(true, true);  // 2/4 against 2/7
-    EXPECT_TRUE(c.stallPlanner());
+    for (const Step &step : steps)
+    {
+        c.record(step.stallPlanner, step.solved);
+        EXPECT_EQ(c.stallPlanner(), step.next) << step.rates;
+    }
     EXPECT_DOUBLE_EQ(c.rate(0), 2.0 / 7.0);
     EXPECT_DOUBLE_EQ(c.rate(1), 2.0 / 4.0);
 }
