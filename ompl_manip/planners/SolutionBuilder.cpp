@@ -198,20 +198,60 @@ namespace ompl_manip
                 return false;
             }
         mergeSegments(segs);
+        // the refinement's pieces were checked at the fine step only, the regrasp removal's at the exploration step:
+        // finishSegments() re-checks every motion on both grids, repairing those that fail, then shortcuts each
+        // segment inside its own mode (a shortcut that fails its re-check keeps the original waypoints)
+        std::size_t failed = 0;
+        bool finished = false;
         if (c_.params.removeRegrasps)
         {
-            // its sub-queries search at the exploration step like every other one (most of them fail, and a failing
-            // one burns its budget at either step); the loop below re-checks its result on both grids; and without
-            // full-budget draws: a removal that fails costs a regrasp, not the solution
-            const ResolutionScope explore(c_, c_.params.exploreStep());
-            const NoFullDrawsScope noFullDraws(*c_.transit, *c_.transfer);
-            remover_.removeRegrasps(segs);
+            // the route's own segments, each re-checked (and repaired) on both grids by edgeSegments()
+            const std::vector<PathSegment> verified = segs;
+            // a motion of the removal's result that the finer grids find in collision may have no repair (a transit
+            // leaving a new release whose gripper grazes the object between two exploration steps, with no detour
+            // out of there). Rejecting the route made every later step build it again and fail the same way
+            // (hpp_wall_window seed 2, commit e52ec0a: 18 rejections in a row, each with the whole removal planned
+            // again, 6 of the run's 11.9 s; mobile_far_tables seed 1: 23). So the removal is drawn again (its
+            // sampled passes differ) up to kRemovalAttempts times at the exploration step, then once at the fine
+            // step (slower, and fewer of its sub-queries succeed), else the route's own segments are kept with
+            // their regrasps.
+            for (unsigned int attempt = 0; attempt <= kRemovalAttempts && !finished && !c_.stop(); ++attempt)
+            {
+                if (attempt > 0)
+                {
+                    OMPL_DEBUG("regrasp removal: segment %zu of its result fails the re-check (attempt %u)", failed,
+                               attempt);
+                    segs = verified;
+                }
+                {
+                    // its sub-queries search at the exploration step like every other one (most of them fail, and a
+                    // failing one burns its budget at either step), and without full-budget draws: a removal that
+                    // fails costs a regrasp, not the solution
+                    const ResolutionScope step(
+                        c_, attempt < kRemovalAttempts ? c_.params.exploreStep() : c_.params.finalResolution);
+                    const NoFullDrawsScope noFullDraws(*c_.transit, *c_.transfer);
+                    remover_.removeRegrasps(segs);
+                }
+                finished = finishSegments(segs, &failed);
+            }
+            if (!finished && !c_.stop())
+            {
+                OMPL_DEBUG(
+                    "regrasp removal: segment %zu of its result fails the re-check; the route's own segments "
+                    "kept",
+                    failed);
+                segs = verified;
+                finished = finishSegments(segs, &failed);
+            }
         }
-        // the refinement's pieces were checked at the fine step only, the regrasp removal's at the exploration step:
-        // re-check every motion on both grids, repairing those that fail, then shortcut each segment inside its own
-        // mode (a shortcut that fails its re-check keeps the original waypoints)
-        if (!finishSegments(segs))
+        else
+            finished = finishSegments(segs, &failed);
+        if (!finished)
+        {
+            if (!c_.stop())  // else interrupted (time limit, or another racer won), not rejected
+                OMPL_WARN("ManipulationPlanner: segment %zu of the route fails its re-check; route rejected", failed);
             return false;
+        }
         // (ApproachMotions.h) the approach, retreat, lift and set-down motions the problem asks for
         // (a no-op when it asks for none); when they cannot be added, badEdge is set like a failed refinement's
         if (!addRouteApproachMotions(c_, edges, segs, badEdge))
@@ -220,15 +260,15 @@ namespace ompl_manip
         return true;
     }
 
-    bool SolutionBuilder::finishSegments(std::vector<PathSegment> &segs)
+    bool SolutionBuilder::finishSegments(std::vector<PathSegment> &segs, std::size_t *failed)
     {
         for (std::size_t k = 0; k < segs.size(); ++k)
         {
             PathSegment &s = segs[k];
             if (!verifyAndRepair(s))
             {
-                if (!c_.stop())  // else interrupted (time limit, or another racer won), not rejected
-                    OMPL_WARN("ManipulationPlanner: segment %zu of the route fails its re-check; route rejected", k);
+                if (failed != nullptr)
+                    *failed = k;
                 return false;
             }
             if (c_.stop())

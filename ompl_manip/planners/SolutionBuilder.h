@@ -63,8 +63,12 @@ namespace ompl_manip
             or a repair fails. */
         bool verifyAndRepair(PathSegment &s);
         /** \brief The end of buildSolution(): each segment re-checked on both grids (repaired where it fails) and
-            shortcut inside its mode; false when a segment cannot be repaired. */
-        bool finishSegments(std::vector<PathSegment> &segs);
+            shortcut inside its mode; false when a segment cannot be repaired (its index in \e failed, if given). */
+        bool finishSegments(std::vector<PathSegment> &segs, std::size_t *failed = nullptr);
+
+        /** \brief Regrasp removals at the exploration step per solution whose result fails its re-check before
+            one at the fine step (buildSolution()). */
+        static constexpr unsigned int kRemovalAttempts = 3;
 
         /** \brief The route of the last solution built (edge indices). */
         std::vector<int> lastRoute_;

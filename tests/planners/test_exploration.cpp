@@ -333,3 +333,27 @@ TEST(Exploration, ContinuousJointsBeyondPiWithoutPlannerErrors)
     }
     EXPECT_GE(solved, 1u);
 }
+
+// The regrasp removal's motions are checked at the exploration step; one that the solution's finer grids find in
+// collision may have no repair (a transit leaving a new release whose gripper grazes the object). Such a result
+// must not reject the route (which made every later step build the same route and fail again: 23 rejections on
+// mobile_far_tables seed 1 at commit e52ec0a): the removal is drawn again, at the fine step last, else the route's own
+// segments are kept. On these seeds (2 of seeds 1-40 at commit e52ec0a) a removal result fails its re-check; no route
+// is rejected, and each run ends with a path the validator accepts.
+TEST(Exploration, RegraspRemovalResultsThatFailTheirRecheckAreDrawnAgain)
+{
+    OMPL_MANIP_REQUIRE_SHARED_DATA();
+    ManipulationSetup setup(
+        loadProblem(std::string(OMPL_MANIP_SOURCE_DIR) + "/problems/suite/mobile_far_tables/mobile_far_tables.yaml"));
+    std::size_t redrawn = 0;
+    for (std::uint_fast32_t seed : {12u, 37u})
+    {
+        ompl_manip_test::MessageLog log;
+        ASSERT_EQ(run(setup, {}, seed, 60.0), ob::PlannerStatus::EXACT_SOLUTION) << "seed " << seed;
+        expectValid(setup);
+        EXPECT_EQ(log.count(ompl::msg::LOG_WARN, "route rejected"), 0u) << "seed " << seed << "\n" << log.all();
+        const std::size_t n = log.count(ompl::msg::LOG_DEBUG, "regrasp removal: segment");
+        redrawn += n;
+    }
+    EXPECT_GE(redrawn, 1u) << "no removal result failed its re-check on these seeds: the test checks nothing";
+}
