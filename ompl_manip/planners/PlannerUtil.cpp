@@ -11,17 +11,21 @@ namespace ompl_manip
 {
     namespace
     {
-        /** \brief The offset (multiples of 2 pi on continuous revolute variables, 0 elsewhere) that brings both \e a
-            and \e b inside the sub-query planner's sampling bounds (those of \e ctx: a continuous joint is sampled in
-            [-pi, pi], while its value on a path may be anywhere); false if there is none (an unbounded variable of
-            another kind out of its range, or ends more than a turn apart). The planner's start and goal must lie in
-            its bounds: OMPL planners reject them otherwise ("Motion planning start tree could not be initialized!"),
-            although a continuous joint's value is valid at any angle. */
+        /** \brief How a sub-query from \e a to \e b runs a planner: \e offset, whole turns on continuous revolute
+            joints subtracted from both ends, puts them inside the sub-query planner's sampling bounds (those of
+            \e ctx: a continuous joint is sampled in [-pi, pi], while its value on a path may be anywhere); where no
+            whole turn does (the ends within a turn of each other but on either side of a bound), the joint gets a
+            sampling window of one turn centred between the ends (\e windows: index, centre; SamplingWindowScope).
+            False if neither exists (an unbounded variable of another kind out of its range, or ends more than a
+            turn apart). The planner's start and goal must lie in its bounds: OMPL planners reject them otherwise
+            ("Motion planning start tree could not be initialized!"), although a continuous joint's value is valid at
+            any angle. */
         bool subQueryOffset(const ManipulationContext &ctx, const Eigen::VectorXd &a, const Eigen::VectorXd &b,
-                            Eigen::VectorXd &offset)
+                            Eigen::VectorXd &offset, std::vector<std::pair<unsigned int, double>> &windows)
         {
             const double turn = 2.0 * M_PI;
             offset = Eigen::VectorXd::Zero(a.size());
+            windows.clear();
             const auto inside = [&ctx](Eigen::Index i, double v) { return v >= ctx.lower()[i] && v <= ctx.upper()[i]; };
             for (Eigen::Index i = 0; i < a.size(); ++i)
             {
@@ -42,8 +46,11 @@ namespace ompl_manip
                         break;
                     }
                 }
-                if (!found)
+                if (found)
+                    continue;
+                if (std::abs(a[i] - b[i]) > turn)
                     return false;
+                windows.emplace_back(static_cast<unsigned int>(i), 0.5 * (a[i] + b[i]));
             }
             return true;
         }
@@ -117,9 +124,11 @@ namespace ompl_manip
                        const ompl::base::PlannerTerminationCondition *ptc)
     {
         Eigen::VectorXd offset;
-        if (!subQueryOffset(ctx, a, b, offset))
+        std::vector<std::pair<unsigned int, double>> windows;
+        if (!subQueryOffset(ctx, a, b, offset, windows))
             // no planner can start there: the straight motion is all that can be tried
             return solver.straightLine(a, b, object, path);
+        const SamplingWindowScope window(solver, windows);
         if (offset.isZero())
             return solver.solve(a, b, object, path, ptc);
         if (!solver.solve(a - offset, b - offset, object, path, ptc))

@@ -690,4 +690,27 @@ namespace ompl_manip
             path = std::move(out);
         }
     }
+
+    SamplingWindowScope::SamplingWindowScope(SubQuerySolver &solver,
+                                             const std::vector<std::pair<unsigned int, double>> &centres)
+    {
+        if (centres.empty())
+            return;
+        space_ = solver.spaceInformation()->getStateSpace()->as<ob::RealVectorStateSpace>();
+        saved_ = space_->getBounds();
+        ob::RealVectorBounds window = saved_;
+        for (const auto &[i, centre] : centres)
+        {
+            const double half = 0.5 * (saved_.high[i] - saved_.low[i]);
+            window.setLow(i, centre - half);
+            window.setHigh(i, centre + half);
+        }
+        space_->setBounds(window);
+    }
+
+    SamplingWindowScope::~SamplingWindowScope()
+    {
+        if (space_ != nullptr)
+            space_->setBounds(saved_);
+    }
 }  // namespace ompl_manip

@@ -2,6 +2,7 @@
 #pragma once
 #include <ompl/base/Planner.h>
 #include <ompl/base/SpaceInformation.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/util/RandomNumbers.h>
 
 #include <Eigen/Core>
@@ -11,6 +12,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "ompl_manip/spaces/ManipulationContext.h"
@@ -312,5 +314,24 @@ namespace ompl_manip
         /** \brief The seed of the state sampler the next planner query allocates. */
         std::uint_fast32_t samplerSeed_{1};
         unsigned int plannerCalls_{0}, straightLines_{0};
+    };
+
+    /** \brief While it exists, the planner queries of a solver sample each given variable (a continuous joint, whose
+        sampling bounds are one turn wide) in the turn centred on the given value instead of the space's own bounds:
+        a query whose ends lie within a turn of each other but on either side of a bound (3.0 and 3.5 rad about
+        [-pi, pi]) then starts inside its planner's bounds without a shift of its ends. The space's bounds are
+        restored when it goes. */
+    class SamplingWindowScope
+    {
+    public:
+        /** \brief \e centres: (variable index, centre) pairs; none: nothing changes. */
+        SamplingWindowScope(SubQuerySolver &solver, const std::vector<std::pair<unsigned int, double>> &centres);
+        ~SamplingWindowScope();
+        SamplingWindowScope(const SamplingWindowScope &) = delete;
+        SamplingWindowScope &operator=(const SamplingWindowScope &) = delete;
+
+    private:
+        ompl::base::RealVectorStateSpace *space_{nullptr};
+        ompl::base::RealVectorBounds saved_{0};
     };
 }  // namespace ompl_manip

@@ -5,10 +5,14 @@
 #include <gtest/gtest.h>
 #include <ompl/geometric/planners/kpiece/LBKPIECE1.h>
 #include <ompl/util/Console.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <string>
 #include <vector>
@@ -16,6 +20,7 @@
 #include "ompl_manip/path/PathValidator.h"
 #include "ompl_manip/planners/ManipulationPlanner.h"
 #include "ompl_manip/planners/PlannerCore.h"
+#include "ompl_manip/planners/PlannerUtil.h"
 #include "ompl_manip/planners/SubQuerySolver.h"
 #include "test_util.h"
 
@@ -332,6 +337,59 @@ TEST(Exploration, ContinuousJointsBeyondPiWithoutPlannerErrors)
         }
     }
     EXPECT_GE(solved, 1u);
+}
+
+// A sub-query whose ends lie within a turn of each other but on either side of pi on a continuous joint (the wrist
+// at 3.0 and 3.5 rad) has no whole-turn shift into the planner's bounds [-pi, pi]; it runs its planner in a sampling
+// window of one turn centred between the ends instead of trying only the straight motion. pick_place_continuous with
+// a pillar where the stretched-out arm sweeps at shoulder angle 0: the straight motion from shoulder -0.6 to 0.6
+// hits it, the planner folds the elbow past it. The path ends exactly at both ends, its motions are valid, and
+// no planner error is printed.
+TEST(Exploration, SubQueriesAcrossPiOnAContinuousJointRunTheirPlanner)
+{
+    std::ifstream in(ompl_manip_test::resource("problems/pick_place_continuous.yaml"));
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string urdfKey = "urdf: ../urdf/test_scara_4dof_continuous.urdf", sceneKey = "scene:\n";
+    ASSERT_NE(text.find(urdfKey), std::string::npos);
+    text.replace(text.find(urdfKey), urdfKey.size(),
+                 "urdf: " + ompl_manip_test::resource("urdf/test_scara_4dof_continuous.urdf"));
+    text.replace(text.find(sceneKey), sceneKey.size(),
+                 "scene:\n  - name: pillar\n    shapes:\n      - {box: [0.06, 0.06, 0.8]}\n"
+                 "    pose: {xyz: [0.62, 0, 0.4]}\n");
+    const std::filesystem::path tmp = std::filesystem::temp_directory_path() /
+                                      ("ompl_manip_pillar_continuous_" + std::to_string(::getpid()) + ".yaml");
+    std::ofstream(tmp) << text;
+    const ManipulationProblem::Ptr problem = loadProblem(tmp.string());
+    std::filesystem::remove(tmp);
+    const auto ctx = std::make_shared<ManipulationContext>(problem);
+    SubQuerySolver transit(ctx);
+    ompl::RNG rng(5);
+    transit.setRng(&rng);
+    const Placement p = problem->goal.object;
+    const ObjectState rest = ctx->atRest(p);
+    Eigen::VectorXd a(4), b(4);
+    a << -0.6, 0.0, 0.05, 3.0;
+    b << 0.6, 0.0, 0.05, 3.5;
+    ASSERT_TRUE(ctx->validAtRest(a, p));
+    ASSERT_TRUE(ctx->validAtRest(b, p));
+    std::vector<Eigen::VectorXd> path;
+    ASSERT_FALSE(transit.straightLine(a, b, rest, path)) << "the pillar must be in the straight motion's way";
+    ompl_manip_test::MessageLog log;
+    ASSERT_TRUE(solveSubQuery(*ctx, transit, a, b, rest, path, nullptr));
+    EXPECT_EQ(transit.plannerCalls(), 1u);
+    EXPECT_EQ(log.count(ompl::msg::LOG_ERROR, ""), 0u) << log.all();
+    ASSERT_GE(path.size(), 3u);
+    EXPECT_EQ(path.front(), a);
+    EXPECT_EQ(path.back(), b);
+    for (std::size_t i = 1; i < path.size(); ++i)
+    {
+        EXPECT_TRUE(solutionMotionValid(*ctx, path[i - 1], path[i], rest, ctx->resolution())) << "motion " << i;
+        EXPECT_LE(std::abs(path[i][3] - 3.25), M_PI + 1e-9) << "waypoint " << i << ": outside the window";
+    }
+    // the space's own bounds are back after the query
+    const auto &bounds = transit.spaceInformation()->getStateSpace()->as<ob::RealVectorStateSpace>()->getBounds();
+    EXPECT_DOUBLE_EQ(bounds.low[3], ctx->lower()[3]);
+    EXPECT_DOUBLE_EQ(bounds.high[3], ctx->upper()[3]);
 }
 
 // The regrasp removal's motions are checked at the exploration step; one that the solution's finer grids find in
