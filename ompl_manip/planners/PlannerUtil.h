@@ -118,8 +118,8 @@ namespace ompl_manip
         continuous revolute joints shifted by whole turns so that both ends lie in the planner's sampling bounds
         ([-pi, pi]; OMPL planners reject a start or goal outside them) and the path shifted back, its ends exactly
         \e a and \e b; where no whole turn does but the ends are within a turn of each other, that joint sampled in
-        the turn centred between them (SamplingWindowScope); only the straight motion when neither exists. Bounded by the solver's work budget and
-        \e ptc (if not null). */
+        the turn centred between them (SamplingWindowScope); only the straight motion when neither exists. Bounded by
+       the solver's work budget and \e ptc (if not null). */
     bool solveSubQuery(const ManipulationContext &ctx, SubQuerySolver &solver, const Eigen::VectorXd &a,
                        const Eigen::VectorXd &b, const ObjectState &object, std::vector<Eigen::VectorXd> &path,
                        const ompl::base::PlannerTerminationCondition *ptc);
