@@ -396,7 +396,7 @@ TEST(Exploration, SubQueriesAcrossPiOnAContinuousJointRunTheirPlanner)
 // collision may have no repair (a transit leaving a new release whose gripper grazes the object). Such a result
 // must not reject the route (which made every later step build the same route and fail again: 23 rejections on
 // mobile_far_tables seed 1 at commit e52ec0a): the removal is drawn again, at the fine step last, else the route's own
-// segments are kept. On these seeds (2 of seeds 1-40 at commit e52ec0a) a removal result fails its re-check; no route
+// segments are kept. On these seeds (2 of seeds 1-40 at commit 85f4b96) a removal result fails its re-check; no route
 // is rejected, and each run ends with a path the validator accepts.
 TEST(Exploration, RegraspRemovalResultsThatFailTheirRecheckAreDrawnAgain)
 {
